@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(facemote VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(FACEMOTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FACEMOTE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Shared test data lives beside the checkout (../shared); tests read it there, never a copy.
+set(FACEMOTE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data/fap" CACHE PATH "Shared FAP test data")
+
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(glm REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+include(cmake/embed.cmake)
+enable_testing()
+
+add_subdirectory(data/tables)
+add_subdirectory(core_cpu)
+add_subdirectory(shaders)
+add_subdirectory(host)
+add_subdirectory(plot)
+add_subdirectory(cli)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,10 @@
+#pragma once
+// Each subcommand of `facemote` lives in its own cmd_<name>.cpp and registers itself here.
+#include <CLI/CLI.hpp>
+
+namespace facemote::cli {
+
+void addInfoCommand(CLI::App& app);
+void addSynthCommand(CLI::App& app);
+
+}  // namespace facemote::cli

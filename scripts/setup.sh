@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency from Debian packages. Idempotent: a second run
+# installs nothing and takes a few seconds.
+set -euo pipefail
+packages=(
+  cmake g++ ninja-build pkg-config
+  mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
+  glslang-tools glslang-dev libvulkan-volk-dev libglm-dev googletest
+  libcli11-dev nlohmann-json3-dev libcairo2-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

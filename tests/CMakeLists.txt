@@ -1,0 +1,25 @@
+# One GoogleTest binary for core_cpu features, one for the Vulkan backend, and CLI tests that run
+# build/facemote as a user does.
+include(GoogleTest)
+file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
+add_executable(facemote_core_tests ${core_tests} test_data.cpp)
+target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
+target_compile_definitions(facemote_core_tests PRIVATE
+  FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
+if(vulkan_tests)
+  add_executable(facemote_vulkan_tests ${vulkan_tests} test_data.cpp)
+  target_link_libraries(facemote_vulkan_tests PRIVATE facemote_vulkan facemote_core GTest::gtest_main)
+  target_compile_definitions(facemote_vulkan_tests PRIVATE
+    FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
+endif()
+
+# CLI tests: each tests/cli/*.sh runs build/facemote and checks outputs and exit codes.
+file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
+foreach(script ${cli_tests})
+  get_filename_component(name "${script}" NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
+endforeach()
