@@ -1,0 +1,27 @@
+#pragma once
+// Reading every FAP text dialect seen in the wild, and writing the one every reader accepts.
+// docs/fap-format.md describes both.
+#include <string>
+#include <string_view>
+
+#include "clip.h"
+
+namespace facemote {
+
+// Parses FAP text. `source` names the input in errors ("beg.fap:14: ..."). Throws InputError on
+// any malformed input; never allocates more than the text can justify. Masked-out values are
+// filled by holdMaskedOut().
+Clip parseFap(std::string_view text, const std::string& source);
+// Reads and parses a file (size-limited; see docs/fap-format.md). Throws InputError.
+Clip readFap(const std::string& path);
+
+// The portable dialect: one-token name, 68-entry masks, integer values rounded half away from
+// zero, one mask line and one value line per frame, LF, no comments.
+std::string formatFap(const Clip& clip);
+// Writes formatFap(clip) to `path` atomically (temporary name in the same directory, then rename).
+void writeFap(const Clip& clip, const std::string& path);
+
+// Writes `content` to `path` via a temporary file and rename, so a reader never sees half a file.
+void writeFileAtomic(const std::string& path, std::string_view content);
+
+}  // namespace facemote
