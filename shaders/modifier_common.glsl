@@ -1,0 +1,85 @@
+// Bindings, push constants and the per-(job, channel) helpers every modifier pass shares.
+// One invocation streams one channel of one job (docs/vulkan.md explains the kernel shape).
+#include "modifier_layout.h"
+
+layout(local_size_x_id = 0) in;
+
+layout(std430, binding = 0) readonly buffer Input { float inputs[]; };
+layout(std430, binding = 1) buffer Output { float outputs[]; };
+layout(std430, binding = 2) buffer Envelope { float envelope[]; };
+layout(std430, binding = 3) readonly buffer Jobs { JobDesc jobs[]; };
+layout(std430, binding = 4) buffer Stats { ChannelStats stats[]; };
+layout(std430, binding = 5) readonly buffer Model { ModelTables model; };
+
+layout(push_constant) uniform Pass { PassConstants pass; };
+
+const float kTwoPi = 6.28318530717958647692;
+
+// The job and channel of this invocation; false past the end of the dispatch.
+bool invocation(out uint job, out uint ch) {
+  uint id = gl_GlobalInvocationID.x;
+  job = id / kChannels;
+  ch = id % kChannels;
+  return job < pass.jobCount;
+}
+
+uint inIndex(JobDesc d, uint ch, uint f) { return d.inBase + ch * pass.chStride + f * pass.frameStride; }
+uint outIndex(JobDesc d, uint ch, uint f) { return d.outBase + ch * pass.chStride + f * pass.frameStride; }
+
+// Strength in [0, 1] of Effort element k (docs/algorithm.md, "Effort elements").
+float elementStrength(JobDesc d, uint k) {
+  float v = k < 2u ? d.space : k < 4u ? d.weight : k < 6u ? d.time : d.flow;
+  return (k % 2u) == 0u ? max(0.0, -v) : max(0.0, v);
+}
+
+// Channel c's slope and offset at element k's extreme: a primary's own row, or the blend of the
+// primaries' deviations from the identity for a secondary (step M, "secondary blending").
+void channelExtreme(uint c, uint k, out float slope, out float offset) {
+  int p = model.primaryOf[c];
+  if (p >= 0) {
+    slope = model.primaryA[uint(p) * kElements + k];
+    offset = model.primaryB[uint(p) * kElements + k];
+    return;
+  }
+  float da = 0.0;
+  float db = 0.0;
+  for (uint i = 0u; i < kPrimaries; ++i) {
+    float w = model.weights[c * kPrimaries + i];
+    da += w * (model.primaryA[i * kElements + k] - 1.0);
+    db += w * model.primaryB[i * kElements + k];
+  }
+  slope = 1.0 + da;
+  offset = db;
+}
+
+// a and b of F_m: the largest enlargement plus the largest reduction among the four parameters'
+// interpolated functions (step M).
+void channelFunction(uint c, JobDesc d, out float a, out float b) {
+  float upA = 0.0, downA = 0.0, upB = 0.0, downB = 0.0;
+  for (uint p = 0u; p < 4u; ++p) {
+    float e0 = elementStrength(d, 2u * p);
+    float e1 = elementStrength(d, 2u * p + 1u);
+    uint k = e0 > 0.0 ? 2u * p : 2u * p + 1u;
+    float e = max(e0, e1);
+    float slope, offset;
+    channelExtreme(c, k, slope, offset);
+    float da = e * (slope - 1.0);
+    float db = e * offset;
+    upA = max(upA, da);
+    downA = min(downA, da);
+    upB = max(upB, db);
+    downB = min(downB, db);
+  }
+  a = 1.0 + upA + downA;
+  b = upB + downB;
+}
+
+// Intensity threshold eps_i of a channel (step A, eq. 1a).
+float intensityThreshold(JobDesc d, float peak) {
+  return (1.0 + model.kAlpha * d.flow) * model.epsI0 * peak;
+}
+
+// The gate G in [0, 1] for envelope value e (step A).
+float gate(float e, float epsI) {
+  return epsI > 0.0 ? clamp((e - epsI) / epsI, 0.0, 1.0) : 0.0;
+}
