@@ -1,12 +1,17 @@
 #pragma once
 // Reading every FAP text dialect seen in the wild, and writing the one every reader accepts.
 // docs/fap-format.md describes both.
+#include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "clip.h"
 
 namespace facemote {
+
+// readFap refuses larger files: the real clips are ~40 KB, and a parsed clip takes about twice
+// its text in memory.
+inline constexpr std::int64_t kMaxFapFileBytes = std::int64_t{1} << 30;
 
 // Parses FAP text. `source` names the input in errors ("beg.fap:14: ..."). Throws InputError on
 // any malformed input; never allocates more than the text can justify. Masked-out values are
