@@ -76,24 +76,25 @@ std::string_view withoutPlus(std::string_view token) {
   return token;
 }
 
-// The whole token as a finite double; nullopt for text, NaN, infinities and overflow.
-std::optional<double> parseFinite(std::string_view token) {
+// The whole token as a T (double or int64_t); nullopt unless all of it is a T in range.
+template <typename T>
+std::optional<T> parseWhole(std::string_view token) {
   token = withoutPlus(token);
-  double value = 0;
+  T value{};
   auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
+  if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
   return value;
 }
 
-// The whole token as a non-negative integer; nullopt otherwise.
+// A finite double; nullopt for text, NaN, infinities and overflow.
+std::optional<double> parseFinite(std::string_view token) {
+  std::optional<double> value = parseWhole<double>(token);
+  return value && std::isfinite(*value) ? value : std::nullopt;
+}
+
 std::optional<int64_t> parseCount(std::string_view token) {
-  token = withoutPlus(token);
-  int64_t value = 0;
-  auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec != std::errc() || end != token.data() + token.size() || value < 0) return std::nullopt;
-  return value;
+  std::optional<int64_t> value = parseWhole<int64_t>(token);
+  return value && *value >= 0 ? value : std::nullopt;
 }
 
 // A value as a float: finite and within float range, else nullopt.
@@ -412,7 +413,8 @@ std::string readTextFile(const std::string& path) {
     if (n < 0) throw InputError(path, 0, "cannot read: " + errnoText(errno));
     if (n == 0) break;
     // The file may grow while it is read; the limit holds for what is actually read.
-    if (static_cast<int64_t>(text.size()) + n > kMaxFapFileBytes) throw tooLarge("more (growing)");
+    if (static_cast<int64_t>(text.size()) + n > kMaxFapFileBytes)
+      throw tooLarge("more (it grew while read)");
     text.append(buf, static_cast<size_t>(n));
   }
   return text;

@@ -2,9 +2,11 @@
 // the tolerated variations of the dialects are read. Each case mutates one small valid text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "../test_data.h"  // tests/ is not on the include path
@@ -31,29 +33,33 @@ std::string validText() {
   return "2.1 test 25 3\n" + mask + "\n0 10 20\n" + mask + "\n1 11 21\n" + mask + "\n2 12 22\n";
 }
 
-// `text` with its 1-based line `number` replaced by `replacement` (a line or several).
-std::string withLine(const std::string& text, int number, const std::string& replacement) {
-  std::istringstream in(text);
-  std::string out, line;
-  for (int n = 1; std::getline(in, line); ++n) out += (n == number ? replacement : line) + "\n";
-  return out;
-}
-
-std::string withoutLine(const std::string& text, int number) {
+// `text` with its 1-based line `number` replaced by `replacement` (one line or several), or
+// removed when there is none.
+std::string withLine(const std::string& text, int number,
+                     const std::optional<std::string>& replacement) {
   std::istringstream in(text);
   std::string out, line;
   for (int n = 1; std::getline(in, line); ++n) {
-    if (n != number) out += line + "\n";
+    if (n != number) {
+      out += line + "\n";
+    } else if (replacement) {
+      out += *replacement + "\n";
+    }
   }
   return out;
 }
 
-// Passes when parsing `text` as "bad.fap" throws an InputError whose message starts with
-// `where` ("bad.fap:5: ") and contains `phrase`.
-::testing::AssertionResult rejects(const std::string& text, const std::string& where,
-                                   const std::string& phrase) {
+std::string withoutLine(const std::string& text, int number) {
+  return withLine(text, number, std::nullopt);
+}
+
+// Passes when `call` throws an InputError whose message starts with `where` ("bad.fap:5: ") and
+// contains `phrase`.
+template <typename Call>
+::testing::AssertionResult throwsInputError(Call call, const std::string& where,
+                                            const std::string& phrase) {
   try {
-    parseFap(text, "bad.fap");
+    call();
   } catch (const InputError& e) {
     std::string msg = e.what();
     if (msg.rfind(where, 0) == 0 && msg.find(phrase) != std::string::npos) {
@@ -65,6 +71,12 @@ std::string withoutLine(const std::string& text, int number) {
     return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
   }
   return ::testing::AssertionFailure() << "accepted";
+}
+
+// Parsing `text` as "bad.fap" throws the InputError described.
+::testing::AssertionResult rejects(const std::string& text, const std::string& where,
+                                   const std::string& phrase) {
+  return throwsInputError([&] { parseFap(text, "bad.fap"); }, where, phrase);
 }
 
 TEST(FapBadInput, TheValidBaseTextParses) {
@@ -237,16 +249,7 @@ std::string writeTemp(const std::string& dir, const std::string& name, const std
 
 ::testing::AssertionResult readRejects(const std::string& path, const std::string& where,
                                        const std::string& phrase) {
-  try {
-    readFap(path);
-  } catch (const InputError& e) {
-    std::string msg = e.what();
-    if (msg.rfind(where, 0) == 0 && msg.find(phrase) != std::string::npos) {
-      return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure() << "message \"" << msg << "\"";
-  }
-  return ::testing::AssertionFailure() << "accepted";
+  return throwsInputError([&] { readFap(path); }, where, phrase);
 }
 
 TEST(FapReadFile, ErrorsNameTheFileAsGiven) {
