@@ -1,0 +1,75 @@
+#include "context.h"
+
+#include <bit>
+#include <cstdio>
+#include <string>
+
+#include "device_features.h"
+#include "vk_check.h"
+#include "vk_struct.h"
+
+namespace facemote::vk {
+
+Context::Context(const ContextOptions& options) : instance_(options.validation) {
+  const std::vector<DeviceInfo> devices = surveyDevices(instance_, options.requirements);
+  info_ = selectDevice(devices, options.deviceIndex);
+  vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
+
+  const float priority = 1.0f;
+  auto queueInfo = vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
+  queueInfo.queueFamilyIndex = *info_.computeFamily;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+  FeatureChain features;  // Zeroed: only the required features are enabled.
+  for (const std::string& name : options.requirements.features) {
+    features[name] = VK_TRUE;
+  }
+  auto info = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
+  info.pNext = features.head();
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queueInfo;
+  VK_CHECK(vkCreateDevice(info_.handle, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, *info_.computeFamily, 0, &queue_);
+}
+
+Context::~Context() {
+  if (device_ != VK_NULL_HANDLE) {
+    // Objects borrowing the context are gone by now; drain anything still queued.
+    vkDeviceWaitIdle(device_);
+    vkDestroyDevice(device_, nullptr);
+  }
+}
+
+std::uint32_t Context::memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
+                                  VkMemoryPropertyFlags preferred) const {
+  int bestScore = -1;
+  std::uint32_t best = 0;
+  for (std::uint32_t i = 0; i < memory_.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = memory_.memoryTypes[i].propertyFlags;
+    if ((typeBits & (1u << i)) == 0 || (flags & required) != required) {
+      continue;
+    }
+    const int score = std::popcount(flags & preferred);
+    if (score > bestScore) {
+      bestScore = score;
+      best = i;
+    }
+  }
+  if (bestScore < 0) {
+    char text[160];
+    std::snprintf(text, sizeof text, "no memory type with property flags 0x%x among types 0x%x on ",
+                  required, typeBits);
+    throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT, text + info_.name);
+  }
+  return best;
+}
+
+VkMemoryPropertyFlags Context::memoryFlags(std::uint32_t type) const {
+  return memory_.memoryTypes[type].propertyFlags;
+}
+
+void Context::waitIdle() const {
+  VK_CHECK(vkDeviceWaitIdle(device_));
+}
+
+}  // namespace facemote::vk

@@ -1,0 +1,164 @@
+#include "instance.h"
+
+#include <algorithm>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vk_check.h"
+#include "vk_struct.h"
+
+namespace facemote::vk {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+bool hasLayer(const char* name) {
+  std::uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  std::vector<VkLayerProperties> layers(count);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+    return std::strcmp(l.layerName, name) == 0;
+  });
+}
+
+bool hasExtension(const char* layer, const char* name) {
+  std::uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &count, nullptr));
+  std::vector<VkExtensionProperties> extensions(count);
+  VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &count, extensions.data()));
+  return std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
+    return std::strcmp(e.extensionName, name) == 0;
+  });
+}
+
+std::uint32_t chooseApiVersion() {
+  std::uint32_t loader = VK_API_VERSION_1_0;
+  if (vkEnumerateInstanceVersion != nullptr) {
+    VK_CHECK(vkEnumerateInstanceVersion(&loader));
+  }
+  if (loader < VK_API_VERSION_1_2) {
+    throw VulkanError(VK_ERROR_INCOMPATIBLE_DRIVER, "the Vulkan loader supports API " +
+                                                        versionString(loader) +
+                                                        "; facemote needs 1.2 or newer");
+  }
+  return std::min(loader, VK_API_VERSION_1_3);
+}
+
+}  // namespace
+
+void loadVulkan() {
+  static std::once_flag once;
+  static VkResult result = VK_SUCCESS;
+  std::call_once(once, [] { result = volkInitialize(); });
+  if (result != VK_SUCCESS) {
+    throw VulkanError(result,
+                      "no Vulkan loader found (libvulkan.so.1): install a Vulkan driver, "
+                      "e.g. mesa-vulkan-drivers for lavapipe");
+  }
+}
+
+Instance::Instance(bool validation) {
+  loadVulkan();
+  apiVersion_ = chooseApiVersion();
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  if (validation) {
+    if (!hasLayer(kValidationLayer)) {
+      throw VulkanError(VK_ERROR_LAYER_NOT_PRESENT,
+                        std::string(kValidationLayer) +
+                            " was not found by the loader: install vulkan-validationlayers or "
+                            "point VK_ADD_LAYER_PATH at its manifest");
+    }
+    if (!hasExtension(kValidationLayer, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
+        !hasExtension(nullptr, VK_EXT_DEBUG_UTILS_EXTENSION_NAME)) {
+      throw VulkanError(VK_ERROR_EXTENSION_NOT_PRESENT, "validation needs VK_EXT_debug_utils");
+    }
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    log_ = std::make_shared<ValidationLog>();
+  }
+  auto app = vkStruct<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
+  app.pApplicationName = "facemote";
+  app.apiVersion = apiVersion_;
+  auto info = vkStruct<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  // Chained so that messages from vkCreateInstance / vkDestroyInstance are recorded too.
+  VkDebugUtilsMessengerCreateInfoEXT messengerInfo = ValidationLog::messengerInfo(log_.get());
+  if (log_) {
+    info.pNext = &messengerInfo;
+  }
+  const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
+    throw VulkanError(created, "vkCreateInstance: no Vulkan driver (ICD) supports API " +
+                                   versionString(apiVersion_) +
+                                   " (lavapipe is in mesa-vulkan-drivers; check VK_ICD_FILENAMES)");
+  }
+  VK_CHECK(created);
+  // volkLoadInstance (not volkLoadDevice): core calls go through the loader's trampolines, which
+  // stay correct when several instances and devices exist, with and without layers. Extension
+  // pointers are per instance, so the debug-utils ones are kept here, not in volk's globals.
+  volkLoadInstance(instance_);
+  if (log_) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    destroyMessenger_ = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    const VkResult result = create != nullptr && destroyMessenger_ != nullptr
+                                ? create(instance_, &messengerInfo, nullptr, &messenger_)
+                                : VK_ERROR_EXTENSION_NOT_PRESENT;
+    if (result != VK_SUCCESS) {
+      destroy();
+      throwVkError(result, "vkCreateDebugUtilsMessengerEXT", __FILE__, __LINE__);
+    }
+  }
+}
+
+Instance::~Instance() {
+  destroy();
+}
+
+Instance::Instance(Instance&& other) noexcept
+    : instance_(std::exchange(other.instance_, VK_NULL_HANDLE)),
+      messenger_(std::exchange(other.messenger_, VK_NULL_HANDLE)),
+      destroyMessenger_(other.destroyMessenger_),
+      apiVersion_(other.apiVersion_),
+      log_(std::move(other.log_)) {}
+
+Instance& Instance::operator=(Instance&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    instance_ = std::exchange(other.instance_, VK_NULL_HANDLE);
+    messenger_ = std::exchange(other.messenger_, VK_NULL_HANDLE);
+    destroyMessenger_ = other.destroyMessenger_;
+    apiVersion_ = other.apiVersion_;
+    log_ = std::move(other.log_);
+  }
+  return *this;
+}
+
+void Instance::destroy() noexcept {
+  if (messenger_ != VK_NULL_HANDLE) {
+    destroyMessenger_(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_ != VK_NULL_HANDLE) {
+    vkDestroyInstance(instance_, nullptr);
+    instance_ = VK_NULL_HANDLE;
+  }
+}
+
+std::string versionString(std::uint32_t version) {
+  return std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
+         std::to_string(VK_API_VERSION_MINOR(version)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(version));
+}
+
+}  // namespace facemote::vk
