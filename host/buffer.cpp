@@ -1,0 +1,150 @@
+#include "buffer.h"
+
+#include <cstring>
+#include <string>
+#include <utility>
+
+#include "vk_check.h"
+#include "vk_struct.h"
+
+namespace facemote::vk {
+
+Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
+               MemoryRequest memory)
+    : context_(&context), size_(size) {
+  if (size == 0) {
+    throw std::invalid_argument("Buffer: size 0");
+  }
+  const VkDeviceSize limit = context.info().maxMemoryAllocationSize;
+  if (limit != 0 && size > limit) {
+    throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY,
+                      "Buffer: " + std::to_string(size) + " bytes exceed maxMemoryAllocationSize " +
+                          std::to_string(limit) + " of " + context.info().name);
+  }
+  auto info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkDevice device = context.device();
+  VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer_));
+  try {
+    VkMemoryRequirements needs{};
+    vkGetBufferMemoryRequirements(device, buffer_, &needs);
+    const std::uint32_t type =
+        context.memoryType(needs.memoryTypeBits, memory.required, memory.preferred);
+    flags_ = context.memoryFlags(type);
+    allocationSize_ = needs.size;
+    auto alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+    alloc.allocationSize = needs.size;
+    alloc.memoryTypeIndex = type;
+    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory_));
+    VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
+    if (flags_ & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
+      void* pointer = nullptr;
+      VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &pointer));
+      mapped_ = static_cast<std::byte*>(pointer);
+    }
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+Buffer::~Buffer() {
+  destroy();
+}
+
+Buffer::Buffer(Buffer&& other) noexcept
+    : context_(other.context_),
+      buffer_(std::exchange(other.buffer_, VK_NULL_HANDLE)),
+      memory_(std::exchange(other.memory_, VK_NULL_HANDLE)),
+      size_(std::exchange(other.size_, 0)),
+      allocationSize_(std::exchange(other.allocationSize_, 0)),
+      flags_(std::exchange(other.flags_, 0)),
+      mapped_(std::exchange(other.mapped_, nullptr)) {}
+
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    context_ = other.context_;
+    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
+    memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+    size_ = std::exchange(other.size_, 0);
+    allocationSize_ = std::exchange(other.allocationSize_, 0);
+    flags_ = std::exchange(other.flags_, 0);
+    mapped_ = std::exchange(other.mapped_, nullptr);
+  }
+  return *this;
+}
+
+void Buffer::destroy() noexcept {
+  if (context_ == nullptr) {
+    return;
+  }
+  VkDevice device = context_->device();
+  if (buffer_ != VK_NULL_HANDLE) {
+    vkDestroyBuffer(device, buffer_, nullptr);
+    buffer_ = VK_NULL_HANDLE;
+  }
+  if (memory_ != VK_NULL_HANDLE) {
+    vkFreeMemory(device, memory_, nullptr);  // Also unmaps.
+    memory_ = VK_NULL_HANDLE;
+    mapped_ = nullptr;
+  }
+}
+
+std::span<std::byte> Buffer::bytes() const {
+  if (mapped_ == nullptr) {
+    throw std::logic_error("Buffer: memory is not host-visible; use upload()/download()");
+  }
+  return {mapped_, static_cast<std::size_t>(size_)};
+}
+
+void Buffer::checkRange(VkDeviceSize offset, VkDeviceSize size) const {
+  if (offset > size_ || size > size_ - offset) {
+    throw std::out_of_range("Buffer: range [" + std::to_string(offset) + ", +" +
+                            std::to_string(size) + ") exceeds size " + std::to_string(size_));
+  }
+}
+
+void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
+  checkRange(offset, data.size());
+  std::memcpy(bytes().data() + offset, data.data(), data.size());
+  flush(offset, data.size());
+}
+
+void Buffer::read(std::span<std::byte> out, VkDeviceSize offset) const {
+  checkRange(offset, out.size());
+  invalidate(offset, out.size());
+  std::memcpy(out.data(), bytes().data() + offset, out.size());
+}
+
+// The range widened to nonCoherentAtomSize, as vkFlush/vkInvalidateMappedMemoryRanges require.
+VkMappedMemoryRange Buffer::atomRange(VkDeviceSize offset, VkDeviceSize size) const {
+  const VkDeviceSize atom = context_->info().nonCoherentAtomSize;
+  auto range = vkStruct<VkMappedMemoryRange>(VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE);
+  range.memory = memory_;
+  range.offset = offset / atom * atom;
+  const VkDeviceSize end = size == VK_WHOLE_SIZE ? allocationSize_ : offset + size;
+  const VkDeviceSize alignedEnd = (end + atom - 1) / atom * atom;
+  range.size = alignedEnd >= allocationSize_ ? VK_WHOLE_SIZE : alignedEnd - range.offset;
+  return range;
+}
+
+void Buffer::flush(VkDeviceSize offset, VkDeviceSize size) const {
+  bytes();  // Throws for unmapped buffers.
+  if ((flags_ & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) == 0) {
+    const VkMappedMemoryRange range = atomRange(offset, size);
+    VK_CHECK(vkFlushMappedMemoryRanges(context_->device(), 1, &range));
+  }
+}
+
+void Buffer::invalidate(VkDeviceSize offset, VkDeviceSize size) const {
+  bytes();
+  if ((flags_ & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) == 0) {
+    const VkMappedMemoryRange range = atomRange(offset, size);
+    VK_CHECK(vkInvalidateMappedMemoryRanges(context_->device(), 1, &range));
+  }
+}
+
+}  // namespace facemote::vk

@@ -1,0 +1,131 @@
+#include "descriptor.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vk_check.h"
+#include "vk_struct.h"
+
+namespace facemote::vk {
+
+DescriptorLayout::DescriptorLayout(const Context& context, std::uint32_t storageBuffers)
+    : context_(&context), count_(storageBuffers) {
+  std::vector<VkDescriptorSetLayoutBinding> bindings(storageBuffers);
+  for (std::uint32_t i = 0; i < storageBuffers; ++i) {
+    bindings[i].binding = i;
+    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorCount = 1;
+    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+  }
+  auto info = vkStruct<VkDescriptorSetLayoutCreateInfo>(
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+  info.bindingCount = storageBuffers;
+  info.pBindings = bindings.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout_));
+}
+
+DescriptorLayout::~DescriptorLayout() {
+  destroy();
+}
+
+DescriptorLayout::DescriptorLayout(DescriptorLayout&& other) noexcept
+    : context_(other.context_),
+      layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
+      count_(other.count_) {}
+
+DescriptorLayout& DescriptorLayout::operator=(DescriptorLayout&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    context_ = other.context_;
+    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
+    count_ = other.count_;
+  }
+  return *this;
+}
+
+void DescriptorLayout::destroy() noexcept {
+  if (layout_ != VK_NULL_HANDLE) {
+    vkDestroyDescriptorSetLayout(context_->device(), layout_, nullptr);
+    layout_ = VK_NULL_HANDLE;
+  }
+}
+
+DescriptorSet::DescriptorSet(const Context& context, const DescriptorLayout& layout)
+    : context_(&context), count_(layout.storageBuffers()) {
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count_ > 0 ? count_ : 1};
+  auto poolInfo =
+      vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+  poolInfo.maxSets = 1;
+  poolInfo.poolSizeCount = 1;
+  poolInfo.pPoolSizes = &size;
+  VK_CHECK(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &pool_));
+  VkDescriptorSetLayout setLayout = layout.handle();
+  auto info = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+  info.descriptorPool = pool_;
+  info.descriptorSetCount = 1;
+  info.pSetLayouts = &setLayout;
+  VkResult result = vkAllocateDescriptorSets(context.device(), &info, &set_);
+  if (result != VK_SUCCESS) {
+    destroy();
+    throwVkError(result, "vkAllocateDescriptorSets", __FILE__, __LINE__);
+  }
+}
+
+DescriptorSet::~DescriptorSet() {
+  destroy();
+}
+
+DescriptorSet::DescriptorSet(DescriptorSet&& other) noexcept
+    : context_(other.context_),
+      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
+      set_(std::exchange(other.set_, VK_NULL_HANDLE)),
+      count_(other.count_) {}
+
+DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    context_ = other.context_;
+    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
+    set_ = std::exchange(other.set_, VK_NULL_HANDLE);
+    count_ = other.count_;
+  }
+  return *this;
+}
+
+void DescriptorSet::destroy() noexcept {
+  if (pool_ != VK_NULL_HANDLE) {
+    vkDestroyDescriptorPool(context_->device(), pool_, nullptr);  // Frees the set too.
+    pool_ = VK_NULL_HANDLE;
+    set_ = VK_NULL_HANDLE;
+  }
+}
+
+void DescriptorSet::bind(std::uint32_t binding, const Buffer& buffer, VkDeviceSize offset,
+                         VkDeviceSize range) {
+  const DeviceInfo& info = context_->info();
+  const VkDeviceSize bytes = range == VK_WHOLE_SIZE ? buffer.size() - offset : range;
+  if (binding >= count_ || offset >= buffer.size() || bytes > buffer.size() - offset) {
+    throw std::invalid_argument("DescriptorSet::bind: binding " + std::to_string(binding) +
+                                " or range [" + std::to_string(offset) + ", +" +
+                                std::to_string(bytes) + ") is outside the layout or buffer");
+  }
+  if (bytes > info.maxStorageBufferRange || offset % info.minStorageBufferOffsetAlignment != 0) {
+    throw std::invalid_argument(
+        "DescriptorSet::bind: " + std::to_string(bytes) + " bytes at offset " +
+        std::to_string(offset) + " break maxStorageBufferRange " +
+        std::to_string(info.maxStorageBufferRange) + " or minStorageBufferOffsetAlignment " +
+        std::to_string(info.minStorageBufferOffsetAlignment) + "; bind it in chunks");
+  }
+  VkDescriptorBufferInfo target{buffer.handle(), offset, bytes};
+  auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+  write.dstSet = set_;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  write.pBufferInfo = &target;
+  vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
+}
+
+}  // namespace facemote::vk

@@ -1,0 +1,127 @@
+#include "pipeline.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "vk_check.h"
+#include "vk_struct.h"
+
+namespace facemote::vk {
+namespace {
+
+constexpr std::uint32_t kMaxPushBytes = 128;  // The minimum every device guarantees.
+
+void checkSpec(const DeviceInfo& info, const KernelSpec& spec) {
+  if (spec.workgroupSize == 0 || spec.workgroupSize > info.maxWorkGroupSize[0] ||
+      spec.workgroupSize > info.maxWorkGroupInvocations) {
+    throw std::invalid_argument("ComputePipeline: workgroup size " +
+                                std::to_string(spec.workgroupSize) + " outside 1.." +
+                                std::to_string(info.maxWorkGroupSize[0]) + " on " + info.name);
+  }
+  if (spec.pushConstantBytes % 4 != 0 || spec.pushConstantBytes > kMaxPushBytes) {
+    throw std::invalid_argument("ComputePipeline: push constants of " +
+                                std::to_string(spec.pushConstantBytes) +
+                                " bytes; need a multiple of 4, at most 128");
+  }
+  if (spec.spirv.empty()) {
+    throw std::invalid_argument("ComputePipeline: empty SPIR-V");
+  }
+}
+
+}  // namespace
+
+ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec)
+    : context_(&context),
+      descriptors_(context, spec.storageBuffers),
+      workgroupSize_(spec.workgroupSize),
+      pushBytes_(spec.pushConstantBytes) {
+  checkSpec(context.info(), spec);
+  try {
+    create(spec);
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+void ComputePipeline::create(const KernelSpec& spec) {
+  VkDevice device = context_->device();
+  VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, spec.pushConstantBytes};
+  VkDescriptorSetLayout setLayout = descriptors_.handle();
+  auto layoutInfo =
+      vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = &setLayout;
+  layoutInfo.pushConstantRangeCount = spec.pushConstantBytes > 0 ? 1 : 0;
+  layoutInfo.pPushConstantRanges = &push;
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_));
+
+  // Constant 0 is the workgroup size; constants 1..N follow it, one uint32 each.
+  std::vector<std::uint32_t> values{spec.workgroupSize};
+  values.insert(values.end(), spec.constants.begin(), spec.constants.end());
+  std::vector<VkSpecializationMapEntry> entries(values.size());
+  for (std::uint32_t i = 0; i < values.size(); ++i) {
+    entries[i] = {i, i * 4u, 4u};
+  }
+  VkSpecializationInfo specialization{static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                      values.size() * 4, values.data()};
+
+  // The shader module is only needed while the pipeline is created.
+  auto moduleInfo = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
+  moduleInfo.codeSize = spec.spirv.size_bytes();
+  moduleInfo.pCode = spec.spirv.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
+  auto info = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
+  info.stage = vkStruct<VkPipelineShaderStageCreateInfo>(
+      VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = module;
+  info.stage.pName = "main";
+  info.stage.pSpecializationInfo = &specialization;
+  info.layout = layout_;
+  VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+  vkDestroyShaderModule(device, module, nullptr);
+  if (result != VK_SUCCESS) {
+    throwVkError(result, "vkCreateComputePipelines", __FILE__, __LINE__);
+  }
+}
+
+ComputePipeline::~ComputePipeline() {
+  destroy();
+}
+
+ComputePipeline::ComputePipeline(ComputePipeline&& other) noexcept
+    : context_(other.context_),
+      descriptors_(std::move(other.descriptors_)),
+      layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
+      pipeline_(std::exchange(other.pipeline_, VK_NULL_HANDLE)),
+      workgroupSize_(other.workgroupSize_),
+      pushBytes_(other.pushBytes_) {}
+
+ComputePipeline& ComputePipeline::operator=(ComputePipeline&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    context_ = other.context_;
+    descriptors_ = std::move(other.descriptors_);
+    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
+    pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
+    workgroupSize_ = other.workgroupSize_;
+    pushBytes_ = other.pushBytes_;
+  }
+  return *this;
+}
+
+void ComputePipeline::destroy() noexcept {
+  if (pipeline_ != VK_NULL_HANDLE) {
+    vkDestroyPipeline(context_->device(), pipeline_, nullptr);
+    pipeline_ = VK_NULL_HANDLE;
+  }
+  if (layout_ != VK_NULL_HANDLE) {
+    vkDestroyPipelineLayout(context_->device(), layout_, nullptr);
+    layout_ = VK_NULL_HANDLE;
+  }
+}
+
+}  // namespace facemote::vk

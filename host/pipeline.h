@@ -1,0 +1,55 @@
+#pragma once
+// A compute pipeline (Kompute's Algorithm, minus the buffers) built from embedded SPIR-V.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <volk.h>
+
+#include "context.h"
+#include "descriptor.h"
+
+namespace facemote::vk {
+
+// Everything a kernel's pipeline needs. The shader declares `layout(local_size_x_id = 0) in;`,
+// `layout(constant_id = 1..N) const uint ...` for `constants`, storage buffers at set 0,
+// bindings 0..storageBuffers-1, and one push-constant block of pushConstantBytes.
+struct KernelSpec {
+  std::span<const std::uint32_t> spirv;  // A generated k<Name>Spv array.
+  std::uint32_t storageBuffers = 1;
+  std::uint32_t workgroupSize = 64;      // Specialization constant 0 (local_size_x).
+  std::vector<std::uint32_t> constants;  // Specialization constants 1, 2, ...
+  std::uint32_t pushConstantBytes = 0;   // A multiple of 4, at most 128.
+};
+
+// Move-only; owns the descriptor set layout, the pipeline layout and the pipeline. Throws
+// std::invalid_argument when the workgroup size or push-constant size break device limits.
+class ComputePipeline {
+ public:
+  ComputePipeline(const Context& context, const KernelSpec& spec);
+  ~ComputePipeline();
+  ComputePipeline(ComputePipeline&& other) noexcept;
+  ComputePipeline& operator=(ComputePipeline&& other) noexcept;
+  ComputePipeline(const ComputePipeline&) = delete;
+  ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+  VkPipeline handle() const { return pipeline_; }
+  VkPipelineLayout layout() const { return layout_; }
+  // The layout descriptor sets for this pipeline are made from.
+  const DescriptorLayout& descriptorLayout() const { return descriptors_; }
+  std::uint32_t workgroupSize() const { return workgroupSize_; }
+  std::uint32_t pushConstantBytes() const { return pushBytes_; }
+
+ private:
+  void create(const KernelSpec& spec);
+  void destroy() noexcept;
+
+  const Context* context_ = nullptr;
+  DescriptorLayout descriptors_;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  std::uint32_t workgroupSize_ = 0;
+  std::uint32_t pushBytes_ = 0;
+};
+
+}  // namespace facemote::vk

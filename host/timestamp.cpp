@@ -1,0 +1,78 @@
+#include "timestamp.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "vk_check.h"
+#include "vk_struct.h"
+
+namespace facemote::vk {
+
+TimestampPool::TimestampPool(const Context& context, std::uint32_t count)
+    : context_(&context), count_(count), period_(context.info().timestampPeriod) {
+  const std::uint32_t bits = context.info().timestampValidBits;
+  if (bits == 0) {
+    throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT,
+                      "the compute queue of " + context.info().name + " has no timestamps");
+  }
+  mask_ = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+  auto info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);
+  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  info.queryCount = count;
+  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool_));
+}
+
+TimestampPool::~TimestampPool() {
+  destroy();
+}
+
+TimestampPool::TimestampPool(TimestampPool&& other) noexcept
+    : context_(other.context_),
+      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
+      count_(other.count_),
+      mask_(other.mask_),
+      period_(other.period_) {}
+
+TimestampPool& TimestampPool::operator=(TimestampPool&& other) noexcept {
+  if (this != &other) {
+    destroy();
+    context_ = other.context_;
+    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
+    count_ = other.count_;
+    mask_ = other.mask_;
+    period_ = other.period_;
+  }
+  return *this;
+}
+
+void TimestampPool::destroy() noexcept {
+  if (pool_ != VK_NULL_HANDLE) {
+    vkDestroyQueryPool(context_->device(), pool_, nullptr);
+    pool_ = VK_NULL_HANDLE;
+  }
+}
+
+std::vector<std::uint64_t> TimestampPool::ticks() const {
+  std::vector<std::uint64_t> values(count_);
+  VK_CHECK(vkGetQueryPoolResults(
+      context_->device(), pool_, 0, count_, values.size() * sizeof(std::uint64_t), values.data(),
+      sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  for (std::uint64_t& v : values) {
+    v &= mask_;
+  }
+  return values;
+}
+
+double TimestampPool::elapsedNs(std::uint64_t begin, std::uint64_t end) const {
+  return static_cast<double>((end - begin) & mask_) * period_;
+}
+
+double TimestampPool::elapsedNs(std::uint32_t first, std::uint32_t last) const {
+  if (first >= count_ || last >= count_) {
+    throw std::out_of_range("TimestampPool::elapsedNs: mark outside the pool");
+  }
+  const std::vector<std::uint64_t> t = ticks();
+  return elapsedNs(t[first], t[last]);
+}
+
+}  // namespace facemote::vk

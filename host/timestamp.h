@@ -1,0 +1,44 @@
+#pragma once
+// A timestamp query pool and the elapsed time between its marks.
+#include <cstdint>
+#include <vector>
+
+#include <volk.h>
+
+#include "context.h"
+
+namespace facemote::vk {
+
+// `count` timestamp queries. Ticks are masked to the queue family's timestampValidBits and
+// converted with timestampPeriod kept as a double. Move-only. Throws VulkanError
+// (VK_ERROR_FEATURE_NOT_PRESENT) when the compute queue has no timestamps.
+class TimestampPool {
+ public:
+  TimestampPool(const Context& context, std::uint32_t count);
+  ~TimestampPool();
+  TimestampPool(TimestampPool&& other) noexcept;
+  TimestampPool& operator=(TimestampPool&& other) noexcept;
+  TimestampPool(const TimestampPool&) = delete;
+  TimestampPool& operator=(const TimestampPool&) = delete;
+
+  VkQueryPool handle() const { return pool_; }
+  std::uint32_t count() const { return count_; }
+
+  // All `count` ticks, masked; waits until every query is available (after the submission).
+  std::vector<std::uint64_t> ticks() const;
+  // Nanoseconds from tick `begin` to tick `end`; one wrap of the valid bits is handled.
+  double elapsedNs(std::uint64_t begin, std::uint64_t end) const;
+  // Nanoseconds from mark `first` to mark `last` (reads the results).
+  double elapsedNs(std::uint32_t first, std::uint32_t last) const;
+
+ private:
+  void destroy() noexcept;
+
+  const Context* context_ = nullptr;
+  VkQueryPool pool_ = VK_NULL_HANDLE;
+  std::uint32_t count_ = 0;
+  std::uint64_t mask_ = 0;
+  double period_ = 0.0;
+};
+
+}  // namespace facemote::vk
