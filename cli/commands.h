@@ -6,5 +6,6 @@ namespace facemote::cli {
 
 void addInfoCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
+void addDevicesCommand(CLI::App& app);
 
 }  // namespace facemote::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   facemote::cli::addInfoCommand(app);
   facemote::cli::addSynthCommand(app);
+  facemote::cli::addDevicesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
