@@ -1,0 +1,26 @@
+#include "batch.h"
+
+#include "error.h"
+
+namespace facemote {
+
+void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model) {
+  if (model.ranges) validateCaricature(model.ranges->caricature);
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const std::string what = "job " + std::to_string(j);
+    if (jobs[j].clip >= clips.size()) {
+      throw InputError(what + ": clip index " + std::to_string(jobs[j].clip) +
+                       ", but the batch has " + std::to_string(clips.size()) + " clips");
+    }
+    validate(jobs[j].effort, what);
+  }
+}
+
+void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                     const JobSink& sink) {
+  validateJobs(clips, jobs, model);
+  for (size_t j = 0; j < jobs.size(); ++j)
+    sink(j, modifyClip(clips[jobs[j].clip], jobs[j].effort, model));
+}
+
+}  // namespace facemote

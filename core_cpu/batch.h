@@ -1,0 +1,47 @@
+#pragma once
+// The batch interface every backend implements: many (clip, parameters) jobs over one model.
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "clip.h"
+#include "effort.h"
+#include "modifier.h"
+
+namespace facemote {
+
+// One output: clip `clip` (an index into the batch's clips) under `effort`.
+struct Job {
+  uint32_t clip = 0;
+  Effort effort;
+};
+
+// Receives job `job`'s output, once per job, in any order; the clip is only valid during the call,
+// so a backend can stream outputs in bounded memory.
+using JobSink = std::function<void(size_t job, const Clip& out)>;
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  // "cpu", "vulkan", ...
+  virtual std::string name() const = 0;
+  // Runs every job; each output equals modifyClip(clips[job.clip], job.effort, model) within the
+  // backend's tolerance (docs/conformance.md). Validates all jobs before running any.
+  virtual void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                   const JobSink& sink) = 0;
+};
+
+// Throws InputError naming the first bad job ("job 3: clip index 7, but the batch has 2 clips";
+// "job 3: time = 2.000000 is outside [-1, 1]"), or a bad caricature factor.
+void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model);
+
+// The scalar reference: single-threaded, jobs in order, each exactly modifyClip.
+class CpuBackend final : public Backend {
+ public:
+  std::string name() const override { return "cpu"; }
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink) override;
+};
+
+}  // namespace facemote

@@ -1,0 +1,223 @@
+#include "modifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "error.h"
+
+namespace facemote {
+
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+double parameter(const Effort& effort, int p) {
+  switch (p) {
+    case 0:
+      return effort.space;
+    case 1:
+      return effort.weight;
+    case 2:
+      return effort.time;
+    default:
+      return effort.flow;
+  }
+}
+
+// Largest |y[g]| for g in [from, to] clipped to the channel; 0 for an empty range.
+double windowMax(std::span<const double> y, long from, long to) {
+  const long last = static_cast<long>(y.size()) - 1;
+  double m = 0;
+  for (long g = std::max(from, 0L); g <= std::min(to, last); ++g) m = std::max(m, std::abs(y[g]));
+  return m;
+}
+
+double peakMagnitude(std::span<const double> y) {
+  return windowMax(y, 0, static_cast<long>(y.size()) - 1);
+}
+
+}  // namespace
+
+double elementStrength(const Effort& effort, int element) {
+  const double v = parameter(effort, element / 2);
+  return element % 2 == 0 ? std::max(0.0, -v) : std::max(0.0, v);
+}
+
+LinearFunction modulation(const Tables& tables, int fap, const Effort& effort) {
+  const ElementRow slopes = channelSlopes(tables, fap);
+  const ElementRow offsets = channelOffsets(tables, fap);
+  double upA = 0, downA = 0, upB = 0, downB = 0;
+  for (int p = 0; p < 4; ++p) {
+    const double v = parameter(effort, p);
+    const int k = v < 0 ? 2 * p : 2 * p + 1;  // the pole v points to
+    const double e = std::abs(v);
+    const double da = e * (slopes[k] - 1.0);
+    const double db = e * offsets[k];
+    upA = std::max(upA, da);
+    downA = std::min(downA, da);
+    upB = std::max(upB, db);
+    downB = std::min(downB, db);
+  }
+  return {1.0 + upA + downA, upB + downB};
+}
+
+void modulate(std::span<double> y, LinearFunction function) {
+  for (double& v : y) v = function.a * v + function.b;
+}
+
+double intensityThreshold(const Constants& c, double peak, double flow) {
+  return (1.0 + c.kAlpha * flow) * c.epsI0 * peak;
+}
+
+double timeRadius(const Constants& c, double fps, double time) {
+  return (1.0 - c.kBeta * time) * c.tau0S * fps;
+}
+
+Envelope analyze(std::span<const double> y, double radius, double eps) {
+  const long r0 = static_cast<long>(std::floor(radius));
+  const double phi = radius - static_cast<double>(r0);
+  Envelope env{std::vector<double>(y.size()), std::vector<double>(y.size())};
+  for (long f = 0; f < static_cast<long>(y.size()); ++f) {
+    const double inner = windowMax(y, f - r0, f + r0);
+    const double outer = std::max(
+        {inner, windowMax(y, f - r0 - 1, f - r0 - 1), windowMax(y, f + r0 + 1, f + r0 + 1)});
+    const double e = (1.0 - phi) * inner + phi * outer;
+    env.peak[f] = e;
+    env.gate[f] = eps > 0 ? std::clamp((e - eps) / eps, 0.0, 1.0) : 0.0;
+  }
+  return env;
+}
+
+FreeRegion freeRegion(int fap) {
+  if (fap >= 31 && fap <= 38) return FreeRegion::kBrows;
+  if (fap >= 39 && fap <= 42) return FreeRegion::kCheeks;
+  switch (fap) {
+    case 6:
+    case 7:
+    case 12:
+    case 13:
+    case 53:
+    case 54:
+    case 59:
+    case 60:
+      return FreeRegion::kCornerLips;
+    default:
+      return FreeRegion::kNone;
+  }
+}
+
+double freePhase(const Constants& c, FreeRegion region) {
+  switch (region) {
+    case FreeRegion::kBrows:
+      return c.phaseBrows;
+    case FreeRegion::kCornerLips:
+      return c.phaseCornerLips;
+    case FreeRegion::kCheeks:
+      return c.phaseCheeks;
+    default:
+      return 0;
+  }
+}
+
+void addFree(std::span<double> y, const Envelope& env, double strength, const Constants& c,
+             double phase, double fps) {
+  const double amplitude = strength * c.freeAmplitude;
+  for (size_t f = 0; f < y.size(); ++f) {
+    const double cycles = c.freeFrequencyHz * static_cast<double>(f) / fps;
+    y[f] += amplitude * env.peak[f] * env.gate[f] * std::sin(kTwoPi * cycles + phase);
+  }
+}
+
+double sustainedRepeats(const Constants& c, double strength, double fps) {
+  const double scale = fps / 25.0;
+  return strength * c.sustainedK25 * scale * scale;
+}
+
+void boxPass(std::span<const double> in, std::span<double> out, int pass) {
+  const long last = static_cast<long>(in.size()) - 1;
+  const long first = pass % 2 == 0 ? -kBoxWindow / 2 : -kBoxWindow / 2 + 1;
+  for (long f = 0; f <= last; ++f) {
+    double sum = 0;
+    for (long t = 0; t < kBoxWindow; ++t) sum += in[std::clamp(f + first + t, 0L, last)];
+    out[f] = sum / kBoxWindow;
+  }
+}
+
+void sustain(std::span<double> y, double repeats) {
+  const int whole = static_cast<int>(std::floor(repeats));
+  const double phi = repeats - whole;
+  std::vector<double> scratch(y.size());
+  for (int pass = 0; pass < whole; ++pass) {
+    boxPass(y, scratch, pass);
+    std::copy(scratch.begin(), scratch.end(), y.begin());
+  }
+  if (phi > 0) {
+    boxPass(y, scratch, whole);
+    for (size_t f = 0; f < y.size(); ++f) y[f] = (1.0 - phi) * y[f] + phi * scratch[f];
+  }
+}
+
+void quicken(std::span<double> y, const Envelope& env, double strength, double nMax) {
+  const double gain = strength * (nMax - 1.0);
+  for (size_t f = 0; f < y.size(); ++f) {
+    const double exponent = gain * env.gate[f];  // n - 1
+    if (env.peak[f] <= 0 || exponent == 0) continue;
+    const double ratio = std::min(std::abs(y[f]) / env.peak[f], 1.0);
+    y[f] *= std::pow(ratio, exponent);
+  }
+}
+
+void clampToRange(std::span<double> y, double lo, double hi) {
+  for (double& v : y) v = std::clamp(v, lo, hi);
+}
+
+void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const Model& model,
+                   double fps) {
+  const Constants& c = model.tables.constants;
+  const auto [xmin, xmax] = std::minmax_element(y.begin(), y.end());
+  const double inputLo = y.empty() ? 0 : *xmin, inputHi = y.empty() ? 0 : *xmax;
+  if (const LinearFunction m = modulation(model.tables, fap, effort); !m.identity()) modulate(y, m);
+  const double free = elementStrength(effort, kFree);
+  const double sustained = elementStrength(effort, kSustained);
+  const double quick = elementStrength(effort, kQuick);
+  const FreeRegion region = freeRegion(fap);
+  const bool freeHere = free > 0 && region != FreeRegion::kNone;
+  if (freeHere || quick > 0) {
+    const Envelope env = analyze(y, timeRadius(c, fps, effort.time),
+                                 intensityThreshold(c, peakMagnitude(y), effort.flow));
+    if (freeHere) addFree(y, env, free, c, freePhase(c, region), fps);
+    if (quick > 0) quicken(y, env, quick, c.quickNMax);
+  }
+  if (sustained > 0) sustain(y, sustainedRepeats(c, sustained, fps));
+  if (!model.ranges) return;
+  if (const auto bounds = caricatureBounds(*model.ranges, fap)) {
+    clampToRange(y, std::min(bounds->first, inputLo), std::max(bounds->second, inputHi));
+  }
+}
+
+Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
+  validate(effort, "effort");
+  if (model.ranges) validateCaricature(model.ranges->caricature);
+  Clip out = clip;
+  if (effort.neutral()) return out;  // every stage is the identity (docs/algorithm.md)
+  std::vector<double> y(static_cast<size_t>(clip.frames));
+  for (const FapInfo& info : fapTable()) {
+    if (!info.affected) continue;
+    for (int f = 0; f < clip.frames; ++f) y[f] = clip.value(f, info.number);
+    modifyChannel(y, info.number, effort, model, clip.fps);
+    float held = 0.0f;
+    for (int f = 0; f < clip.frames; ++f) {
+      const auto v = static_cast<float>(y[f]);
+      if (!std::isfinite(v)) {
+        throw InputError("frame " + std::to_string(f) + ", " + std::string(info.name) +
+                         ": modified value does not fit a float");
+      }
+      if (clip.masked(f, info.number)) held = v;
+      out.value(f, info.number) = held;
+    }
+  }
+  return out;
+}
+
+}  // namespace facemote
