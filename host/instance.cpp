@@ -35,6 +35,20 @@ bool hasExtension(const char* layer, const char* name) {
   });
 }
 
+// Throws unless VK_LAYER_KHRONOS_validation and VK_EXT_debug_utils are available.
+void requireValidationLayer() {
+  if (!hasLayer(kValidationLayer)) {
+    throw VulkanError(VK_ERROR_LAYER_NOT_PRESENT,
+                      std::string(kValidationLayer) +
+                          " was not found by the loader: install vulkan-validationlayers or "
+                          "point VK_ADD_LAYER_PATH at its manifest");
+  }
+  if (!hasExtension(kValidationLayer, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
+      !hasExtension(nullptr, VK_EXT_DEBUG_UTILS_EXTENSION_NAME)) {
+    throw VulkanError(VK_ERROR_EXTENSION_NOT_PRESENT, "validation needs VK_EXT_debug_utils");
+  }
+}
+
 std::uint32_t chooseApiVersion() {
   std::uint32_t loader = VK_API_VERSION_1_0;
   if (vkEnumerateInstanceVersion != nullptr) {
@@ -67,16 +81,7 @@ Instance::Instance(bool validation) {
   std::vector<const char*> layers;
   std::vector<const char*> extensions;
   if (validation) {
-    if (!hasLayer(kValidationLayer)) {
-      throw VulkanError(VK_ERROR_LAYER_NOT_PRESENT,
-                        std::string(kValidationLayer) +
-                            " was not found by the loader: install vulkan-validationlayers or "
-                            "point VK_ADD_LAYER_PATH at its manifest");
-    }
-    if (!hasExtension(kValidationLayer, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
-        !hasExtension(nullptr, VK_EXT_DEBUG_UTILS_EXTENSION_NAME)) {
-      throw VulkanError(VK_ERROR_EXTENSION_NOT_PRESENT, "validation needs VK_EXT_debug_utils");
-    }
+    requireValidationLayer();
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     log_ = std::make_shared<ValidationLog>();
