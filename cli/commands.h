@@ -7,5 +7,7 @@ namespace facemote::cli {
 void addInfoCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
+void addApplyCommand(CLI::App& app);
+void addRangesCommand(CLI::App& app);
 
 }  // namespace facemote::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   facemote::cli::addInfoCommand(app);
   facemote::cli::addSynthCommand(app);
   facemote::cli::addDevicesCommand(app);
+  facemote::cli::addApplyCommand(app);
+  facemote::cli::addRangesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,92 @@
+// `facemote apply IN.fap -o OUT.fap [--space S --weight W --time T --flow F | --preset NAME]
+//  [--tables DIR] [--ranges FILE] [--caricature K] [--backend cpu]`: one clip, one parameter set.
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "backend_choice.h"
+#include "commands.h"
+#include "error.h"
+#include "fap_io.h"
+
+namespace facemote::cli {
+namespace {
+
+struct ApplyArgs {
+  std::string input;
+  std::string output;
+  std::optional<float> space, weight, time, flow;
+  std::string preset;
+  std::string tables;
+  std::string ranges;
+  std::optional<double> caricature;
+  std::string backend = "cpu";
+};
+
+Effort effortFrom(const ApplyArgs& args) {
+  Effort e = args.preset.empty() ? Effort{} : presetByName(args.preset);
+  e.space = args.space.value_or(e.space);
+  e.weight = args.weight.value_or(e.weight);
+  e.time = args.time.value_or(e.time);
+  e.flow = args.flow.value_or(e.flow);
+  validate(e, "parameters");
+  return e;
+}
+
+Model modelFrom(const ApplyArgs& args) {
+  Model model{args.tables.empty() ? defaultTables() : loadTables(args.tables), std::nullopt};
+  if (args.caricature && args.ranges.empty()) {
+    throw InputError("--caricature needs --ranges (it scales the model's movement ranges)");
+  }
+  if (!args.ranges.empty()) {
+    model.ranges = loadRanges(args.ranges);
+    model.ranges->caricature = args.caricature.value_or(1.0);
+    validateCaricature(model.ranges->caricature);
+  }
+  return model;
+}
+
+// Refuses to overwrite the input, whichever name (link, relative path) reaches it.
+void refuseOverwritingInput(const std::string& input, const std::string& output) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(input, output, ec) && !ec) {
+    throw InputError(output, 0, "is the input file; refusing to overwrite it");
+  }
+}
+
+void runApply(const ApplyArgs& args) {
+  const Effort effort = effortFrom(args);
+  std::unique_ptr<Backend> backend = makeBackend(args.backend);
+  refuseOverwritingInput(args.input, args.output);
+  const Model model = modelFrom(args);
+  const std::vector<Clip> clips{readFap(args.input)};
+  const std::vector<Job> jobs{{0, effort}};
+  backend->run(clips, jobs, model, [&](size_t, const Clip& out) { writeFap(out, args.output); });
+}
+
+}  // namespace
+
+void addApplyCommand(CLI::App& app) {
+  auto args = std::make_shared<ApplyArgs>();
+  CLI::App* cmd = app.add_subcommand("apply", "Apply the Effort modifiers to one FAP clip");
+  cmd->add_option("input", args->input, "Input FAP file")->required();
+  cmd->add_option("-o,--output", args->output, "Output FAP file (written atomically)")->required();
+  CLI::Option* preset =
+      cmd->add_option("--preset", args->preset,
+                      "neutral, indirect-sustained, direct-strong or free (paper, Table 2)");
+  for (auto [flag, value, help] : {std::tuple{"--space", &args->space, "-1 Indirect .. +1 Direct"},
+                                   std::tuple{"--weight", &args->weight, "-1 Light .. +1 Strong"},
+                                   std::tuple{"--time", &args->time, "-1 Sustained .. +1 Quick"},
+                                   std::tuple{"--flow", &args->flow, "-1 Free .. +1 Bound"}}) {
+    cmd->add_option(flag, *value, help)->excludes(preset);
+  }
+  cmd->add_option("--tables", args->tables,
+                  "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
+  cmd->add_option("--ranges", args->ranges, "Movement ranges of the face model (facemote ranges)");
+  cmd->add_option("--caricature", args->caricature, "Let movements exceed the ranges by K >= 1");
+  cmd->add_option("--backend", args->backend, "Backend: " + CLI::detail::join(backendNames()))
+      ->capture_default_str();
+  cmd->callback([args] { runApply(*args); });
+}
+
+}  // namespace facemote::cli
