@@ -1,5 +1,54 @@
+// `facemote synth -o DIR [--count N --seed S --frames F]`: writes the generator's default clips.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+
 #include "commands.h"
+#include "error.h"
+#include "fap_io.h"
+#include "synth.h"
 
 namespace facemote::cli {
-void addSynthCommand(CLI::App&) {}
+namespace {
+
+struct SynthArgs {
+  std::string dir;
+  int count = 8;
+  uint64_t seed = 1;
+  int frames = 250;
+};
+
+void runSynth(const SynthArgs& args) {
+  std::error_code ec;
+  std::filesystem::create_directories(args.dir, ec);
+  if (ec) throw InputError(args.dir, 0, "cannot create directory: " + ec.message());
+  const std::vector<Clip> clips = synthesizeCorpus(args.count, args.seed, args.frames);
+  for (size_t i = 0; i < clips.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "synth_%03zu.fap", i);
+    const std::string path = (std::filesystem::path(args.dir) / name).string();
+    writeFap(clips[i], path);
+    std::printf("%s  %s\n", path.c_str(), clips[i].name.c_str());
+  }
+}
+
+}  // namespace
+
+void addSynthCommand(CLI::App& app) {
+  auto args = std::make_shared<SynthArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "synth", "Write deterministic synthetic FAP clips (25 fps) to DIR/synth_000.fap ...");
+  cmd->add_option("-o,--output", args->dir, "Output directory (created if missing)")->required();
+  cmd->add_option("--count", args->count, "Number of clips")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Corpus seed; the same seed writes the same files")
+      ->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Frames per clip")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cmd->callback([args] { runSynth(*args); });
+}
+
 }  // namespace facemote::cli

@@ -6,6 +6,7 @@ namespace facemote::cli {
 
 void addInfoCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
+void addPlotCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
 void addApplyCommand(CLI::App& app);
 void addRangesCommand(CLI::App& app);

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   facemote::cli::addInfoCommand(app);
   facemote::cli::addSynthCommand(app);
+  facemote::cli::addPlotCommand(app);
   facemote::cli::addDevicesCommand(app);
   facemote::cli::addApplyCommand(app);
   facemote::cli::addRangesCommand(app);

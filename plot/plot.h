@@ -1,0 +1,28 @@
+#pragma once
+// FAP channels over time, one panel per FAP and one curve per clip, as in the FacEMOTE paper's
+// Color Plate 1; SVG or PNG through cairo.
+#include <string>
+#include <vector>
+
+#include "clip.h"
+
+namespace facemote {
+
+// One curve per panel: `clip` (not owned) drawn and named `label` in the legend.
+struct PlotSeries {
+  std::string label;
+  const Clip* clip;
+};
+
+// Writes the plot to `outPath`, format by extension (.svg or .png), atomically: the file appears
+// whole or not at all. Curves are drawn only where the FAP is masked in (a gap elsewhere), since
+// that is what a player shows. Throws InputError for an unknown extension, no series, no FAPs, or
+// a FAP that is not a low-level one (3..68).
+void plotChannels(const std::vector<PlotSeries>& series, const std::vector<int>& faps,
+                  const std::string& outPath, const std::string& title);
+
+// "open_jaw,raise_l_cornerlip" (names or numbers) to FAP numbers. Throws InputError naming an
+// unknown entry and saying how to find names.
+std::vector<int> parseFapList(const std::string& list);
+
+}  // namespace facemote
