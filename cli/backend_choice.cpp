@@ -34,4 +34,18 @@ std::unique_ptr<Backend> makeBackend(const std::string& name) {
   throw InputError("unknown backend '" + name + "'; expected one of: " + known);
 }
 
+Model modelFromOptions(const std::string& tablesDir, const std::string& rangesFile,
+                       std::optional<double> caricature) {
+  Model model{tablesDir.empty() ? defaultTables() : loadTables(tablesDir), std::nullopt};
+  if (caricature && rangesFile.empty()) {
+    throw InputError("--caricature needs --ranges (it scales the model's movement ranges)");
+  }
+  if (!rangesFile.empty()) {
+    model.ranges = loadRanges(rangesFile);
+    model.ranges->caricature = caricature.value_or(1.0);
+    validateCaricature(model.ranges->caricature);
+  }
+  return model;
+}
+
 }  // namespace facemote::cli

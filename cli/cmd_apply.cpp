@@ -33,19 +33,6 @@ Effort effortFrom(const ApplyArgs& args) {
   return e;
 }
 
-Model modelFrom(const ApplyArgs& args) {
-  Model model{args.tables.empty() ? defaultTables() : loadTables(args.tables), std::nullopt};
-  if (args.caricature && args.ranges.empty()) {
-    throw InputError("--caricature needs --ranges (it scales the model's movement ranges)");
-  }
-  if (!args.ranges.empty()) {
-    model.ranges = loadRanges(args.ranges);
-    model.ranges->caricature = args.caricature.value_or(1.0);
-    validateCaricature(model.ranges->caricature);
-  }
-  return model;
-}
-
 // Refuses to overwrite the input, whichever name (link, relative path) reaches it.
 void refuseOverwritingInput(const std::string& input, const std::string& output) {
   std::error_code ec;
@@ -58,7 +45,7 @@ void runApply(const ApplyArgs& args) {
   const Effort effort = effortFrom(args);
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
   refuseOverwritingInput(args.input, args.output);
-  const Model model = modelFrom(args);
+  const Model model = modelFromOptions(args.tables, args.ranges, args.caricature);
   const std::vector<Clip> clips{readFap(args.input)};
   const std::vector<Job> jobs{{0, effort}};
   backend->run(clips, jobs, model, [&](size_t, const Clip& out) { writeFap(out, args.output); });
