@@ -4,11 +4,11 @@
 
 namespace facemote::gpu {
 
-static_assert(sizeof(JobDesc) == 12 * 4);
+static_assert(sizeof(JobDesc) == 20 * 4);
 static_assert(sizeof(ChannelStats) == 4 * 4);
 static_assert(sizeof(PassConstants) == 4 * 4);
 static_assert(sizeof(ModelTables) ==
-              4 * (2 * kPrimaries * kElements + kChannels * kPrimaries + 5 * kChannels + 12));
+              4 * (2 * kPrimaries * kElements + kChannels * kPrimaries + 5 * kChannels + 7));
 static_assert(sizeof(PassConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
 }  // namespace facemote::gpu

@@ -4,15 +4,17 @@
 #include "modifier_common.glsl"
 
 void main() {
-  uint job, ch;
-  if (!invocation(job, ch)) return;
-  if (model.hasRange[ch] == 0u) return;
-  JobDesc d = jobs[job];
-  ChannelStats s = stats[d.statsBase + ch];
-  float lo = min(model.rangeLo[ch], s.xmin);
-  float hi = max(model.rangeHi[ch], s.xmax);
-  for (uint f = 0u; f < d.frames; ++f) {
-    uint at = outIndex(d, ch, f);
+  Lane l;
+  if (!invocation(l)) return;
+  if (model.hasRange[l.ch] == 0u) return;
+  JobDesc d = jobs[l.job];
+  ChannelStats s = stats[d.statsBase + l.local];
+  float lo = min(model.rangeLo[l.ch], s.xmin);
+  float hi = max(model.rangeHi[l.ch], s.xmax);
+  uint begin, end;
+  frameWindow(d, begin, end);
+  for (uint f = begin; f < end; ++f) {
+    uint at = outIndex(d, l.local, f);
     outputs[at] = clamp(outputs[at], lo, hi);
   }
 }

@@ -15,16 +15,35 @@ layout(push_constant) uniform Pass { PassConstants pass; };
 
 const float kTwoPi = 6.28318530717958647692;
 
-// The job and channel of this invocation; false past the end of the dispatch.
-bool invocation(out uint job, out uint ch) {
-  uint id = gl_GlobalInvocationID.x;
-  job = id / kChannels;
-  ch = id % kChannels;
-  return job < pass.jobCount;
+// One invocation's work: channel `ch` (0..50, indexes the model) of job part `job`, which is its
+// part-local channel `local` (indexes the part's data and stats).
+struct Lane {
+  uint job;
+  uint ch;
+  uint local;
+};
+
+// This invocation's lane; false past the end of the dispatch or the part's channels. Groups are
+// numbered row by row, so a 2-D grid (vk::gridFor's y spill) lifts maxComputeWorkGroupCount[0].
+bool invocation(out Lane lane) {
+  uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  uint id = group * gl_WorkGroupSize.x + gl_LocalInvocationID.x;
+  lane.job = id / kChannels;
+  lane.local = id % kChannels;
+  if (lane.job >= pass.jobCount) return false;
+  JobDesc d = jobs[lane.job];
+  lane.ch = d.firstChannel + lane.local;
+  return lane.local < d.channels;
 }
 
-uint inIndex(JobDesc d, uint ch, uint f) { return d.inBase + ch * pass.chStride + f * pass.frameStride; }
-uint outIndex(JobDesc d, uint ch, uint f) { return d.outBase + ch * pass.chStride + f * pass.frameStride; }
+// The frames [begin, end) of this dispatch's window that lie in the part's clip.
+void frameWindow(JobDesc d, out uint begin, out uint end) {
+  begin = pass.frameBegin;
+  end = min(pass.frameEnd, d.frames);
+}
+
+uint inIndex(JobDesc d, uint local, uint f) { return d.inBase + local * d.chStride + f * d.frameStride; }
+uint outIndex(JobDesc d, uint local, uint f) { return d.outBase + local * d.chStride + f * d.frameStride; }
 
 // Strength in [0, 1] of Effort element k (docs/algorithm.md, "Effort elements").
 float elementStrength(JobDesc d, uint k) {

@@ -23,25 +23,32 @@ FM_CONST uint kRegionBrows = 1;
 FM_CONST uint kRegionCornerLips = 2;
 FM_CONST uint kRegionCheeks = 3;
 
-// One (clip x parameter set) job. Sample (channel c, frame f) of the job's input is at
-// input[inBase + c * chStride + f * frameStride], of its output and envelope at
-// output/envelope[outBase + c * chStride + f * frameStride]; the strides are per dispatch.
+// One part of a (clip x parameter set) job: channels [firstChannel, firstChannel + channels) of
+// it (all 51 unless the clip is too long for one binding). Sample (channel firstChannel + l,
+// frame f) of the part's input is at input[inBase + l * chStride + f * frameStride], of its output
+// and envelope at output/envelope[outBase + l * chStride + f * frameStride]: chStride = frames,
+// frameStride = 1 for channel-contiguous data, chStride = 1, frameStride = channels interleaved.
 struct JobDesc {
   uint inBase;
   uint outBase;
   uint frames;
-  uint statsBase;  // index of the job's first ChannelStats
-  float fps;
+  uint statsBase;  // index of the part's first ChannelStats (one per local channel)
+  uint firstChannel;
+  uint channels;
+  uint chStride;
+  uint frameStride;
   float space;
   float weight;
   float time;
   float flow;
-  // The Free sine's phase in cycles at frame f is fract(hi * cyclesPerBlock + lo * cyclesPerFrame)
-  // with f = hi * 1024 + lo: exact to ~1e-5 cycles for clips of millions of frames, where
-  // f * nu / fps in float would not be (docs/conformance.md).
-  float cyclesPerFrame;  // fract(nu / fps), from double on the host
-  float cyclesPerBlock;  // fract(1024 * nu / fps), from double on the host
-  uint pad0;
+  float radius;   // Step A's time threshold r in frames, from double on the host
+  float repeats;  // Step T's Sustained rho (0 unless time < 0), from double on the host
+  // The Free sine's phase in cycles at frame f = f2 * 2^20 + f1 * 2^10 + f0 is the fractional part
+  // of sum_j fj * (cyclesHi[j] + cyclesLo[j]), where cyclesHi[j] + cyclesLo[j] = fract(nu * 2^(10j)
+  // / fps) and cyclesHi[j] is a multiple of 2^-12: fj * cyclesHi[j] is exact in float, so the
+  // phase stays exact to ~1e-7 cycles for clips of any length (docs/conformance.md).
+  float cyclesHi[3];
+  float cyclesLo[3];
 };
 
 // Per (job, channel) results of the modulation pass that later passes need.
@@ -52,7 +59,8 @@ struct ChannelStats {
   float pad0;
 };
 
-// The model: primary tables, secondary weights, constants and movement ranges.
+// The model: primary tables, secondary weights, constants and movement ranges. (tau0, k_beta and
+// K25 enter only through JobDesc::radius and ::repeats.)
 struct ModelTables {
   float primaryA[kPrimaries * kElements];  // [i * kElements + k]
   float primaryB[kPrimaries * kElements];
@@ -63,25 +71,23 @@ struct ModelTables {
   float rangeHi[kChannels];
   uint hasRange[kChannels];  // 0: not clamped
   float epsI0;
-  float tau0;
   float kAlpha;
-  float kBeta;
-  float k25;
   float nMax;
   float freeAmplitude;
-  float phaseBrows;  // radians
+  float phaseBrows;  // cycles in [0, 1): the phase in radians / 2pi, from double on the host
   float phaseCornerLips;
   float phaseCheeks;
-  uint pad0;
-  uint pad1;
 };
 
-// Push constants of every modifier pass.
+// Push constants of every modifier pass. A dispatch covers frames [frameBegin, frameEnd) of every
+// part (clipped to its own frames): lavapipe stops any invocation after 65535 loop iterations in
+// all (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS, shared by every loop of the shader and silent), so
+// the host splits long channels into frame windows that stay within that budget.
 struct PassConstants {
-  uint jobCount;     // jobs in this dispatch
-  uint chStride;     // distance between channels of one job, in floats
-  uint frameStride;  // distance between frames of one channel, in floats
-  uint pad0;
+  uint jobCount;    // JobDescs (job parts) in this dispatch; invocation i serves part i / kChannels
+  uint frameBegin;  // the frame window of this dispatch
+  uint frameEnd;
+  uint step;        // sustain.comp: the box pass this dispatch runs (0-based); else 0
 };
 
 #ifdef __cplusplus

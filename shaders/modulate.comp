@@ -1,24 +1,34 @@
 #version 450
-// Step M: y = a * x + b per channel, and the channel statistics later passes need.
+// Step M: y = a * x + b per channel, and the channel statistics later passes need (accumulated
+// over the frame windows: the first window starts them).
 #extension GL_GOOGLE_include_directive : require
 #include "modifier_common.glsl"
 
 void main() {
-  uint job, ch;
-  if (!invocation(job, ch)) return;
-  JobDesc d = jobs[job];
+  Lane l;
+  if (!invocation(l)) return;
+  JobDesc d = jobs[l.job];
+  uint begin, end;
+  frameWindow(d, begin, end);
+  if (begin >= end) return;
   float a, b;
-  channelFunction(ch, d, a, b);
+  channelFunction(l.ch, d, a, b);
+  // Member by member: glslang emits invalid SPIR-V for a ?: between a local and a buffer struct.
   float peak = 0.0;
-  float xmin = inputs[inIndex(d, ch, 0u)];
+  float xmin = inputs[inIndex(d, l.local, 0u)];
   float xmax = xmin;
-  for (uint f = 0u; f < d.frames; ++f) {
-    float x = inputs[inIndex(d, ch, f)];
+  if (begin > 0u) {
+    peak = stats[d.statsBase + l.local].peak;
+    xmin = stats[d.statsBase + l.local].xmin;
+    xmax = stats[d.statsBase + l.local].xmax;
+  }
+  for (uint f = begin; f < end; ++f) {
+    float x = inputs[inIndex(d, l.local, f)];
     float y = a * x + b;
-    outputs[outIndex(d, ch, f)] = y;
+    outputs[outIndex(d, l.local, f)] = y;
     peak = max(peak, abs(y));
     xmin = min(xmin, x);
     xmax = max(xmax, x);
   }
-  stats[d.statsBase + ch] = ChannelStats(peak, xmin, xmax, 0.0);
+  stats[d.statsBase + l.local] = ChannelStats(peak, xmin, xmax, 0.0);
 }

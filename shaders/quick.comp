@@ -4,20 +4,22 @@
 #include "modifier_common.glsl"
 
 void main() {
-  uint job, ch;
-  if (!invocation(job, ch)) return;
-  JobDesc d = jobs[job];
+  Lane l;
+  if (!invocation(l)) return;
+  JobDesc d = jobs[l.job];
   if (d.time <= 0.0) return;
-  float epsI = intensityThreshold(d, stats[d.statsBase + ch].peak);
+  float epsI = intensityThreshold(d, stats[d.statsBase + l.local].peak);
   float gain = d.time * (model.nMax - 1.0);
-  for (uint f = 0u; f < d.frames; ++f) {
-    uint at = outIndex(d, ch, f);
+  uint begin, end;
+  frameWindow(d, begin, end);
+  for (uint f = begin; f < end; ++f) {
+    uint at = outIndex(d, l.local, f);
     float e = envelope[at];
     float exponent = gain * gate(e, epsI);  // n - 1
     if (e <= 0.0 || exponent == 0.0) continue;
     float y = outputs[at];
     float ratio = min(abs(y) / e, 1.0);
-    // pow(0, x) is undefined in GLSL for x <= 0 only; here x > 0, but keep 0 explicit.
+    // GLSL's pow(x, y) is undefined for x = 0 (and y <= 0); y = 0 there, so the result is 0.
     outputs[at] = ratio > 0.0 ? y * pow(ratio, exponent) : 0.0;
   }
 }

@@ -1,43 +1,52 @@
 #version 450
 // Step T, Sustained: the window-4 box filter applied rho = e * K times, the last pass fractional.
-// Each pass streams the channel in place, keeping the taps it has overwritten in registers.
+// Dispatch `step` runs box pass `step` of every part that has one, from one buffer into the
+// other (output -> envelope on even passes, back on odd ones; the envelope is free after Quick),
+// so a pass's frame windows are independent. A part whose pass count T is odd has its result in
+// the envelope after pass T - 1 and copies it back at step T.
 #extension GL_GOOGLE_include_directive : require
 #include "modifier_common.glsl"
 
-// One pass in place; taps f-2..f+1 on even passes, f-1..f+2 on odd ones, edges clamped. The
-// result is blended as (1 - weight) * old + weight * filtered (weight 1 for a whole pass).
-void boxPass(JobDesc d, uint ch, uint pass, float weight) {
-  uint last = d.frames - 1u;
-  bool even = (pass & 1u) == 0u;
-  float first = outputs[outIndex(d, ch, 0u)];
-  float back2 = first;  // old value at f - 2 (clamped)
-  float back1 = first;  // old value at f - 1 (clamped)
-  for (uint f = 0u; f <= last; ++f) {
-    float here = outputs[outIndex(d, ch, f)];
-    float ahead1 = outputs[outIndex(d, ch, min(f + 1u, last))];
-    float sum;
-    if (even) {
-      sum = ((back2 + back1) + here) + ahead1;
+float source(bool fromEnvelope, uint at) { return fromEnvelope ? envelope[at] : outputs[at]; }
+
+// Pass `p` over the window; taps f-2..f+1 on even passes, f-1..f+2 on odd ones, edges clamped.
+// The result is (1 - weight) * old + weight * filtered (weight 1 for a whole pass).
+void boxPass(JobDesc d, uint local, uint p, float weight, uint begin, uint end) {
+  bool odd = (p & 1u) == 1u;  // odd passes read the envelope and write the output
+  int last = int(d.frames) - 1;
+  int first = odd ? -1 : -2;
+  for (uint f = begin; f < end; ++f) {
+    int g = int(f) + first;
+    float t0 = source(odd, outIndex(d, local, uint(clamp(g, 0, last))));
+    float t1 = source(odd, outIndex(d, local, uint(clamp(g + 1, 0, last))));
+    float t2 = source(odd, outIndex(d, local, uint(clamp(g + 2, 0, last))));
+    float t3 = source(odd, outIndex(d, local, uint(clamp(g + 3, 0, last))));
+    float filtered = 0.25 * (((t0 + t1) + t2) + t3);
+    uint at = outIndex(d, local, f);
+    float old = source(odd, at);
+    float y = weight == 1.0 ? filtered : (1.0 - weight) * old + weight * filtered;
+    if (odd) {
+      outputs[at] = y;
     } else {
-      float ahead2 = outputs[outIndex(d, ch, min(f + 2u, last))];
-      sum = ((back1 + here) + ahead1) + ahead2;
+      envelope[at] = y;
     }
-    float filtered = 0.25 * sum;
-    outputs[outIndex(d, ch, f)] = weight == 1.0 ? filtered : (1.0 - weight) * here + weight * filtered;
-    back2 = back1;
-    back1 = here;
   }
 }
 
 void main() {
-  uint job, ch;
-  if (!invocation(job, ch)) return;
-  JobDesc d = jobs[job];
+  Lane l;
+  if (!invocation(l)) return;
+  JobDesc d = jobs[l.job];
   if (d.time >= 0.0) return;
-  float scale = d.fps / 25.0;
-  float rho = -d.time * model.k25 * scale * scale;
-  uint whole = uint(floor(rho));
-  float fraction = rho - float(whole);
-  for (uint p = 0u; p < whole; ++p) boxPass(d, ch, p, 1.0);
-  if (fraction > 0.0) boxPass(d, ch, whole, fraction);
+  uint begin, end;
+  frameWindow(d, begin, end);
+  uint whole = uint(floor(d.repeats));
+  float fraction = d.repeats - float(whole);
+  uint passes = whole + (fraction > 0.0 ? 1u : 0u);
+  uint p = pass.step;
+  if (p < passes) {
+    boxPass(d, l.local, p, p < whole ? 1.0 : fraction, begin, end);
+  } else if (p == passes && (passes & 1u) == 1u) {
+    for (uint f = begin; f < end; ++f) outputs[outIndex(d, l.local, f)] = envelope[outIndex(d, l.local, f)];
+  }
 }

@@ -1,0 +1,71 @@
+#pragma once
+// Packs a batch's jobs into chunks that fit the device: pure logic, no Vulkan, unit-tested alone.
+//
+// A job part is channels [firstChannel, firstChannel + channels) of one job (all 51 unless the
+// clip is too long for one binding: channels are independent, so a long clip is split by channel).
+// A chunk is what one submission runs, one dispatch per pass serving all its parts: its inputs
+// (each clip part it needs, once), its parts' outputs, envelopes and stats each fit one binding.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace facemote::vk {
+
+// What bounds a chunk. Sizes are in bytes; a binding holds floats (4 bytes).
+struct PlanLimits {
+  std::uint64_t bindingBytes = 128u << 20;  // the most one buffer binding may hold
+  std::uint32_t maxParts = 16384;           // job parts per chunk (invocations = 51 x parts)
+};
+
+// A job the plan must run: batch job index `job` on batch clip `clip`.
+struct PlanJob {
+  std::size_t job = 0;
+  std::uint32_t clip = 0;
+};
+
+// Channels [firstChannel, firstChannel + channels) of clip `clip`, at `offset` floats in the
+// chunk's input buffer (channels x frames floats).
+struct InputSlice {
+  std::uint32_t clip = 0;
+  std::uint32_t firstChannel = 0;
+  std::uint32_t channels = 0;
+  std::uint64_t offset = 0;
+};
+
+// One job part: its input slice (an index into Chunk::inputs) and its output at `offset` floats.
+struct JobPart {
+  std::size_t job = 0;
+  std::uint32_t input = 0;
+  std::uint32_t firstChannel = 0;
+  std::uint32_t channels = 0;
+  std::uint64_t offset = 0;
+  bool lastOfJob = true;  // the job's output is complete once this part is
+};
+
+struct Chunk {
+  std::vector<InputSlice> inputs;
+  std::vector<JobPart> parts;
+  std::uint64_t inputFloats = 0;
+  std::uint64_t outputFloats = 0;  // also the envelope's size
+};
+
+struct BatchPlan {
+  std::vector<Chunk> chunks;
+  // The largest chunk's needs: buffers allocated once at these sizes serve every chunk.
+  std::uint64_t maxInputFloats = 0;
+  std::uint64_t maxOutputFloats = 0;
+  std::uint32_t maxParts = 0;
+};
+
+// The channels of each part of a clip of `frames` frames: all 51 when they fit one binding, else
+// as few equal parts as fit. Throws InputError when one channel alone exceeds the binding.
+std::uint32_t channelsPerPart(std::uint64_t frames, const PlanLimits& limits);
+
+// Chunks running every job in `jobs` (grouped by clip so each clip is uploaded once per chunk;
+// a job's parts are consecutive). `clipFrames[i]` is clip i's frame count. Throws InputError
+// when a clip cannot fit (channelsPerPart) and std::invalid_argument for bad limits.
+BatchPlan planBatch(std::span<const std::uint64_t> clipFrames, std::span<const PlanJob> jobs,
+                    const PlanLimits& limits);
+
+}  // namespace facemote::vk

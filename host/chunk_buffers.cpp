@@ -1,0 +1,85 @@
+#include "chunk_buffers.h"
+
+namespace facemote::vk {
+namespace {
+
+constexpr VkDeviceSize kFloat = sizeof(float);
+
+Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memory) {
+  return Buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                memory);
+}
+
+}  // namespace
+
+ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity,
+                           const gpu::ModelTables& model, bool staging)
+    : context_(&context),
+      input_(context, capacity.inputFloats * kFloat),
+      output_(context, capacity.outputFloats * kFloat),
+      envelope_(context, capacity.outputFloats * kFloat),
+      jobs_(context, capacity.parts * sizeof(gpu::JobDesc)),
+      stats_(context, VkDeviceSize{capacity.parts} * gpu::kChannels * sizeof(gpu::ChannelStats)),
+      model_(context, sizeof(gpu::ModelTables)) {
+  if (staging || !input_.mapped() || !output_.mapped() || !jobs_.mapped()) {
+    stageIn_ = makeStage(context, input_.size(), kUploadMemory);
+    stageJobs_ = makeStage(context, jobs_.size(), kUploadMemory);
+    stageOut_ = makeStage(context, output_.size(), kReadbackMemory);
+  }
+  if (stageIn_ || !model_.mapped()) {
+    // The model is written once: through a one-off staging copy when the device buffer is not
+    // mapped (or staging is forced), which upload() submits and orders before later kernels.
+    Buffer stage = makeStage(context, model_.size(), kUploadMemory);
+    stage.write(std::as_bytes(std::span(&model, 1)));
+    submitOnce(context, [&](CommandBuffer& commands) {
+      commands.copy(stage, model_, model_.size());
+      // Orders the model's copy before the passes of every later submission that read it.
+      commands.transferToCompute();
+    });
+  } else {
+    model_.write(std::as_bytes(std::span(&model, 1)));
+  }
+}
+
+void ChunkBuffers::recordUpload(CommandBuffer& commands, std::uint64_t inputFloats,
+                                std::uint32_t parts) const {
+  const VkDeviceSize inBytes = inputFloats * kFloat;
+  const VkDeviceSize jobBytes = VkDeviceSize{parts} * sizeof(gpu::JobDesc);
+  hostIn().flush(0, inBytes);
+  hostJobs().flush(0, jobBytes);
+  if (!stageIn_) return;  // the passes read the mapped device buffers the host just wrote
+  commands.copy(*stageIn_, input_, inBytes);
+  commands.copy(*stageJobs_, jobs_, jobBytes);
+  // Orders the staging copies' writes of input and jobs before the passes read them.
+  commands.transferToCompute();
+}
+
+void ChunkBuffers::recordDownload(CommandBuffer& commands, std::uint64_t outputFloats) const {
+  if (!stageOut_) {
+    // Orders the last pass's writes of output before the host reads it after the fence wait.
+    commands.computeToHost();
+    return;
+  }
+  // Orders the last pass's writes of output before the copy to the readback buffer reads it.
+  commands.computeToTransfer();
+  commands.copy(output_, *stageOut_, outputFloats * kFloat);
+  // Orders the copy's writes of the readback buffer before the host reads it after the wait.
+  commands.transferToHost();
+}
+
+void ChunkBuffers::invalidateOutputs(std::uint64_t outputFloats) const {
+  hostOut().invalidate(0, outputFloats * kFloat);
+}
+
+DescriptorSet ChunkBuffers::makeSet(const DescriptorLayout& layout) const {
+  DescriptorSet set(*context_, layout);
+  set.bind(0, input_);
+  set.bind(1, output_);
+  set.bind(2, envelope_);
+  set.bind(3, jobs_);
+  set.bind(4, stats_);
+  set.bind(5, model_);
+  return set;
+}
+
+}  // namespace facemote::vk

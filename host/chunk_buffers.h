@@ -1,0 +1,59 @@
+#pragma once
+// The buffers one chunk runs in, allocated once at the largest chunk's size and reused: device
+// buffers the passes bind, and on devices whose storage memory the host cannot map (discrete
+// GPUs), host-visible staging buffers copied to and from them in the chunk's submission.
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "buffer.h"
+#include "command.h"
+#include "context.h"
+#include "descriptor.h"
+#include "modifier_layout.h"
+
+namespace facemote::vk {
+
+// What the buffers must hold: the largest chunk of a BatchPlan.
+struct ChunkCapacity {
+  std::uint64_t inputFloats = 1;
+  std::uint64_t outputFloats = 1;
+  std::uint32_t parts = 1;
+};
+
+// Move-only (the Buffers are). Throws VulkanError (VK_ERROR_OUT_OF_DEVICE_MEMORY or
+// _HOST_MEMORY) when an allocation fails, so the caller can retry with smaller chunks.
+class ChunkBuffers {
+ public:
+  // `staging`: go through staging buffers even where the device buffers are mapped (tests use it
+  // to run the discrete-GPU path on lavapipe).
+  ChunkBuffers(const Context& context, const ChunkCapacity& capacity, const gpu::ModelTables& model,
+               bool staging);
+
+  // Where the host writes the chunk's inputs and job parts, and reads its outputs.
+  std::span<float> inputs() const { return hostIn().as<float>(); }
+  std::span<gpu::JobDesc> jobs() const { return hostJobs().as<gpu::JobDesc>(); }
+  std::span<const float> outputs() const { return hostOut().as<const float>(); }
+
+  // Flushes what the host wrote (the first `inputFloats` and `parts`) and, when staged, records
+  // the copies to the device buffers and the barrier before the passes.
+  void recordUpload(CommandBuffer& commands, std::uint64_t inputFloats, std::uint32_t parts) const;
+  // Records what makes the first `outputFloats` outputs readable by the host after the wait.
+  void recordDownload(CommandBuffer& commands, std::uint64_t outputFloats) const;
+  // Invalidates the outputs' host view; call after the wait, before outputs().
+  void invalidateOutputs(std::uint64_t outputFloats) const;
+
+  // A set binding input, output, envelope, jobs, stats, model to bindings 0..5.
+  DescriptorSet makeSet(const DescriptorLayout& layout) const;
+
+ private:
+  const Buffer& hostIn() const { return stageIn_ ? *stageIn_ : input_; }
+  const Buffer& hostJobs() const { return stageJobs_ ? *stageJobs_ : jobs_; }
+  const Buffer& hostOut() const { return stageOut_ ? *stageOut_ : output_; }
+
+  const Context* context_;
+  Buffer input_, output_, envelope_, jobs_, stats_, model_;
+  std::optional<Buffer> stageIn_, stageJobs_, stageOut_;  // only when staged
+};
+
+}  // namespace facemote::vk

@@ -1,0 +1,117 @@
+#include "chunk_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "error.h"
+#include "fap_table.h"
+#include "modifier_model.h"
+
+namespace facemote::vk {
+namespace {
+
+// Strides of a part of `channels` channels over `frames` frames.
+struct Strides {
+  std::uint64_t channel;
+  std::uint64_t frame;
+};
+
+Strides stridesOf(DataLayout layout, std::uint64_t frames, std::uint32_t channels) {
+  return layout == DataLayout::kInterleaved ? Strides{1, channels} : Strides{frames, 1};
+}
+
+}  // namespace
+
+const char* layoutName(DataLayout layout) {
+  switch (layout) {
+    case DataLayout::kChannel:
+      return "channel";
+    case DataLayout::kInterleaved:
+      return "interleaved";
+    default:
+      return "auto";
+  }
+}
+
+void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
+                 std::span<float> inputs) {
+  for (const InputSlice& slice : chunk.inputs) {
+    const Clip& clip = clips[slice.clip];
+    const Strides s = stridesOf(layout, static_cast<std::uint64_t>(clip.frames), slice.channels);
+    for (std::uint32_t l = 0; l < slice.channels; ++l) {
+      const int fap = channelFaps()[slice.firstChannel + l];
+      float* base = inputs.data() + slice.offset + l * s.channel;
+      for (int f = 0; f < clip.frames; ++f) base[f * s.frame] = clip.value(f, fap);
+    }
+  }
+}
+
+void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+               const Model& model, DataLayout layout, std::span<gpu::JobDesc> descs) {
+  for (std::size_t p = 0; p < chunk.parts.size(); ++p) {
+    const JobPart& part = chunk.parts[p];
+    const Job& job = jobs[part.job];
+    const Clip& clip = clips[job.clip];
+    gpu::JobDesc d = describeJob(job.effort, clip.fps, model.tables.constants);
+    const Strides s = stridesOf(layout, static_cast<std::uint64_t>(clip.frames), part.channels);
+    d.inBase = static_cast<gpu::uint>(chunk.inputs[part.input].offset);
+    d.outBase = static_cast<gpu::uint>(part.offset);
+    d.frames = static_cast<gpu::uint>(clip.frames);
+    d.statsBase = static_cast<gpu::uint>(p * gpu::kChannels);
+    d.firstChannel = part.firstChannel;
+    d.channels = part.channels;
+    d.chStride = static_cast<gpu::uint>(s.channel);
+    d.frameStride = static_cast<gpu::uint>(s.frame);
+    descs[p] = d;
+  }
+}
+
+ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+                    const Model& model) {
+  ChunkWork work;
+  PassMask& mask = work.mask;
+  mask.clamp = model.ranges.has_value();
+  const Constants& k = model.tables.constants;
+  for (const JobPart& part : chunk.parts) {
+    const Effort& e = jobs[part.job].effort;
+    const Clip& clip = clips[jobs[part.job].clip];
+    const auto frames = static_cast<std::uint32_t>(clip.frames);
+    work.frames = std::max(work.frames, frames);
+    mask.free = mask.free || e.flow < 0;
+    mask.quick = mask.quick || e.time > 0;
+    mask.sustain = mask.sustain || e.time < 0;
+    // The same float values the shaders see (JobDesc::radius, ::repeats).
+    const gpu::JobDesc d = describeJob(e, clip.fps, k);
+    if (e.flow < 0 || e.time > 0) {
+      const double taps = 2.0 * std::floor(d.radius) + 1;
+      work.analyzeTaps = std::max<std::uint32_t>(
+          work.analyzeTaps, static_cast<std::uint32_t>(std::min<double>(taps, frames)));
+    }
+    const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
+    const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
+    work.sustainSteps = std::max(work.sustainSteps, passes + passes % 2);
+  }
+  mask.analyze = mask.free || mask.quick;
+  return work;
+}
+
+void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs, Clip& out) {
+  const Strides s = stridesOf(layout, static_cast<std::uint64_t>(out.frames), part.channels);
+  for (std::uint32_t l = 0; l < part.channels; ++l) {
+    const int fap = channelFaps()[part.firstChannel + l];
+    const float* base = outputs.data() + part.offset + l * s.channel;
+    float held = 0.0f;
+    for (int f = 0; f < out.frames; ++f) {
+      const float v = base[f * s.frame];
+      if (!std::isfinite(v)) {
+        throw InputError("frame " + std::to_string(f) + ", " + std::string(fapInfo(fap).name) +
+                         ": modified value does not fit a float");
+      }
+      if (out.masked(f, fap)) held = v;
+      out.value(f, fap) = held;
+    }
+  }
+}
+
+}  // namespace facemote::vk

@@ -1,0 +1,42 @@
+#pragma once
+// Moving one chunk's data between the batch's clips and the mapped buffers, in either data
+// layout, and what the chunk needs of the device (its job parts, the passes it runs).
+#include <cstdint>
+#include <span>
+
+#include "batch.h"
+#include "batch_planner.h"
+#include "clip.h"
+#include "modifier_kernels.h"
+#include "modifier_layout.h"
+
+namespace facemote::vk {
+
+// How a part's samples lie in the buffers. kChannel: each channel's frames contiguous
+// (chStride = frames, frameStride = 1), for one invocation streaming a channel on CPU devices.
+// kInterleaved: a frame's channels contiguous (chStride = 1, frameStride = channels), so that
+// neighbouring invocations read neighbouring addresses on GPUs. kAuto picks by device.
+enum class DataLayout { kAuto, kChannel, kInterleaved };
+
+// "auto", "channel" or "interleaved".
+const char* layoutName(DataLayout layout);
+
+// Writes every input slice of `chunk` (the held input values of its channels) into `inputs`.
+void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
+                 std::span<float> inputs);
+
+// One JobDesc per part of `chunk`, into `descs`.
+void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+               const Model& model, DataLayout layout, std::span<gpu::JobDesc> descs);
+
+// The passes some part of `chunk` needs, its longest clip, the widest analysis window and the
+// most Sustained box passes.
+ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+                    const Model& model);
+
+// Copies part `part`'s channels from `outputs` into `out` (a copy of the job's input clip),
+// holding masked-out frames at the last masked-in output as modifyClip does. Throws InputError
+// naming the frame and FAP when a value is not finite.
+void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs, Clip& out);
+
+}  // namespace facemote::vk

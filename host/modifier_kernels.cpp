@@ -1,0 +1,81 @@
+#include "modifier_kernels.h"
+
+#include <algorithm>
+#include <string>
+
+#include "analyze_spv.h"
+#include "clamp_spv.h"
+#include "error.h"
+#include "free_spv.h"
+#include "group_count.h"
+#include "modifier_layout.h"
+#include "modulate_spv.h"
+#include "quick_spv.h"
+#include "sustain_spv.h"
+
+namespace facemote::vk {
+namespace {
+
+constexpr std::uint32_t kBindings = 6;
+
+ComputePipeline makePass(const Context& context, std::span<const std::uint32_t> spirv,
+                         std::uint32_t workgroupSize) {
+  return ComputePipeline(
+      context, KernelSpec{spirv, kBindings, workgroupSize, {}, sizeof(gpu::PassConstants)});
+}
+
+}  // namespace
+
+ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize)
+    : context_(&context), pipelines_{makePass(context, kModulateSpv, workgroupSize),
+                                     makePass(context, kAnalyzeSpv, workgroupSize),
+                                     makePass(context, kFreeSpv, workgroupSize),
+                                     makePass(context, kQuickSpv, workgroupSize),
+                                     makePass(context, kSustainSpv, workgroupSize),
+                                     makePass(context, kClampSpv, workgroupSize)} {}
+
+void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
+                                    std::uint32_t parts, std::uint32_t step, std::uint32_t cost,
+                                    const ChunkWork& work) const {
+  if (cost > kLoopBudget) {
+    throw InputError("the time threshold spans " + std::to_string(cost) +
+                     " frames, more than one shader invocation may loop over (" +
+                     std::to_string(kLoopBudget) + ")");
+  }
+  const std::uint32_t window = kLoopBudget / cost;
+  const std::uint32_t local = pipelines_[pass].workgroupSize();
+  const Grid grid = gridFor(groupCount(std::uint64_t{parts} * gpu::kChannels, local),
+                            context_->info().maxWorkGroupCount);
+  for (std::uint32_t begin = 0; begin < work.frames; begin += window) {
+    // modulate.comp accumulates each channel's statistics window by window: orders one
+    // window's writes of stats before the next window reads them. Other passes' windows write
+    // disjoint frames and read only what earlier passes wrote, so they need no barrier.
+    if (pass == kModulate && begin > 0) commands.computeToCompute();
+    const std::uint32_t end = begin + std::min(window, work.frames - begin);
+    commands.dispatch(pipelines_[pass], set, grid, gpu::PassConstants{parts, begin, end, step});
+  }
+}
+
+void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
+                             const ChunkWork& work) const {
+  const PassMask& m = work.mask;
+  const std::array<bool, kPassCount> run{true, m.analyze, m.free, m.quick, m.sustain, m.clamp};
+  bool first = true;
+  for (int p = 0; p < kPassCount; ++p) {
+    if (!run[p]) continue;
+    const auto pass = static_cast<Pass>(p);
+    const std::uint32_t steps = pass == kSustain ? work.sustainSteps : 1;
+    for (std::uint32_t step = 0; step < steps; ++step) {
+      // Orders the previous dispatch's writes (output, envelope, stats) before this pass reads
+      // them: every pass, and every box pass of Sustained, reads what the one before it wrote.
+      if (!first) commands.computeToCompute();
+      first = false;
+      // Back-edges a frame costs: lavapipe counts n + 1 for a loop of n iterations (the exit
+      // test is one more trip), so analyze's window loop costs taps + 1, plus the frame loop's.
+      const std::uint32_t cost = pass == kAnalyze ? work.analyzeTaps + 2 : 1;
+      recordWindows(commands, set, pass, parts, step, cost, work);
+    }
+  }
+}
+
+}  // namespace facemote::vk

@@ -1,0 +1,60 @@
+#pragma once
+// The modifier's six passes (shaders/modulate.comp ... clamp.comp) and the order they run in.
+#include <array>
+#include <cstdint>
+
+#include "command.h"
+#include "context.h"
+#include "descriptor.h"
+#include "pipeline.h"
+
+namespace facemote::vk {
+
+// Which optional passes a chunk needs (modulate always runs): a pass no part uses is skipped.
+struct PassMask {
+  bool analyze = false;  // some part has Quick, or Free on a Free region
+  bool free = false;     // some part has flow < 0
+  bool quick = false;    // some part has time > 0
+  bool sustain = false;  // some part has time < 0
+  bool clamp = false;    // the model has ranges
+};
+
+// What a chunk asks of the passes: which run, and how many frame windows and box passes.
+struct ChunkWork {
+  PassMask mask;
+  std::uint32_t frames = 0;        // the longest part's frames
+  std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
+  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: box passes + copy back, at most
+};
+
+// Loop iterations one invocation may run in one dispatch: lavapipe ends an invocation silently
+// after 65535 (shaders/modifier_layout.h, PassConstants); the margin covers channelFunction.
+inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
+
+// The pipelines, built once per device. All six share one descriptor layout: bindings 0 input,
+// 1 output, 2 envelope, 3 jobs, 4 stats, 5 model (shaders/modifier_common.glsl).
+class ModifierKernels {
+ public:
+  ModifierKernels(const Context& context, std::uint32_t workgroupSize);
+
+  // The layout the chunk's descriptor set is made from.
+  const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
+  // Records every needed pass over `parts` job parts, in the order M, A, F, T(Quick),
+  // T(Sustained), C, each in frame windows within kLoopBudget, with a barrier between dependent
+  // dispatches. Throws InputError when one frame alone needs more than the budget.
+  void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
+              const ChunkWork& work) const;
+
+ private:
+  enum Pass { kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
+
+  // Dispatches `pass` over every window of `work.frames` frames at `cost` iterations a frame.
+  void recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
+                     std::uint32_t parts, std::uint32_t step, std::uint32_t cost,
+                     const ChunkWork& work) const;
+
+  const Context* context_;
+  std::array<ComputePipeline, kPassCount> pipelines_;
+};
+
+}  // namespace facemote::vk

@@ -1,0 +1,60 @@
+#pragma once
+// The Vulkan backend: every (clip x parameter set) job of a batch on one device, in chunks that
+// fit its limits, one dispatch per pass per chunk (docs/vulkan.md, "The modifier backend").
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "batch.h"
+#include "batch_planner.h"
+#include "chunk_io.h"
+#include "context.h"
+#include "modifier_kernels.h"
+
+namespace facemote::vk {
+
+// How the backend runs. The defaults suit every device; tests force the rest.
+struct VulkanOptions {
+  ContextOptions context;                   // validation and `--device N`
+  DataLayout layout = DataLayout::kAuto;    // auto: kChannel on CPU devices, else kInterleaved
+  bool forceStaging = false;                // staging copies even where buffers are mapped
+  std::uint64_t maxChunkBytes = 32u << 20;  // per binding, below the device's own limits
+  std::uint32_t maxPartsPerChunk = 16384;   // job parts (x 51 invocations) per chunk
+  std::uint32_t workgroupSize = 64;
+};
+
+class VulkanBackend final : public Backend {
+ public:
+  // Makes its own Context from options.context; throws VulkanError (no device: with every
+  // device's rejection) or InputError (bad `--device`).
+  explicit VulkanBackend(const VulkanOptions& options = {});
+  // Borrows `context`, which must outlive the backend (options.context is ignored).
+  VulkanBackend(const Context& context, const VulkanOptions& options);
+  ~VulkanBackend() override;
+
+  std::string name() const override { return "vulkan"; }
+  // Every output equals modifyClip within docs/conformance.md's tolerances. The sink gets each
+  // job's complete output as its chunk finishes; neutral jobs get their input, unchanged, first.
+  // On an error (VulkanError, InputError) no further output is delivered.
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink) override;
+
+  const Context& context() const { return *context_; }
+  // The layout in use (never kAuto).
+  DataLayout layout() const { return layout_; }
+  // The chunk limits from the options and the device's maxStorageBufferRange and
+  // maxMemoryAllocationSize.
+  PlanLimits limits() const;
+
+ private:
+  class Run;
+
+  std::unique_ptr<Context> owned_;
+  const Context* context_;
+  VulkanOptions options_;
+  DataLayout layout_;
+  ModifierKernels kernels_;
+};
+
+}  // namespace facemote::vk

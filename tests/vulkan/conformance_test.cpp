@@ -1,0 +1,188 @@
+// Vulkan versus the CPU reference (modifyClip): every shared real clip and seeded generated clips,
+// over parameter grids that isolate each stage (modulation only, Free, Quick, Sustained), every
+// corner of the parameter hypercube and the Table 2 presets, tail sizes up to a 100,000-frame clip,
+// with and without a ranges model, in both data layouts. Tolerances: conformance_support.h,
+// justified in docs/conformance.md.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../test_data.h"  // tests/ is not on the include path
+#include "batch.h"
+#include "conformance_support.h"
+#include "fap_io.h"
+#include "ranges.h"
+#include "synth.h"
+#include "vk_test_env.h"
+#include "vulkan_backend.h"
+
+namespace facemote::vk::test {
+namespace {
+
+struct Variant {
+  DataLayout layout;
+  bool staging;
+};
+
+const std::vector<Clip>& realClipData() {
+  static const std::vector<Clip> clips = [] {
+    std::vector<Clip> out;
+    for (const std::string& path : facemote::test::realClips()) out.push_back(readFap(path));
+    return out;
+  }();
+  return clips;
+}
+
+// The real clips and generated ones (symmetric, asymmetric, 30 fps).
+std::vector<Clip> sharedAndGenerated() {
+  std::vector<Clip> clips = realClipData();
+  for (Clip& c : synthesizeCorpus(3, 7, 200)) clips.push_back(std::move(c));
+  clips.push_back(synthesizeClip(SynthOptions{.seed = 11, .frames = 180, .fps = 30.0}));
+  return clips;
+}
+
+// Seeded mixes: each parameter uniform in [lo, hi] of its own range.
+std::vector<Effort> randomMixes(int count, unsigned seed, std::array<float, 4> lo,
+                                std::array<float, 4> hi) {
+  std::mt19937 rng(seed);
+  std::vector<Effort> out;
+  for (int i = 0; i < count; ++i) {
+    std::array<float, 4> v{};
+    for (int p = 0; p < 4; ++p) v[p] = std::uniform_real_distribution<float>(lo[p], hi[p])(rng);
+    out.push_back({v[0], v[1], v[2], v[3]});
+  }
+  return out;
+}
+
+std::vector<Effort> cat(std::vector<Effort> a, const std::vector<Effort>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+Model rangesModel(double caricature) {
+  Model model{defaultTables(), deriveRanges(realClipData())};
+  model.ranges->caricature = caricature;
+  return model;
+}
+
+class VulkanConformanceTest : public VkTest, public ::testing::WithParamInterface<Variant> {
+ protected:
+  VulkanOptions backendOptions() const {
+    VulkanOptions o;
+    o.layout = GetParam().layout;
+    o.forceStaging = GetParam().staging;
+    return o;
+  }
+
+  // Runs every clip under every effort on the device and on the reference; fails on any sample
+  // outside its tolerance and prints the batch's statistics under `stage`.
+  ErrorStats check(const std::string& stage, const std::vector<Clip>& clips,
+                   const std::vector<Effort>& efforts, const Model& model) {
+    std::vector<Job> jobs;
+    for (std::uint32_t c = 0; c < clips.size(); ++c)
+      for (const Effort& e : efforts) jobs.push_back({c, e});
+    VulkanBackend backend(context(), backendOptions());
+    ErrorStats stats;
+    std::vector<int> delivered(jobs.size(), 0);
+    backend.run(clips, jobs, model, [&](std::size_t j, const Clip& out) {
+      ++delivered[j];
+      const Clip& in = clips[jobs[j].clip];
+      const Clip ref = modifyClip(in, jobs[j].effort, model);
+      const Effort& e = jobs[j].effort;
+      const std::string name = in.name + " (" + std::to_string(in.frames) + " frames) at (" +
+                               std::to_string(e.space) + ", " + std::to_string(e.weight) + ", " +
+                               std::to_string(e.time) + ", " + std::to_string(e.flow) + ")";
+      stats.add(compareClips(name, in, e, model, ref, out));
+    });
+    for (std::size_t j = 0; j < jobs.size(); ++j) EXPECT_EQ(delivered[j], 1) << "job " << j;
+    EXPECT_EQ(stats.failures, 0u) << stage << ": " << stats.failures
+                                  << " samples out of tolerance; first: " << stats.firstFailure
+                                  << "\nbatch: " << stats.summary();
+    EXPECT_EQ(stats.integerDiffsOver1, 0u);
+    std::cout << "[conformance] " << stage << " / " << layoutName(GetParam().layout)
+              << (GetParam().staging ? " staged" : "") << ": " << stats.summary() << "\n";
+    return stats;
+  }
+};
+
+const Model& plainModel() {
+  static const Model model{defaultTables(), std::nullopt};
+  return model;
+}
+
+TEST_P(VulkanConformanceTest, ModulationOnly) {
+  // Time 0 and flow >= 0: no Free, Quick or Sustained; Bound acts through the tables only.
+  std::vector<Effort> grid{{1, 0, 0, 0}, {-1, 0, 0, 0}, {0, 1, 0, 0}, {0, -1, 0, 0}, {0, 0, 0, 1}};
+  for (float s : {-1.0f, 1.0f})
+    for (float w : {-1.0f, 1.0f})
+      for (float f : {0.0f, 1.0f}) grid.push_back({s, w, 0, f});
+  grid.push_back(presetByName("direct-strong"));
+  grid = cat(grid, randomMixes(8, 1, {-1, -1, 0, 0}, {1, 1, 0, 1}));
+  check("modulation", sharedAndGenerated(), grid, plainModel());
+}
+
+TEST_P(VulkanConformanceTest, Free) {
+  std::vector<Effort> grid{{0, 0, 0, -1}, {0, 0, 0, -0.5f}, {1, -1, 0, -1}, {-1, 1, 0, -1}};
+  grid.push_back(presetByName("free"));
+  grid = cat(grid, randomMixes(8, 2, {-1, -1, 0, -1}, {1, 1, 0, 0}));
+  check("free", sharedAndGenerated(), grid, plainModel());
+}
+
+TEST_P(VulkanConformanceTest, Quick) {
+  std::vector<Effort> grid{{0, 0, 1, 0}, {0, 0, 0.3f, 0}, {0, 0, 1, 1}, {0, 0, 1, -1}};
+  grid = cat(grid, randomMixes(8, 3, {-1, -1, 0, -1}, {1, 1, 1, 1}));
+  check("quick", sharedAndGenerated(), grid, plainModel());
+}
+
+TEST_P(VulkanConformanceTest, Sustained) {
+  std::vector<Effort> grid{{0, 0, -1, 0}, {0, 0, -0.37f, 0}, {0, 0, -1, -1}, {0, 0, -1, 1}};
+  grid.push_back(presetByName("indirect-sustained"));
+  grid = cat(grid, randomMixes(8, 4, {-1, -1, -1, -1}, {1, 1, 0, 1}));
+  check("sustained", sharedAndGenerated(), grid, plainModel());
+}
+
+// All 16 corners and the presets, without and with ranges (caricature 1 and 1.5).
+TEST_P(VulkanConformanceTest, CornersAndPresetsWithAndWithoutRanges) {
+  std::vector<Effort> grid;
+  for (int bits = 0; bits < 16; ++bits) {
+    const auto v = [&](int p) { return (bits >> p & 1) != 0 ? 1.0f : -1.0f; };
+    grid.push_back({v(0), v(1), v(2), v(3)});
+  }
+  for (const Preset& p : presets()) grid.push_back(p.effort);
+  const std::vector<Clip> clips = sharedAndGenerated();
+  check("corners", clips, grid, plainModel());
+  check("corners+ranges", clips, grid, rangesModel(1.0));
+  check("corners+ranges k=1.5", clips, grid, rangesModel(1.5));
+}
+
+// 1 frame, the workgroup (64) +- 1, primes.
+TEST_P(VulkanConformanceTest, TailSizes) {
+  std::vector<Clip> clips;
+  for (int frames : {1, 2, 63, 64, 65, 97, 1009})
+    clips.push_back(synthesizeClip(SynthOptions{.seed = 100u + frames, .frames = frames}));
+  const std::vector<Effort> grid{{1, -1, 0, 1}, {0, 0, 0, -1}, {0, 0, 1, 0},
+                                 {0, 0, -1, 0}, {1, 1, 1, -1}, {-1, -1, -1, -1}};
+  check("tails", clips, grid, plainModel());
+  check("tails+ranges", clips, grid, rangesModel(1.2));
+}
+
+TEST_P(VulkanConformanceTest, HundredThousandFrames) {
+  const std::vector<Clip> clips{synthesizeClip(SynthOptions{.seed = 5, .frames = 100000})};
+  const std::vector<Effort> grid{{1, 1, 0, 0}, {0, 0, 0, -1}, {0, 0, 1, 0}, {0.5f, -1, -1, -1}};
+  check("100000 frames", clips, grid, plainModel());
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, VulkanConformanceTest,
+                         ::testing::Values(Variant{DataLayout::kChannel, false},
+                                           Variant{DataLayout::kInterleaved, true}),
+                         [](const ::testing::TestParamInfo<Variant>& info) {
+                           return std::string(layoutName(info.param.layout)) +
+                                  (info.param.staging ? "Staged" : "Mapped");
+                         });
+
+}  // namespace
+}  // namespace facemote::vk::test
