@@ -1,0 +1,145 @@
+// What a user of the Vulkan backend relies on besides accuracy: a job's output does not depend on
+// how the batch is cut (bitwise, on one device), unaffected FAPs, masks and FAP 1/2 fields pass
+// through, neutral jobs return the input exactly, long clips split by channel, and bad input fails
+// before any output.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include "batch.h"
+#include "error.h"
+#include "fap_table.h"
+#include "synth.h"
+#include "vk_test_env.h"
+#include "vulkan_backend.h"
+
+namespace facemote::vk::test {
+namespace {
+
+using Outputs = std::map<std::size_t, Clip>;
+
+Outputs runAll(VulkanBackend& backend, const std::vector<Clip>& clips,
+               const std::vector<Job>& jobs) {
+  Outputs out;
+  const Model model{defaultTables(), std::nullopt};
+  backend.run(clips, jobs, model, [&](std::size_t j, const Clip& c) {
+    EXPECT_FALSE(out.contains(j)) << "job " << j << " delivered twice";
+    out.emplace(j, c);
+  });
+  EXPECT_EQ(out.size(), jobs.size());
+  return out;
+}
+
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+std::vector<Clip> someClips() {
+  return {synthesizeClip({.seed = 1, .frames = 300}), synthesizeClip({.seed = 2, .frames = 97}),
+          synthesizeClip({.seed = 3, .frames = 1, .symmetric = false}),
+          synthesizeClip({.seed = 4, .frames = 500, .fps = 30.0})};
+}
+
+const std::vector<Effort> kEfforts{{1, -1, 0, 1}, {0, 0, 0, -1}, {0, 0, 1, 0},
+                                   {0, 0, -1, 0}, {1, 1, 1, -1}, {-1, -1, -1, -1}};
+
+class VulkanBatchingTest : public VkTest, public ::testing::WithParamInterface<DataLayout> {};
+
+TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
+  const std::vector<Clip> clips = someClips();
+  std::vector<Job> many;
+  for (std::uint32_t c = 0; c < clips.size(); ++c)
+    for (const Effort& e : kEfforts) many.push_back({c, e});
+  VulkanOptions options;
+  options.layout = GetParam();
+  VulkanBackend whole(context(), options);
+  const Outputs together = runAll(whole, clips, many);
+  // Tiny chunks: 2 KiB bindings split the 300- and 500-frame clips by channel and put each
+  // part in its own chunk.
+  options.maxChunkBytes = 2048;
+  options.maxPartsPerChunk = 3;
+  VulkanBackend tiny(context(), options);
+  const Outputs chunked = runAll(tiny, clips, many);
+  for (std::size_t j = 0; j < many.size(); ++j) {
+    const Outputs alone = runAll(whole, clips, {many[j]});
+    EXPECT_TRUE(sameBits(together.at(j).values, alone.at(0).values)) << "job " << j << " alone";
+    EXPECT_TRUE(sameBits(together.at(j).values, chunked.at(j).values)) << "job " << j << " chunked";
+  }
+}
+
+TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
+  const std::vector<Clip> clips = someClips();
+  std::vector<Job> jobs;
+  for (std::uint32_t c = 0; c < clips.size(); ++c) {
+    jobs.push_back({c, Effort{}});
+    jobs.push_back({c, Effort{-1, 1, -1, -1}});
+  }
+  VulkanOptions options;
+  options.layout = GetParam();
+  VulkanBackend backend(context(), options);
+  const Outputs out = runAll(backend, clips, jobs);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const Clip& in = clips[jobs[j].clip];
+    const Clip& o = out.at(j);
+    EXPECT_EQ(o.mask, in.mask);
+    EXPECT_EQ(o.viseme, in.viseme);
+    EXPECT_EQ(o.expression, in.expression);
+    EXPECT_EQ(o.frames, in.frames);
+    EXPECT_EQ(o.fps, in.fps);
+    if (jobs[j].effort.neutral()) {
+      EXPECT_TRUE(sameBits(o.values, in.values)) << "neutral job " << j;
+      continue;
+    }
+    for (const FapInfo& info : fapTable()) {
+      if (info.affected) continue;
+      for (int f = 0; f < in.frames; ++f) {
+        ASSERT_EQ(std::memcmp(&o.values[Clip::index(f, info.number)],
+                              &in.values[Clip::index(f, info.number)], sizeof(float)),
+                  0)
+            << info.name << " frame " << f;
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, VulkanBatchingTest,
+                         ::testing::Values(DataLayout::kChannel, DataLayout::kInterleaved),
+                         [](const ::testing::TestParamInfo<DataLayout>& info) {
+                           return std::string(layoutName(info.param));
+                         });
+
+using VulkanBackendErrorTest = VkTest;
+
+TEST_F(VulkanBackendErrorTest, BadJobsAndTooLongClipsFailBeforeAnyOutput) {
+  const std::vector<Clip> clips{synthesizeClip({.seed = 1, .frames = 600})};
+  VulkanOptions options;
+  options.maxChunkBytes = 1024;  // 256 frames per channel at most
+  VulkanBackend backend(context(), options);
+  const Model model{defaultTables(), std::nullopt};
+  int delivered = 0;
+  const JobSink sink = [&](std::size_t, const Clip&) { ++delivered; };
+  const std::vector<Job> tooLong{{0, Effort{}}, {0, Effort{1, 0, 0, 0}}};
+  try {
+    backend.run(clips, tooLong, model, sink);
+    ADD_FAILURE() << "a 600-frame clip fit 1 KiB bindings";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("600 frames"), std::string::npos) << e.what();
+  }
+  const std::vector<Job> bad{{0, Effort{}}, {1, Effort{}}};
+  EXPECT_THROW(backend.run(clips, bad, model, sink), InputError);
+  const std::vector<Job> outOfRange{{0, Effort{}}, {0, Effort{2, 0, 0, 0}}};
+  EXPECT_THROW(backend.run(clips, outOfRange, model, sink), InputError);
+  EXPECT_EQ(delivered, 0);
+}
+
+TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
+  const VulkanBackend backend(context(), VulkanOptions{});
+  const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  EXPECT_EQ(backend.layout(), cpu ? DataLayout::kChannel : DataLayout::kInterleaved);
+  EXPECT_LE(backend.limits().bindingBytes, context().info().maxStorageBufferRange);
+}
+
+}  // namespace
+}  // namespace facemote::vk::test
