@@ -10,5 +10,6 @@ void addPlotCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
 void addApplyCommand(CLI::App& app);
 void addRangesCommand(CLI::App& app);
+void addSweepCommand(CLI::App& app);
 
 }  // namespace facemote::cli

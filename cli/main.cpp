@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   facemote::cli::addDevicesCommand(app);
   facemote::cli::addApplyCommand(app);
   facemote::cli::addRangesCommand(app);
+  facemote::cli::addSweepCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
