@@ -1,0 +1,302 @@
+// The modifier kernel's throughput, CPU reference and Vulkan backend side by side, against the
+// same device's streaming-copy ceiling, all in one run:
+//
+//   copy/storage/Bytes[n]/submit_wait           the ceiling: plain copy, submit -> fence wait
+//   modifier/<backend>/<W>/Jobs[n]/Frames[m]    one Backend::run over the whole workload
+//
+// W1: the six real Xface clips x 1,000 seeded parameter sets; W2: 16 synthesized clips of 100,000
+// frames x 16 sets. Frames[m] is the mean frames per clip. Kernel only: the clips are in memory
+// and the sink only touches each output (no formatting, no file I/O).
+//
+// samples_per_second counts one affected FAP (51 of 68) of one frame of one job; bytes_per_second
+// is 8 bytes per sample, the least a kernel moves: one float read, one float written; vs_cpu is
+// the rate over the CPU reference's rate on the same workload and of_copy over the ceiling.
+//
+// Before timing, the Vulkan outputs of a sample of jobs are checked against the CPU reference
+// (every affected value within 1 count once rounded); a mismatch aborts. Options: --quick (tiny
+// workloads, one iteration each: a smoke run that checks, for CI), plus every --benchmark_* flag.
+// Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "backend_choice.h"
+#include "batch.h"
+#include "buffer.h"
+#include "command.h"
+#include "context.h"
+#include "copy_kernel.h"
+#include "fap_io.h"
+#include "fap_table.h"
+#include "synth.h"
+
+namespace facemote::bench {
+namespace {
+
+constexpr int kSkipped = 77;
+
+// The clips and jobs of one workload, and its size in samples.
+struct Workload {
+  std::string name;
+  std::vector<Clip> clips;
+  std::vector<Job> jobs;
+  double samples = 0;
+  int meanFrames = 0;
+};
+
+// Rates measured so far in this run, by key ("copy", "cpu/W1", ...): the baselines of ratios.
+std::map<std::string, double>& rates() {
+  static std::map<std::string, double> kRates;
+  return kRates;
+}
+
+double unit(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1p-53;
+}
+
+// A mix: a fifth of values 0, a tenth at a pole, the rest uniform in [-1, 1].
+float mixedValue(std::mt19937_64& rng) {
+  const double pick = unit(rng);
+  if (pick < 0.2) return 0.0f;
+  if (pick < 0.3) return unit(rng) < 0.5 ? -1.0f : 1.0f;
+  return static_cast<float>(2.0 * unit(rng) - 1.0);
+}
+
+// `count` sets: the presets, full Sustained, full Quick, then seeded mixed values.
+std::vector<Effort> parameterSets(std::size_t count, std::uint64_t seed) {
+  std::vector<Effort> sets;
+  for (const Preset& p : presets()) sets.push_back(p.effort);
+  sets.push_back({0, 0, -1, 0});
+  sets.push_back({0, 0, 1, 0});
+  std::mt19937_64 rng(seed);
+  while (sets.size() < count) {
+    sets.push_back({mixedValue(rng), mixedValue(rng), mixedValue(rng), mixedValue(rng)});
+  }
+  sets.resize(count);
+  return sets;
+}
+
+int affectedFaps() {
+  const auto& table = fapTable();
+  return static_cast<int>(
+      std::count_if(table.begin(), table.end(), [](const FapInfo& f) { return f.affected; }));
+}
+
+Workload makeWorkload(std::string name, std::vector<Clip> clips, std::size_t setCount) {
+  Workload w{std::move(name), std::move(clips), {}, 0, 0};
+  const std::vector<Effort> sets = parameterSets(setCount, 2002);
+  double frames = 0;
+  for (std::uint32_t c = 0; c < w.clips.size(); ++c) {
+    frames += w.clips[c].frames;
+    for (const Effort& e : sets) w.jobs.push_back({c, e});
+  }
+  w.samples = frames * static_cast<double>(sets.size()) * affectedFaps();
+  w.meanFrames = static_cast<int>(std::lround(frames / static_cast<double>(w.clips.size())));
+  return w;
+}
+
+std::vector<Clip> realClips() {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(FACEMOTE_SHARED_DATA "/xface"))
+    if (entry.path().extension() == ".fap") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  std::vector<Clip> clips;
+  for (const std::string& path : paths) clips.push_back(readFap(path));
+  return clips;
+}
+
+std::vector<Clip> longClips(int count, int frames) {
+  std::vector<Clip> clips;
+  for (int i = 0; i < count; ++i) {
+    clips.push_back(
+        synthesizeClip({static_cast<std::uint64_t>(100 + i), frames, 25.0, i % 2 == 0}));
+  }
+  return clips;
+}
+
+// The largest rounded difference between `actual` and `expected` over affected FAPs; prints the
+// first value off by more than one count (`job` indexes the check's sample).
+double worstCountError(const Clip& expected, const Clip& actual, std::size_t job) {
+  double worst = 0;
+  for (int f = 0; f < expected.frames; ++f) {
+    for (const FapInfo& fap : fapTable()) {
+      if (!fap.affected) continue;
+      const double want = std::round(expected.value(f, fap.number));
+      const double got = std::round(actual.value(f, fap.number));
+      if (std::abs(got - want) > 1 && worst <= 1) {
+        std::fprintf(stderr, "job %zu, FAP %d, frame %d: expected %.0f, got %.0f\n", job,
+                     fap.number, f, want, got);
+      }
+      worst = std::max(worst, std::abs(got - want));
+    }
+  }
+  return worst;
+}
+
+// The jobs checked: the first 8 (presets, full Sustained, full Quick on clip 0), then a spread
+// of the rest, as many as the reference outputs fit in about 512 MB.
+std::vector<Job> checkSample(const Workload& w) {
+  const double clipBytes = static_cast<double>(w.meanFrames) * kFapCount * 5;
+  const auto count = static_cast<std::size_t>(std::clamp(512e6 / clipBytes, 8.0, 64.0));
+  std::vector<Job> sample(w.jobs.begin(), w.jobs.begin() + std::min<std::size_t>(8, w.jobs.size()));
+  const std::size_t stride = w.jobs.size() / (count - 8 + 1) + 1;
+  for (std::size_t j = 8 + stride / 2; j < w.jobs.size() && sample.size() < count; j += stride)
+    sample.push_back(w.jobs[j]);
+  return sample;
+}
+
+// Runs a sample of jobs on `backend` and on the CPU reference; true when they agree.
+bool checkOnce(Backend& backend, const Workload& w, const Model& model) {
+  const std::vector<Job> sample = checkSample(w);
+  std::vector<Clip> reference(sample.size());
+  CpuBackend cpu;
+  cpu.run(w.clips, sample, model, [&](std::size_t j, const Clip& out) { reference[j] = out; });
+  double worst = 0;
+  backend.run(w.clips, sample, model, [&](std::size_t j, const Clip& out) {
+    worst = std::max(worst, worstCountError(reference[j], out, j));
+  });
+  std::printf("check %s/%s: %zu jobs, worst rounded difference %.0f count(s)\n",
+              backend.name().c_str(), w.name.c_str(), sample.size(), worst);
+  return worst <= 1;
+}
+
+// One timed Backend::run over the workload, in seconds; the sink reads two values of each output.
+double timedRun(Backend& backend, const Workload& w, const Model& model) {
+  float touched = 0;
+  const auto start = std::chrono::steady_clock::now();
+  backend.run(w.clips, w.jobs, model, [&](std::size_t, const Clip& out) {
+    touched += out.values.front() + out.values.back();
+  });
+  benchmark::DoNotOptimize(touched);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void registerModifier(Backend& backend, const Workload& w, const Model& model, bool quick) {
+  const std::string key = backend.name() + "/" + w.name;
+  const std::string name = "modifier/" + key + "/Jobs[" + std::to_string(w.jobs.size()) +
+                           "]/Frames[" + std::to_string(w.meanFrames) + "]";
+  auto* b = benchmark::RegisterBenchmark(
+      name.c_str(), [&backend, &w, &model, key](benchmark::State& state) {
+        double seconds = 0;
+        for (auto _ : state) {
+          const double s = timedRun(backend, w, model);
+          state.SetIterationTime(s);
+          seconds += s;
+        }
+        const double iterations = static_cast<double>(state.iterations());
+        const double samplesPerSecond = w.samples * iterations / seconds;
+        rates()[key] = samplesPerSecond;
+        state.SetBytesProcessed(static_cast<std::int64_t>(8 * w.samples * iterations));
+        state.counters["samples_per_second"] = samplesPerSecond;
+        const auto cpu = rates().find("cpu/" + w.name);
+        if (cpu != rates().end() && key != cpu->first)
+          state.counters["vs_cpu"] = samplesPerSecond / cpu->second;
+        const auto copy = rates().find("copy");
+        if (copy != rates().end()) state.counters["of_copy"] = 8 * samplesPerSecond / copy->second;
+      });
+  b->UseManualTime()->Unit(benchmark::kMillisecond);
+  if (quick) b->Iterations(1);
+}
+
+// The ceiling: one copy dispatch of `bytes` (within maxStorageBufferRange), submit to wait.
+void registerCopy(const vk::Context& context, std::size_t bytes, bool quick) {
+  bytes = std::min<std::size_t>(bytes, context.info().maxStorageBufferRange);
+  bytes -= bytes % shaders::kCopyElementBytes;
+  const std::string name = "copy/storage/Bytes[" + std::to_string(bytes) + "]/submit_wait";
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), [&context, bytes](benchmark::State& state) {
+    const vk::CopyKernel kernel(context);
+    const vk::Buffer src(context, bytes), dst(context, bytes);
+    const vk::DescriptorSet set = kernel.bind(src, dst);
+    const auto count = static_cast<std::uint32_t>(bytes / shaders::kCopyElementBytes);
+    vk::CommandBuffer commands(context);
+    commands.begin();
+    kernel.record(commands, set, shaders::CopyPush{count, 0, 0, 0});
+    commands.end();
+    double seconds = 0;
+    for (auto _ : state) {
+      const auto start = std::chrono::steady_clock::now();
+      commands.submitAndWait();
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      state.SetIterationTime(s);
+      seconds += s;
+    }
+    rates()["copy"] =
+        2.0 * static_cast<double>(bytes) * static_cast<double>(state.iterations()) / seconds;
+    state.SetBytesProcessed(static_cast<std::int64_t>(2 * bytes * state.iterations()));
+  });
+  b->UseManualTime()->Unit(benchmark::kMillisecond);
+  if (quick) b->Iterations(1);
+}
+
+bool takeFlag(int& argc, char** argv, const char* flag) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], flag) == 0) {
+      std::copy(argv + i + 1, argv + argc, argv + i);
+      --argc;
+      return true;
+    }
+  }
+  return false;
+}
+
+// The Vulkan backend from the CLI's factory, or null with the reason printed.
+std::unique_ptr<Backend> makeVulkan() {
+  try {
+    return cli::makeBackend("vulkan");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "modifier/vulkan: not available, its arm is skipped: %s\n", e.what());
+    return nullptr;
+  }
+}
+
+}  // namespace
+}  // namespace facemote::bench
+
+int main(int argc, char** argv) {
+  using namespace facemote;
+  using namespace facemote::bench;
+  try {
+    const bool quick = takeFlag(argc, argv, "--quick");
+    benchmark::Initialize(&argc, argv);
+    const vk::Context context;
+    std::printf("device [%u] %s, driver %s %s%s\n", context.info().index,
+                context.info().name.c_str(), context.info().driverName.c_str(),
+                context.info().driverInfo.c_str(), quick ? " (--quick: tiny sizes)" : "");
+    const Model model{defaultTables(), std::nullopt};
+    const std::vector<Workload> workloads{
+        makeWorkload("W1", realClips(), quick ? 8 : 1000),
+        makeWorkload("W2", longClips(quick ? 2 : 16, quick ? 2000 : 100000), quick ? 2 : 16)};
+    CpuBackend cpu;
+    std::unique_ptr<Backend> vulkan = makeVulkan();
+    for (const Workload& w : workloads) {
+      if (vulkan && !checkOnce(*vulkan, w, model)) {
+        std::fprintf(stderr,
+                     "modifier/vulkan/%s: outputs differ from the CPU reference; not timing\n",
+                     w.name.c_str());
+        return 1;
+      }
+    }
+    registerCopy(context, quick ? (std::size_t{1} << 20) : (std::size_t{256} << 20), quick);
+    for (const Workload& w : workloads) {
+      registerModifier(cpu, w, model, quick);
+      if (vulkan) registerModifier(*vulkan, w, model, quick);
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return vulkan ? 0 : kSkipped;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "facemote_bench_modifier: %s\n", e.what());
+    return 1;
+  }
+}
