@@ -65,15 +65,32 @@ class Curves {
   std::vector<double> v_;
 };
 
-// Adds `amount` * a trapezoid (smooth attack, hold, smooth release) starting at `start` s.
-void addEnvelope(Curves& c, int fap, double amount, double start, double attack, double hold,
-                 double release) {
-  const double end = start + attack + hold + release;
-  for (int f = std::max(0, c.frameAt(start)); f < c.frames() && f / c.fps() < end; ++f) {
-    const double t = f / c.fps() - start;
-    const double up = smoothstep(t / attack);
-    const double down = 1.0 - smoothstep((t - attack - hold) / release);
-    c.at(f, fap) += amount * std::min(up, down);
+// A facial action with a smooth attack, a hold and a smooth release (seconds), at `amount` of
+// its full strength.
+struct Event {
+  double start, amount, attack, hold, release;
+};
+
+// Draws an event starting in [0, latestStart) with each part in its [lo, hi) range.
+Event randomEvent(Rng& rng, double latestStart, const double (&amount)[2],
+                  const double (&attack)[2], const double (&hold)[2], const double (&release)[2]) {
+  Event e;
+  e.start = rng.uniform(0.0, latestStart);
+  e.amount = rng.uniform(amount[0], amount[1]);
+  e.attack = rng.uniform(attack[0], attack[1]);
+  e.hold = rng.uniform(hold[0], hold[1]);
+  e.release = rng.uniform(release[0], release[1]);
+  return e;
+}
+
+// Adds `full` * e.amount * the event's trapezoid to `fap`.
+void addEnvelope(Curves& c, int fap, double full, const Event& e) {
+  const double end = e.start + e.attack + e.hold + e.release;
+  for (int f = std::max(0, c.frameAt(e.start)); f < c.frames() && f / c.fps() < end; ++f) {
+    const double t = f / c.fps() - e.start;
+    const double up = smoothstep(t / e.attack);
+    const double down = 1.0 - smoothstep((t - e.attack - e.hold) / e.release);
+    c.at(f, fap) += full * e.amount * std::min(up, down);
   }
 }
 
@@ -121,14 +138,11 @@ void copyOuterLips(Curves& c) {
 void addSmiles(Rng& rng, Curves& c) {
   const int count = rng.uniformInt(0, 2);
   for (int i = 0; i < count; ++i) {
-    const double start = rng.uniform(0.0, c.seconds() - 1.0);
-    const double amount = rng.uniform(0.4, 1.0);
-    const double attack = rng.uniform(0.3, 0.6);
-    const double hold = rng.uniform(1.0, 3.0);
-    const double release = rng.uniform(0.4, 0.8);
-    addEnvelope(c, 12, 150.0 * amount, start, attack, hold, release);
-    addEnvelope(c, 6, 60.0 * amount, start, attack, hold, release);
-    addEnvelope(c, 41, 120.0 * amount, start, attack, hold, release);
+    const Event e =
+        randomEvent(rng, c.seconds() - 1.0, {0.4, 1.0}, {0.3, 0.6}, {1.0, 3.0}, {0.4, 0.8});
+    addEnvelope(c, 12, 150.0, e);
+    addEnvelope(c, 6, 60.0, e);
+    addEnvelope(c, 41, 120.0, e);
   }
 }
 
@@ -137,17 +151,12 @@ void addSmiles(Rng& rng, Curves& c) {
 void addBrows(Rng& rng, Curves& c) {
   const int count = rng.uniformInt(1, 3);
   for (int i = 0; i < count; ++i) {
-    const double start = rng.uniform(0.0, c.seconds() - 0.5);
-    const double amount = rng.uniform(0.3, 1.0);
-    const double attack = rng.uniform(0.2, 0.4);
-    const double hold = rng.uniform(0.4, 2.0);
-    const double release = rng.uniform(0.3, 0.6);
+    const Event e =
+        randomEvent(rng, c.seconds() - 0.5, {0.3, 1.0}, {0.2, 0.4}, {0.4, 2.0}, {0.3, 0.6});
     const bool frown = rng.chance(0.3);
-    const double raiseI = frown ? -60.0 : 50.0;
-    const double raiseM = frown ? -30.0 : 90.0;
-    addEnvelope(c, 31, raiseI * amount, start, attack, hold, release);
-    addEnvelope(c, 33, raiseM * amount, start, attack, hold, release);
-    addEnvelope(c, frown ? 37 : 35, (frown ? 70.0 : 45.0) * amount, start, attack, hold, release);
+    addEnvelope(c, 31, frown ? -60.0 : 50.0, e);
+    addEnvelope(c, 33, frown ? -30.0 : 90.0, e);
+    addEnvelope(c, frown ? 37 : 35, frown ? 70.0 : 45.0, e);
   }
 }
 
