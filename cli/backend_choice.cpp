@@ -1,18 +1,76 @@
 #include "backend_choice.h"
 
-#include <functional>
+#include <cstdio>
 #include <utility>
 
 #include "error.h"
+#include "vk_check.h"
+#include "vulkan_backend.h"
 
 namespace facemote::cli {
 namespace {
 
-using Factory = std::function<std::unique_ptr<Backend>()>;
+using Factory = std::function<std::unique_ptr<Backend>(const BackendOptions&)>;
+
+// The Vulkan backend behind `--validate`: fails the run as soon as the layer has said anything.
+class ValidatedBackend final : public Backend {
+ public:
+  explicit ValidatedBackend(std::unique_ptr<vk::VulkanBackend> inner) : inner_(std::move(inner)) {}
+  std::string name() const override { return inner_->name(); }
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink) override {
+    inner_->run(clips, jobs, model, [&](std::size_t job, const Clip& out) {
+      check();
+      sink(job, out);
+    });
+    check();
+  }
+
+ private:
+  void check() const {
+    const std::vector<std::string> messages = inner_->context().validationLog()->messages();
+    if (messages.empty()) return;
+    std::string text =
+        "the validation layer reported " + std::to_string(messages.size()) + " message(s):";
+    for (const std::string& m : messages) text += "\n  " + m;
+    throw std::runtime_error(text);
+  }
+
+  std::unique_ptr<vk::VulkanBackend> inner_;
+};
+
+std::unique_ptr<Backend> makeVulkan(const BackendOptions& options) {
+  vk::VulkanOptions v;
+  v.context.validation = options.validate;
+  v.context.deviceIndex = options.device;
+  v.layout = options.layout;
+  auto backend = std::make_unique<vk::VulkanBackend>(v);
+  if (options.validate) return std::make_unique<ValidatedBackend>(std::move(backend));
+  return backend;
+}
+
+// Vulkan when a device can be made; else the CPU reference, with one notice saying why.
+std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
+  if (options.device) return makeVulkan(options);  // a named device is not optional
+  try {
+    return makeVulkan(options);
+  } catch (const vk::VulkanError& e) {
+    const std::string line =
+        std::string("no Vulkan device (") + e.what() + "); using the CPU reference";
+    if (options.notice) {
+      options.notice(line);
+    } else {
+      std::fprintf(stderr, "facemote: %s\n", line.c_str());
+    }
+    return std::make_unique<CpuBackend>();
+  }
+}
 
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> kFactories{
-      {"cpu", [] { return std::make_unique<CpuBackend>(); }},
+      {"auto", makeAuto},
+      {"cpu", [](const BackendOptions&) { return std::make_unique<CpuBackend>(); }},
+      {"vulkan", makeVulkan},
   };
   return kFactories;
 }
@@ -25,13 +83,27 @@ std::vector<std::string> backendNames() {
   return names;
 }
 
-std::unique_ptr<Backend> makeBackend(const std::string& name) {
+std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
   std::string known;
   for (const auto& [candidate, factory] : factories()) {
-    if (candidate == name) return factory();
+    if (candidate == options.name) return factory(options);
     known += (known.empty() ? "" : ", ") + candidate;
   }
-  throw InputError("unknown backend '" + name + "'; expected one of: " + known);
+  throw InputError("unknown backend '" + options.name + "'; expected one of: " + known);
+}
+
+std::unique_ptr<Backend> makeBackend(const std::string& name) {
+  BackendOptions options;
+  options.name = name;
+  return makeBackend(options);
+}
+
+vk::DataLayout parseLayout(const std::string& name) {
+  for (vk::DataLayout l :
+       {vk::DataLayout::kAuto, vk::DataLayout::kChannel, vk::DataLayout::kInterleaved}) {
+    if (name == vk::layoutName(l)) return l;
+  }
+  throw InputError("unknown layout '" + name + "'; expected one of: auto, channel, interleaved");
 }
 
 Model modelFromOptions(const std::string& tablesDir, const std::string& rangesFile,

@@ -1,23 +1,44 @@
 #pragma once
-// What the shared CLI options choose: the backend (`--backend NAME`; adding one is a line in
-// backend_choice.cpp) and the model (`--tables DIR --ranges FILE --caricature K`).
+// What the shared CLI options choose: the backend (`--backend NAME --device N --validate
+// --layout L`; adding one is a line in backend_choice.cpp) and the model (`--tables DIR
+// --ranges FILE --caricature K`), for every command that runs jobs (`apply`, `sweep`).
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "batch.h"
+#include "chunk_io.h"
 
 namespace facemote::cli {
 
+// How to make a backend: `--backend`, `--device`, `--validate`, `--layout`.
+struct BackendOptions {
+  // "auto" (vulkan when a device can be made, else cpu, saying so once through `notice`),
+  // "cpu" or "vulkan".
+  std::string name = "auto";
+  std::optional<std::uint32_t> device;             // `--device N` (vulkan)
+  bool validate = false;                           // validation layer; any message fails
+  vk::DataLayout layout = vk::DataLayout::kAuto;   // `--layout` (vulkan)
+  std::function<void(const std::string&)> notice;  // default: a line on stderr
+};
+
 // Names makeBackend accepts, in the order `--help` lists them.
 std::vector<std::string> backendNames();
-// The backend called `name`; throws InputError listing the known names otherwise.
+// The backend `options` name; throws InputError for an unknown name or a bad `--device`, and
+// VulkanError when "vulkan" was asked for and no device can be made. With `validate`, a run
+// throws (before handing over any further output) once the layer has reported anything.
+std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
+// makeBackend with only a name.
 std::unique_ptr<Backend> makeBackend(const std::string& name);
 // Tables from `tablesDir` (the defaults if empty), ranges from `rangesFile` (none if empty) with
 // the caricature factor (1 if absent). Throws InputError for bad files, a caricature below 1, or
 // a caricature without ranges.
 Model modelFromOptions(const std::string& tablesDir, const std::string& rangesFile,
                        std::optional<double> caricature);
+// Parses `--layout` ("auto", "channel", "interleaved"); throws InputError otherwise.
+vk::DataLayout parseLayout(const std::string& name);
 
 }  // namespace facemote::cli
