@@ -1,5 +1,6 @@
 // `facemote sweep CLIPS... -o DIR [--space LIST] [--weight LIST] [--time LIST] [--flow LIST]
-//  [--preset NAME ...] [--tables DIR] [--ranges FILE] [--caricature K] [--backend NAME]`:
+//  [--preset NAME ...] [--tables DIR] [--ranges FILE] [--caricature K]
+//  [--backend auto|cpu|vulkan] [--device N] [--validate] [--layout auto|channel|interleaved]`:
 // every clip under every parameter set, in one batch run, one file per job plus a manifest.
 // docs/sweep.md describes the names, the manifest and what happens on a failure.
 #include <algorithm>
@@ -31,7 +32,8 @@ struct SweepArgs {
   std::string tables;
   std::string ranges;
   std::optional<double> caricature;
-  std::string backend = "cpu";
+  BackendOptions backend;
+  std::string layout = "auto";
 };
 
 // Everything a sweep runs, decided and validated before anything is written.
@@ -145,7 +147,9 @@ class OutputWriter {
 };
 
 void runSweep(const SweepArgs& args) {
-  std::unique_ptr<Backend> backend = makeBackend(args.backend);
+  BackendOptions choice = args.backend;
+  choice.layout = parseLayout(args.layout);
+  std::unique_ptr<Backend> backend = makeBackend(choice);
   const Model model = modelFromOptions(args.tables, args.ranges, args.caricature);
   const SweepPlan plan = makePlan(args);
   validateJobs(plan.clips, plan.jobs, model);
@@ -194,7 +198,14 @@ void addSweepCommand(CLI::App& app) {
                   "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
   cmd->add_option("--ranges", args->ranges, "Movement ranges of the face model (facemote ranges)");
   cmd->add_option("--caricature", args->caricature, "Let movements exceed the ranges by K >= 1");
-  cmd->add_option("--backend", args->backend, "Backend: " + CLI::detail::join(backendNames()))
+  cmd->add_option("--backend", args->backend.name,
+                  "Backend: " + CLI::detail::join(backendNames()) +
+                      " (auto: vulkan when a device can be made, else cpu)")
+      ->capture_default_str();
+  cmd->add_option("--device", args->backend.device, "Vulkan device index (facemote devices)");
+  cmd->add_flag("--validate", args->backend.validate,
+                "Vulkan validation layer on; any message fails the sweep");
+  cmd->add_option("--layout", args->layout, "Vulkan data layout: auto, channel or interleaved")
       ->capture_default_str();
   cmd->callback([args] { runSweep(*args); });
 }
