@@ -14,7 +14,8 @@
 //
 // Before timing, the Vulkan outputs of a sample of jobs are checked against the CPU reference
 // (every affected value within 1 count once rounded); a mismatch aborts. Options: --quick (tiny
-// workloads, one iteration each: a smoke run that checks, for CI), plus every --benchmark_* flag.
+// workloads, one iteration each: a smoke run that checks, for CI), --device N, --layout NAME
+// (auto, channel, interleaved; as `facemote sweep`), plus every --benchmark_* flag.
 // Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
 #include <benchmark/benchmark.h>
 
@@ -26,6 +27,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@
 #include "fap_io.h"
 #include "fap_table.h"
 #include "synth.h"
+#include "vulkan_backend.h"
 
 namespace facemote::bench {
 namespace {
@@ -250,10 +253,26 @@ bool takeFlag(int& argc, char** argv, const char* flag) {
   return false;
 }
 
+// The value after `flag`, removed from argv with it; empty when absent.
+std::optional<std::string> takeValue(int& argc, char** argv, const char* flag) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], flag) == 0) {
+      std::string value = argv[i + 1];
+      std::copy(argv + i + 2, argv + argc, argv + i);
+      argc -= 2;
+      return value;
+    }
+  }
+  return std::nullopt;
+}
+
 // The Vulkan backend from the CLI's factory, or null with the reason printed.
-std::unique_ptr<Backend> makeVulkan() {
+std::unique_ptr<Backend> makeVulkan(const cli::BackendOptions& options) {
   try {
-    return cli::makeBackend("vulkan");
+    std::unique_ptr<Backend> backend = cli::makeBackend(options);
+    if (const auto* v = dynamic_cast<const vk::VulkanBackend*>(backend.get()))
+      std::printf("vulkan backend: layout %s\n", vk::layoutName(v->layout()));
+    return backend;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modifier/vulkan: not available, its arm is skipped: %s\n", e.what());
     return nullptr;
@@ -268,8 +287,12 @@ int main(int argc, char** argv) {
   using namespace facemote::bench;
   try {
     const bool quick = takeFlag(argc, argv, "--quick");
+    cli::BackendOptions options;
+    options.name = "vulkan";
+    if (auto device = takeValue(argc, argv, "--device")) options.device = std::stoul(*device);
+    if (auto layout = takeValue(argc, argv, "--layout")) options.layout = cli::parseLayout(*layout);
     benchmark::Initialize(&argc, argv);
-    const vk::Context context;
+    const vk::Context context(vk::ContextOptions{false, options.device, {}});
     std::printf("device [%u] %s, driver %s %s%s\n", context.info().index,
                 context.info().name.c_str(), context.info().driverName.c_str(),
                 context.info().driverInfo.c_str(), quick ? " (--quick: tiny sizes)" : "");
@@ -278,7 +301,7 @@ int main(int argc, char** argv) {
         makeWorkload("W1", realClips(), quick ? 8 : 1000),
         makeWorkload("W2", longClips(quick ? 2 : 16, quick ? 2000 : 100000), quick ? 2 : 16)};
     CpuBackend cpu;
-    std::unique_ptr<Backend> vulkan = makeVulkan();
+    std::unique_ptr<Backend> vulkan = makeVulkan(options);
     for (const Workload& w : workloads) {
       if (vulkan && !checkOnce(*vulkan, w, model)) {
         std::fprintf(stderr,
