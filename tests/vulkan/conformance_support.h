@@ -71,6 +71,7 @@ inline ChannelTolerance channelTolerance(const Clip& clip, int fap, const Effort
 struct ErrorStats {
   double maxAbs = 0, maxRel = 0, sumAbs = 0, maxRatio = 0;  // ratio: error / tolerance
   std::uint64_t samples = 0, failures = 0, integerDiffs = 0, integerDiffsOver1 = 0;
+  std::uint64_t integerDiffsNearHalf = 0;  // the reference within 1e-3 of a half-integer
   std::string worst, firstFailure;
 
   void add(const ErrorStats& o) {
@@ -81,6 +82,7 @@ struct ErrorStats {
     failures += o.failures;
     integerDiffs += o.integerDiffs;
     integerDiffsOver1 += o.integerDiffsOver1;
+    integerDiffsNearHalf += o.integerDiffsNearHalf;
     if (o.maxRatio > maxRatio) worst = o.worst;
     maxRatio = std::max(maxRatio, o.maxRatio);
     if (firstFailure.empty()) firstFailure = o.firstFailure;
@@ -88,9 +90,10 @@ struct ErrorStats {
   std::string summary() const {
     std::ostringstream s;
     s << samples << " samples: max abs " << maxAbs << ", mean abs "
-      << (samples ? sumAbs / samples : 0) << ", max rel " << maxRel << ", max error/tolerance "
-      << maxRatio << ", written integers differing " << integerDiffs
-      << " (by more than 1: " << integerDiffsOver1 << "); worst: " << worst;
+      << (samples ? sumAbs / samples : 0) << ", max rel (|ref| >= 1) " << maxRel
+      << ", max error/tolerance " << maxRatio << ", written integers differing " << integerDiffs
+      << " (near a half: " << integerDiffsNearHalf << ", by more than 1: " << integerDiffsOver1
+      << "); worst: " << worst;
     return s.str();
   }
 };
@@ -113,8 +116,10 @@ inline ErrorStats compareClips(const std::string& name, const Clip& input, const
           std::llabs(writtenInteger(ref.value(f, fap)) - writtenInteger(gpu.value(f, fap)));
       st.integerDiffs += di != 0;
       st.integerDiffsOver1 += di > 1;
+      const double frac = std::abs(e) - std::floor(std::abs(e));
+      st.integerDiffsNearHalf += di != 0 && std::abs(frac - 0.5) < 1e-3;
       st.maxAbs = std::max(st.maxAbs, abs);
-      if (e != 0) st.maxRel = std::max(st.maxRel, abs / std::abs(e));
+      if (std::abs(e) >= 1) st.maxRel = std::max(st.maxRel, abs / std::abs(e));  // >= 1 unit
       st.sumAbs += abs;
       ++st.samples;
       const auto where = [&] {
