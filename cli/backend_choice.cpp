@@ -1,6 +1,8 @@
 #include "backend_choice.h"
 
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
 #include <utility>
 
 #include "error.h"
@@ -96,6 +98,19 @@ std::unique_ptr<Backend> makeBackend(const std::string& name) {
   BackendOptions options;
   options.name = name;
   return makeBackend(options);
+}
+
+void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
+  cmd.add_option("--backend", options.name,
+                 "Backend: " + CLI::detail::join(backendNames()) +
+                     " (auto: vulkan when a device can be made, else cpu)")
+      ->capture_default_str();
+  cmd.add_option("--device", options.device, "Vulkan device index (facemote devices)");
+  cmd.add_flag("--validate", options.validate,
+               "Vulkan validation layer on; any message fails the command");
+  cmd.add_option_function<std::string>(
+      "--layout", [&options](const std::string& name) { options.layout = parseLayout(name); },
+      "Vulkan data layout: auto (default), channel or interleaved");
 }
 
 vk::DataLayout parseLayout(const std::string& name) {

@@ -12,6 +12,10 @@
 #include "batch.h"
 #include "chunk_io.h"
 
+namespace CLI {
+class App;
+}
+
 namespace facemote::cli {
 
 // How to make a backend: `--backend`, `--device`, `--validate`, `--layout`.
@@ -38,6 +42,9 @@ std::unique_ptr<Backend> makeBackend(const std::string& name);
 // a caricature without ranges.
 Model modelFromOptions(const std::string& tablesDir, const std::string& rangesFile,
                        std::optional<double> caricature);
+// Adds --backend, --device, --validate and --layout to `cmd`, filling `options` (which must
+// outlive the parse); every command that runs jobs uses the same flags.
+void addBackendOptions(CLI::App& cmd, BackendOptions& options);
 // Parses `--layout` ("auto", "channel", "interleaved"); throws InputError otherwise.
 vk::DataLayout parseLayout(const std::string& name);
 

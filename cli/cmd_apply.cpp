@@ -22,7 +22,6 @@ struct ApplyArgs {
   std::string ranges;
   std::optional<double> caricature;
   BackendOptions backend;
-  std::string layout = "auto";
 };
 
 Effort effortFrom(const ApplyArgs& args) {
@@ -45,9 +44,7 @@ void refuseOverwritingInput(const std::string& input, const std::string& output)
 
 void runApply(const ApplyArgs& args) {
   const Effort effort = effortFrom(args);
-  BackendOptions choice = args.backend;
-  choice.layout = parseLayout(args.layout);
-  std::unique_ptr<Backend> backend = makeBackend(choice);
+  std::unique_ptr<Backend> backend = makeBackend(args.backend);
   refuseOverwritingInput(args.input, args.output);
   const Model model = modelFromOptions(args.tables, args.ranges, args.caricature);
   const std::vector<Clip> clips{readFap(args.input)};
@@ -75,15 +72,7 @@ void addApplyCommand(CLI::App& app) {
                   "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
   cmd->add_option("--ranges", args->ranges, "Movement ranges of the face model (facemote ranges)");
   cmd->add_option("--caricature", args->caricature, "Let movements exceed the ranges by K >= 1");
-  cmd->add_option("--backend", args->backend.name,
-                  "Backend: " + CLI::detail::join(backendNames()) +
-                      " (auto: vulkan when a device can be made, else cpu)")
-      ->capture_default_str();
-  cmd->add_option("--device", args->backend.device, "Vulkan device index (facemote devices)");
-  cmd->add_flag("--validate", args->backend.validate,
-                "Vulkan validation layer on; any message fails the command");
-  cmd->add_option("--layout", args->layout, "Vulkan data layout: auto, channel or interleaved")
-      ->capture_default_str();
+  addBackendOptions(*cmd, args->backend);
   cmd->callback([args] { runApply(*args); });
 }
 
