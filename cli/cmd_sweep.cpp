@@ -80,7 +80,9 @@ void checkOutputDirectory(const std::string& dir, const std::vector<std::string>
   }
   const fs::path root = fs::canonical(dir, ec);
   for (const std::string& input : inputs) {
-    if (!ec && isInside(fs::weakly_canonical(input), root)) {
+    std::error_code inputEc;
+    const fs::path file = fs::weakly_canonical(input, inputEc);
+    if (!ec && !inputEc && isInside(file, root)) {
       throw InputError(input, 0, "is inside the output directory; refusing to sweep into it");
     }
   }
