@@ -33,7 +33,6 @@ struct SweepArgs {
   std::string ranges;
   std::optional<double> caricature;
   BackendOptions backend;
-  std::string layout = "auto";
 };
 
 // Everything a sweep runs, decided and validated before anything is written.
@@ -149,9 +148,7 @@ class OutputWriter {
 };
 
 void runSweep(const SweepArgs& args) {
-  BackendOptions choice = args.backend;
-  choice.layout = parseLayout(args.layout);
-  std::unique_ptr<Backend> backend = makeBackend(choice);
+  std::unique_ptr<Backend> backend = makeBackend(args.backend);
   const Model model = modelFromOptions(args.tables, args.ranges, args.caricature);
   const SweepPlan plan = makePlan(args);
   validateJobs(plan.clips, plan.jobs, model);
@@ -200,15 +197,7 @@ void addSweepCommand(CLI::App& app) {
                   "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
   cmd->add_option("--ranges", args->ranges, "Movement ranges of the face model (facemote ranges)");
   cmd->add_option("--caricature", args->caricature, "Let movements exceed the ranges by K >= 1");
-  cmd->add_option("--backend", args->backend.name,
-                  "Backend: " + CLI::detail::join(backendNames()) +
-                      " (auto: vulkan when a device can be made, else cpu)")
-      ->capture_default_str();
-  cmd->add_option("--device", args->backend.device, "Vulkan device index (facemote devices)");
-  cmd->add_flag("--validate", args->backend.validate,
-                "Vulkan validation layer on; any message fails the sweep");
-  cmd->add_option("--layout", args->layout, "Vulkan data layout: auto, channel or interleaved")
-      ->capture_default_str();
+  addBackendOptions(*cmd, args->backend);
   cmd->callback([args] { runSweep(*args); });
 }
 
