@@ -13,4 +13,5 @@ target_include_directories(facemote_bench_modifier PRIVATE "${PROJECT_SOURCE_DIR
 target_link_libraries(facemote_bench_modifier PRIVATE facemote_vulkan facemote_core benchmark::benchmark)
 target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
 add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)
-set_tests_properties(bench.smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# No skip code: CI has lavapipe, so a missing Vulkan device fails the smoke run like any test.
+set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
