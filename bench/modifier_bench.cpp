@@ -15,7 +15,10 @@
 // Before timing, the Vulkan outputs of a sample of jobs are checked against the CPU reference
 // (every affected value within 1 count once rounded); a mismatch aborts. Options: --quick (tiny
 // workloads, one iteration each: a smoke run that checks, for CI), --device N, --layout NAME
-// (auto, channel, interleaved; as `facemote sweep`), plus every --benchmark_* flag.
+// (auto, channel, interleaved; as `facemote sweep`), --profile (the Vulkan arm with per-stage
+// GPU timestamps: a table of where its time went after each of its benchmarks; with it,
+// --workgroup N sets the passes' workgroup size), --w2-frames N (W2's clip length), plus every
+// --benchmark_* flag.
 // Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
 #include <benchmark/benchmark.h>
 
@@ -184,12 +187,32 @@ double timedRun(Backend& backend, const Workload& w, const Model& model) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The profile of a profiled Vulkan backend's runs, per stage, in ms per run and as a share of
+// the wall time `seconds` (summed over `runs`).
+void printProfile(const vk::StageProfile& p, const std::string& name, double seconds, double runs) {
+  const double wallMs = 1e3 * seconds / runs;
+  std::printf("profile %s: %.0f ms a run, %llu chunks a run\n", name.c_str(), wallMs,
+              static_cast<unsigned long long>(static_cast<double>(p.chunks) / runs));
+  auto row = [&](const char* stage, double ns) {
+    const double ms = ns * 1e-6 / runs;
+    std::printf("  %-26s %10.1f ms %6.1f %%\n", stage, ms, 100 * ms / wallMs);
+  };
+  for (int s = 0; s < vk::kPassKinds; ++s)
+    row(vk::passName(s), p.gpuNs[static_cast<std::size_t>(s)]);
+  row("upload/pack (host)", p.packNs);
+  row("download/unpack (host)", p.unpackNs);
+  row("submit overhead", p.submitNs - p.gpuTotalNs());
+  row("rest (planning, sink)", seconds * 1e9 - p.packNs - p.unpackNs - p.submitNs);
+}
+
 void registerModifier(Backend& backend, const Workload& w, const Model& model, bool quick) {
   const std::string key = backend.name() + "/" + w.name;
   const std::string name = "modifier/" + key + "/Jobs[" + std::to_string(w.jobs.size()) +
                            "]/Frames[" + std::to_string(w.meanFrames) + "]";
   auto* b = benchmark::RegisterBenchmark(
       name.c_str(), [&backend, &w, &model, key](benchmark::State& state) {
+        auto* profiled = dynamic_cast<vk::VulkanBackend*>(&backend);
+        if (profiled) profiled->resetProfile();
         double seconds = 0;
         for (auto _ : state) {
           const double s = timedRun(backend, w, model);
@@ -197,6 +220,8 @@ void registerModifier(Backend& backend, const Workload& w, const Model& model, b
           seconds += s;
         }
         const double iterations = static_cast<double>(state.iterations());
+        if (profiled && profiled->profile().chunks > 0)
+          printProfile(profiled->profile(), key, seconds, iterations);
         const double samplesPerSecond = w.samples * iterations / seconds;
         rates()[key] = samplesPerSecond;
         state.SetBytesProcessed(static_cast<std::int64_t>(8 * w.samples * iterations));
@@ -266,10 +291,22 @@ std::optional<std::string> takeValue(int& argc, char** argv, const char* flag) {
   return std::nullopt;
 }
 
-// The Vulkan backend from the CLI's factory, or null with the reason printed.
-std::unique_ptr<Backend> makeVulkan(const cli::BackendOptions& options) {
+// The Vulkan backend from the CLI's factory (with `profile`, made directly with profiling on),
+// or null with the reason printed.
+std::unique_ptr<Backend> makeVulkan(const cli::BackendOptions& options, bool profile,
+                                    std::optional<std::uint32_t> workgroup) {
   try {
-    std::unique_ptr<Backend> backend = cli::makeBackend(options);
+    std::unique_ptr<Backend> backend;
+    if (profile) {
+      vk::VulkanOptions v;
+      v.context.deviceIndex = options.device;
+      v.layout = options.layout;
+      v.profile = true;
+      if (workgroup) v.workgroupSize = *workgroup;
+      backend = std::make_unique<vk::VulkanBackend>(v);
+    } else {
+      backend = cli::makeBackend(options);
+    }
     if (const auto* v = dynamic_cast<const vk::VulkanBackend*>(backend.get()))
       std::printf("vulkan backend: layout %s\n", vk::layoutName(v->layout()));
     return backend;
@@ -287,6 +324,11 @@ int main(int argc, char** argv) {
   using namespace facemote::bench;
   try {
     const bool quick = takeFlag(argc, argv, "--quick");
+    const bool profile = takeFlag(argc, argv, "--profile");
+    std::optional<std::uint32_t> workgroup;
+    if (auto wg = takeValue(argc, argv, "--workgroup")) workgroup = std::stoul(*wg);
+    int w2Frames = quick ? 2000 : 100000;
+    if (auto frames = takeValue(argc, argv, "--w2-frames")) w2Frames = std::stoi(*frames);
     cli::BackendOptions options;
     options.name = "vulkan";
     if (auto device = takeValue(argc, argv, "--device")) options.device = std::stoul(*device);
@@ -299,9 +341,9 @@ int main(int argc, char** argv) {
     const Model model{defaultTables(), std::nullopt};
     const std::vector<Workload> workloads{
         makeWorkload("W1", realClips(), quick ? 8 : 1000),
-        makeWorkload("W2", longClips(quick ? 2 : 16, quick ? 2000 : 100000), quick ? 2 : 16)};
+        makeWorkload("W2", longClips(quick ? 2 : 16, w2Frames), quick ? 2 : 16)};
     CpuBackend cpu;
-    std::unique_ptr<Backend> vulkan = makeVulkan(options);
+    std::unique_ptr<Backend> vulkan = makeVulkan(options, profile, workgroup);
     for (const Workload& w : workloads) {
       if (vulkan && !checkOnce(*vulkan, w, model)) {
         std::fprintf(stderr,

@@ -90,7 +90,8 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
     }
     const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
     const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
-    work.sustainSteps = std::max(work.sustainSteps, passes + passes % 2);
+    const std::uint32_t groups = (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
+    work.sustainSteps = std::max(work.sustainSteps, groups + groups % 2);
   }
   mask.analyze = mask.free || mask.quick;
   return work;

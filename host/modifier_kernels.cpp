@@ -26,6 +26,12 @@ ComputePipeline makePass(const Context& context, std::span<const std::uint32_t> 
 
 }  // namespace
 
+const char* passName(int pass) {
+  static constexpr const char* kNames[kPassKinds] = {"modulate", "analyze", "free",
+                                                     "quick",    "sustain", "clamp"};
+  return pass >= 0 && pass < kPassKinds ? kNames[pass] : "?";
+}
+
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize)
     : context_(&context), pipelines_{makePass(context, kModulateSpv, workgroupSize),
                                      makePass(context, kAnalyzeSpv, workgroupSize),
@@ -36,13 +42,13 @@ ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroup
 
 void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
                                     std::uint32_t parts, std::uint32_t step, std::uint32_t cost,
-                                    const ChunkWork& work) const {
-  if (cost > kLoopBudget) {
+                                    std::uint32_t extra, const ChunkWork& work) const {
+  if (std::uint64_t{cost} * (extra + 1) > kLoopBudget) {
     throw InputError("the time threshold spans " + std::to_string(cost) +
                      " frames, more than one shader invocation may loop over (" +
                      std::to_string(kLoopBudget) + ")");
   }
-  const std::uint32_t window = kLoopBudget / cost;
+  const std::uint32_t window = kLoopBudget / cost - extra;
   const std::uint32_t local = pipelines_[pass].workgroupSize();
   const Grid grid = gridFor(groupCount(std::uint64_t{parts} * gpu::kChannels, local),
                             context_->info().maxWorkGroupCount);
@@ -57,11 +63,16 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
 }
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-                             const ChunkWork& work) const {
+                             const ChunkWork& work, const TimestampPool* marks) const {
   const PassMask& m = work.mask;
   const std::array<bool, kPassCount> run{true, m.analyze, m.free, m.quick, m.sustain, m.clamp};
+  if (marks) {
+    commands.resetTimestamps(*marks, 0, kPassMarks);
+    commands.writeTimestamp(*marks, 0);
+  }
   bool first = true;
   for (int p = 0; p < kPassCount; ++p) {
+    if (marks && p > 0) commands.writeTimestamp(*marks, static_cast<std::uint32_t>(p));
     if (!run[p]) continue;
     const auto pass = static_cast<Pass>(p);
     const std::uint32_t steps = pass == kSustain ? work.sustainSteps : 1;
@@ -72,10 +83,17 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       first = false;
       // Back-edges a frame costs: lavapipe counts n + 1 for a loop of n iterations (the exit
       // test is one more trip), so analyze's window loop costs taps + 1, plus the frame loop's.
-      const std::uint32_t cost = pass == kAnalyze ? work.analyzeTaps + 2 : 1;
-      recordWindows(commands, set, pass, parts, step, cost, work);
+      // sustain.comp's cascade runs kSustainFuse + 2 a step, and up to 6 * kSustainFuse steps
+      // more than its window: the halo of 2 * kSustainFuse each side, and 2 a stage to drain.
+      const bool sustain = pass == kSustain;
+      const std::uint32_t cost = pass == kAnalyze ? work.analyzeTaps + 2
+                                 : sustain        ? gpu::kSustainFuse + 2
+                                                  : 1;
+      const std::uint32_t extra = sustain ? 6 * gpu::kSustainFuse : 0;
+      recordWindows(commands, set, pass, parts, step, cost, extra, work);
     }
   }
+  if (marks) commands.writeTimestamp(*marks, kPassCount);
 }
 
 }  // namespace facemote::vk

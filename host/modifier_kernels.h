@@ -7,6 +7,7 @@
 #include "context.h"
 #include "descriptor.h"
 #include "pipeline.h"
+#include "timestamp.h"
 
 namespace facemote::vk {
 
@@ -24,12 +25,20 @@ struct ChunkWork {
   PassMask mask;
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
-  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: box passes + copy back, at most
+  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups of box passes + copy back
 };
 
 // Loop iterations one invocation may run in one dispatch: lavapipe ends an invocation silently
 // after 65535 (shaders/modifier_layout.h, PassConstants); the margin covers channelFunction.
 inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
+
+// The passes in the order they run; a profile's GPU times are indexed by them.
+enum class PassKind { kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp };
+inline constexpr int kPassKinds = 6;
+// "modulate", "analyze", "free", "quick", "sustain", "clamp".
+const char* passName(int pass);
+// Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
+inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
 // The pipelines, built once per device. All six share one descriptor layout: bindings 0 input,
 // 1 output, 2 envelope, 3 jobs, 4 stats, 5 model (shaders/modifier_common.glsl).
@@ -41,17 +50,21 @@ class ModifierKernels {
   const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
   // Records every needed pass over `parts` job parts, in the order M, A, F, T(Quick),
   // T(Sustained), C, each in frame windows within kLoopBudget, with a barrier between dependent
-  // dispatches. Throws InputError when one frame alone needs more than the budget.
+  // dispatches. With `marks`, resets it and writes mark 0 before the passes and mark p + 1
+  // after pass kind p (run or skipped). Throws InputError when one frame alone needs more than
+  // the budget.
   void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-              const ChunkWork& work) const;
+              const ChunkWork& work, const TimestampPool* marks = nullptr) const;
 
  private:
   enum Pass { kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
+  static_assert(kPassCount == kPassKinds);
 
-  // Dispatches `pass` over every window of `work.frames` frames at `cost` iterations a frame.
+  // Dispatches `pass` over every window of `work.frames` frames at `cost` iterations a frame,
+  // each window also running `extra` frames' worth of iterations (a halo, a pipeline's drain).
   void recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
                      std::uint32_t parts, std::uint32_t step, std::uint32_t cost,
-                     const ChunkWork& work) const;
+                     std::uint32_t extra, const ChunkWork& work) const;
 
   const Context* context_;
   std::array<ComputePipeline, kPassCount> pipelines_;

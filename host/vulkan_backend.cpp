@@ -1,7 +1,9 @@
 #include "vulkan_backend.h"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,14 +29,25 @@ ChunkCapacity capacityOf(const BatchPlan& plan) {
           std::max<std::uint64_t>(plan.maxOutputFloats, 1), std::max(plan.maxParts, 1u)};
 }
 
+// Nanoseconds since `start`.
+double nsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
+
+double StageProfile::gpuTotalNs() const {
+  return std::accumulate(gpuNs.begin(), gpuNs.end(), 0.0);
+}
 
 // One run(): the plan, the buffers it runs in and the outputs of jobs split across chunks.
 class VulkanBackend::Run {
  public:
   Run(const VulkanBackend& backend, std::span<const Clip> clips, std::span<const Job> jobs,
-      const Model& model)
-      : backend_(backend), clips_(clips), jobs_(jobs), model_(model) {}
+      const Model& model, StageProfile* profile)
+      : backend_(backend), clips_(clips), jobs_(jobs), model_(model), profile_(profile) {
+    if (profile_) marks_.emplace(*backend.context_, kPassMarks);
+  }
 
   // Plans the jobs that are not neutral and allocates the buffers; on a failed allocation plans
   // again with chunks half the size, down to the smallest chunk the longest clip allows.
@@ -79,28 +92,48 @@ class VulkanBackend::Run {
  private:
   void submit(CommandBuffer& commands, const DescriptorSet& set, const Chunk& chunk) {
     const DataLayout layout = backend_.layout_;
+    auto start = std::chrono::steady_clock::now();
     writeInputs(chunk, clips_, layout, buffers_->inputs());
     writeJobs(chunk, clips_, jobs_, model_, layout, buffers_->jobs());
+    if (profile_) profile_->packNs += nsSince(start);
     const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
     commands.begin();
     buffers_->recordUpload(commands, chunk.inputFloats, parts);
-    backend_.kernels_.record(commands, set, parts, chunkWork(chunk, clips_, jobs_, model_));
+    backend_.kernels_.record(commands, set, parts, chunkWork(chunk, clips_, jobs_, model_),
+                             marks_ ? &*marks_ : nullptr);
     buffers_->recordDownload(commands, chunk.outputFloats);
     commands.end();
+    start = std::chrono::steady_clock::now();
     commands.submitAndWait();
     buffers_->invalidateOutputs(chunk.outputFloats);
+    if (profile_) addGpuTimes(nsSince(start));
+  }
+
+  // Adds the chunk's per-pass GPU times (its timestamp marks) and its submit-to-wait time.
+  void addGpuTimes(double submitNs) {
+    const std::vector<std::uint64_t> ticks = marks_->ticks();
+    for (int p = 0; p < kPassKinds; ++p) {
+      profile_->gpuNs[static_cast<std::size_t>(p)] += marks_->elapsedNs(
+          ticks[static_cast<std::size_t>(p)], ticks[static_cast<std::size_t>(p) + 1]);
+    }
+    profile_->submitNs += submitNs;
+    ++profile_->chunks;
   }
 
   void deliver(const Chunk& chunk, const JobSink& sink) {
+    double unpackNs = 0;
     for (const JobPart& part : chunk.parts) {
+      const auto start = std::chrono::steady_clock::now();
       auto it = pending_.find(part.job);
       if (it == pending_.end()) it = pending_.emplace(part.job, clips_[jobs_[part.job].clip]).first;
       readPart(part, backend_.layout_, buffers_->outputs(), it->second);
+      unpackNs += nsSince(start);
       if (part.lastOfJob) {
         sink(part.job, it->second);
         pending_.erase(it);
       }
     }
+    if (profile_) profile_->unpackNs += unpackNs;
   }
 
   const VulkanBackend& backend_;
@@ -110,6 +143,8 @@ class VulkanBackend::Run {
   BatchPlan plan_;
   std::optional<ChunkBuffers> buffers_;
   std::map<std::size_t, Clip> pending_;  // outputs of jobs whose parts are not all done
+  StageProfile* profile_;                // null unless profiling
+  std::optional<TimestampPool> marks_;   // the chunk's pass marks, when profiling
 };
 
 VulkanBackend::VulkanBackend(const VulkanOptions& options)
@@ -147,7 +182,7 @@ void VulkanBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, 
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
-  Run run(*this, clips, jobs, model);
+  Run run(*this, clips, jobs, model, options_.profile ? &profile_ : nullptr);
   if (!todo.empty()) run.prepare(todo);
   // Neutral is the identity, bit for bit (docs/algorithm.md): no device work.
   for (std::size_t j = 0; j < jobs.size(); ++j) {

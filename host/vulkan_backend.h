@@ -1,6 +1,7 @@
 #pragma once
 // The Vulkan backend: every (clip x parameter set) job of a batch on one device, in chunks that
 // fit its limits, one dispatch per pass per chunk (docs/vulkan.md, "The modifier backend").
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -22,6 +23,18 @@ struct VulkanOptions {
   std::uint64_t maxChunkBytes = 32u << 20;  // per binding, below the device's own limits
   std::uint32_t maxPartsPerChunk = 16384;   // job parts (x 51 invocations) per chunk
   std::uint32_t workgroupSize = 64;
+  bool profile = false;  // per-stage GPU timestamps and host times, into VulkanBackend::profile()
+};
+
+// Where a profiled backend's time went, summed over the runs since the last resetProfile().
+struct StageProfile {
+  std::array<double, kPassKinds> gpuNs{};  // per pass kind (passName), all chunks
+  double packNs = 0;    // host: writing inputs and JobDescs into the mapped buffers
+  double submitNs = 0;  // host wall time from submit to the fence wait's return
+  double unpackNs = 0;  // host: reading outputs back into clips (the sink excluded)
+  std::uint64_t chunks = 0;
+  // GPU time of all passes; submitNs minus this is the submission's overhead.
+  double gpuTotalNs() const;
 };
 
 class VulkanBackend final : public Backend {
@@ -46,6 +59,9 @@ class VulkanBackend final : public Backend {
   // The chunk limits from the options and the device's maxStorageBufferRange and
   // maxMemoryAllocationSize.
   PlanLimits limits() const;
+  // The profile (all zero unless options.profile), and resetting it.
+  const StageProfile& profile() const { return profile_; }
+  void resetProfile() { profile_ = {}; }
 
  private:
   class Run;
@@ -55,6 +71,7 @@ class VulkanBackend final : public Backend {
   VulkanOptions options_;
   DataLayout layout_;
   ModifierKernels kernels_;
+  StageProfile profile_;
 };
 
 }  // namespace facemote::vk

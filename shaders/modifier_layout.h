@@ -51,6 +51,12 @@ struct JobDesc {
   float cyclesLo[3];
 };
 
+// Box passes one sustain.comp dispatch runs as a register cascade (one stage per pass), and the
+// frames of halo it reads on each side of its window: each stage narrows what is exact by at
+// most 2 frames per side.
+FM_CONST uint kSustainFuse = 6;
+FM_CONST uint kSustainHalo = 2 * kSustainFuse;
+
 // Per (job, channel) results of the modulation pass that later passes need.
 struct ChannelStats {
   float peak;  // max |y|
@@ -87,7 +93,7 @@ struct PassConstants {
   uint jobCount;    // JobDescs (job parts) in this dispatch; invocation i serves part i / kChannels
   uint frameBegin;  // the frame window of this dispatch
   uint frameEnd;
-  uint step;        // sustain.comp: the box pass this dispatch runs (0-based); else 0
+  uint step;        // sustain.comp: the group of kSustainFuse box passes it runs (0-based); else 0
 };
 
 #ifdef __cplusplus
