@@ -31,6 +31,7 @@ struct InputSlice {
   std::uint32_t firstChannel = 0;
   std::uint32_t channels = 0;
   std::uint64_t offset = 0;
+  bool operator==(const InputSlice&) const = default;
 };
 
 // One job part: its input slice (an index into Chunk::inputs) and its output at `offset` floats.

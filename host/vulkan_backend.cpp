@@ -20,6 +20,12 @@ DataLayout resolveLayout(DataLayout asked, const DeviceInfo& info) {
   return info.type == VK_PHYSICAL_DEVICE_TYPE_CPU ? DataLayout::kChannel : DataLayout::kInterleaved;
 }
 
+std::uint32_t resolveWorkgroup(std::uint32_t asked, const DeviceInfo& info) {
+  if (asked != 0) return asked;
+  const bool cpu = info.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  return cpu && info.subgroupSize != 0 ? info.subgroupSize : 64;
+}
+
 bool outOfMemory(const VulkanError& e) {
   return e.result() == VK_ERROR_OUT_OF_DEVICE_MEMORY || e.result() == VK_ERROR_OUT_OF_HOST_MEMORY;
 }
@@ -93,7 +99,12 @@ class VulkanBackend::Run {
   void submit(CommandBuffer& commands, const DescriptorSet& set, const Chunk& chunk) {
     const DataLayout layout = backend_.layout_;
     auto start = std::chrono::steady_clock::now();
-    writeInputs(chunk, clips_, layout, buffers_->inputs());
+    // Chunks are ordered by clip: a chunk whose inputs are the previous chunk's, at the same
+    // offsets, finds them in the buffer already (W2: one upload per clip, not per job).
+    if (chunk.inputs != written_) {
+      writeInputs(chunk, clips_, layout, buffers_->inputs());
+      written_ = chunk.inputs;
+    }
     writeJobs(chunk, clips_, jobs_, model_, layout, buffers_->jobs());
     if (profile_) profile_->packNs += nsSince(start);
     const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
@@ -143,6 +154,7 @@ class VulkanBackend::Run {
   BatchPlan plan_;
   std::optional<ChunkBuffers> buffers_;
   std::map<std::size_t, Clip> pending_;  // outputs of jobs whose parts are not all done
+  std::vector<InputSlice> written_;      // the input slices the input buffer holds
   StageProfile* profile_;                // null unless profiling
   std::optional<TimestampPool> marks_;   // the chunk's pass marks, when profiling
 };
@@ -152,13 +164,13 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options)
       context_(owned_.get()),
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),
-      kernels_(*context_, options.workgroupSize) {}
+      kernels_(*context_, resolveWorkgroup(options.workgroupSize, context_->info())) {}
 
 VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& options)
     : context_(&context),
       options_(options),
       layout_(resolveLayout(options.layout, context.info())),
-      kernels_(context, options.workgroupSize) {}
+      kernels_(context, resolveWorkgroup(options.workgroupSize, context.info())) {}
 
 VulkanBackend::~VulkanBackend() = default;
 

@@ -22,7 +22,9 @@ struct VulkanOptions {
   bool forceStaging = false;                // staging copies even where buffers are mapped
   std::uint64_t maxChunkBytes = 32u << 20;  // per binding, below the device's own limits
   std::uint32_t maxPartsPerChunk = 16384;   // job parts (x 51 invocations) per chunk
-  std::uint32_t workgroupSize = 64;
+  // 0: the subgroup size on CPU devices (lavapipe runs each workgroup on one thread, so small
+  // groups spread a chunk's few channels over its threads: W2 1.5x measured), else 64.
+  std::uint32_t workgroupSize = 0;
   bool profile = false;  // per-stage GPU timestamps and host times, into VulkanBackend::profile()
 };
 
