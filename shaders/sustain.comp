@@ -2,7 +2,8 @@
 // Step T, Sustained: the window-4 box filter applied rho = e * K times, the last pass fractional.
 // Dispatch `step` runs box passes [step * F, step * F + F) (F = kSustainFuse) of every part that
 // has them, as a cascade of F stages in registers: each stage keeps its last four inputs and hands
-// each output straight to the next, so a channel is read once and written once per dispatch.
+// each output straight to the next, so a channel is read once and written once per dispatch
+// (frames past the window's end are read again as the last one).
 // Dispatches go from one buffer into the other (output -> envelope on even steps, back on odd
 // ones; the envelope is free after Quick), so a step's frame windows are independent. A part
 // whose group count G is odd has its result in the envelope after step G - 1 and copies it back
@@ -26,56 +27,42 @@ void store(bool toOutput, uint at, float v) {
 }
 
 // Streams frames [s, e) through passes [first, first + stages) and writes frames [begin, end).
-// Stage k's taps are w0..w3[k]; got[k] counts what it has received, front pads included: a pass
-// averages taps f-2..f+1 when even (two front pads, one back) and f-1..f+2 when odd (one, two).
+// Stage k holds taps w0..w3[k] and at step t takes its input frame i = t - D (D: the lags of the
+// stages before it; a pass averages taps f-2..f+1 when even, lag 1, and f-1..f+2 when odd, lag 2)
+// and outputs frame i - lag. Before its first frame s a stage idles; at s it fills its front
+// taps with that frame (clamped edge); past e - 1 it repeats its last input (the other edge).
+// Branch-free per stage: the index decides, so every lane runs the same instructions.
 void cascade(JobDesc d, uint local, uint first, uint stages, float fraction, uint whole, bool odd,
              uint s, uint e, uint begin, uint end) {
   float w0[kSustainFuse], w1[kSustainFuse], w2[kSustainFuse], w3[kSustainFuse];
-  uint got[kSustainFuse];
-  for (uint k = 0u; k < kSustainFuse; ++k) got[k] = 0u;
-  uint total = (e - s) + 3u;  // elements each stage receives; it emits total - 3 outputs
-  uint next = s;              // the next frame stage 0 reads
-  uint emitted = 0u;          // outputs of the last stage so far: frames s, s + 1, ...
-  while (emitted < e - s) {
-    bool has = next < e;
-    float v = has ? source(odd, outIndex(d, local, next)) : 0.0;
-    next += has ? 1u : 0u;
-    bool upstreamDone = !has;  // stage 0's upstream is done once every frame has been read
+  int lags = 0;
+  for (uint k = 0u; k < kSustainFuse; ++k) {
+    w1[k] = 0.0;  // defined values for the idle steps (their outputs are never used)
+    w2[k] = 0.0;
+    w3[k] = 0.0;
+    if (k < stages) lags += ((first + k) & 1u) == 0u ? 1 : 2;
+  }
+  int start = int(s), last = int(e) - 1;
+  for (int t = start; t <= last + lags; ++t) {
+    float v = source(odd, outIndex(d, local, uint(min(t, last))));
+    int i = t;  // the frame v is, for the stage about to take it
     for (uint k = 0u; k < kSustainFuse; ++k) {
       if (k >= stages) continue;
       uint p = first + k;
       bool even = (p & 1u) == 0u;
-      bool push = has || (upstreamDone && got[k] > 0u && got[k] < total);
-      float x = has ? v : w3[k];  // a back pad repeats the last input
-      has = false;
-      if (push) {
-        if (got[k] == 0u) {
-          w1[k] = x;  // the front pads and the first input
-          w2[k] = x;
-          w3[k] = x;
-          got[k] = even ? 3u : 2u;
-        } else {
-          w0[k] = w1[k];
-          w1[k] = w2[k];
-          w2[k] = w3[k];
-          w3[k] = x;
-          got[k] += 1u;
-        }
-        if (got[k] >= 4u) {
-          float filtered = 0.25 * (((w0[k] + w1[k]) + w2[k]) + w3[k]);
-          float old = even ? w2[k] : w1[k];  // the tap at frame f itself
-          float weight = p < whole ? 1.0 : fraction;
-          v = weight == 1.0 ? filtered : (1.0 - weight) * old + weight * filtered;
-          has = true;
-        }
-      }
-      upstreamDone = got[k] >= total;
+      float x = i <= last ? v : w3[k];  // past the end: the last input again
+      bool fill = i == start;
+      w0[k] = w1[k];
+      w1[k] = fill ? x : w2[k];
+      w2[k] = fill ? x : w3[k];
+      w3[k] = x;
+      float filtered = 0.25 * (((w0[k] + w1[k]) + w2[k]) + w3[k]);
+      float old = even ? w2[k] : w1[k];  // the tap at frame f itself
+      float weight = p < whole ? 1.0 : fraction;
+      v = weight == 1.0 ? filtered : (1.0 - weight) * old + weight * filtered;
+      i -= even ? 1 : 2;  // the frame v is now: this stage's output
     }
-    if (has) {
-      uint f = s + emitted;
-      if (f >= begin && f < end) store(odd, outIndex(d, local, f), v);
-      emitted += 1u;
-    }
+    if (i >= int(begin) && i < int(end)) store(odd, outIndex(d, local, uint(i)), v);
   }
 }
 
