@@ -6,7 +6,14 @@ add_executable(facemote_core_tests ${core_tests} test_data.cpp)
 target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
 target_compile_definitions(facemote_core_tests PRIVATE
   FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60)
+# Under ASan, the core tests (which draw with cairo) suppress fontconfig's process-lifetime caches
+# (tests/lsan.supp). Matching a library needs full unwinding on malloc, which can deadlock
+# lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.
+set(lsan_env "")
+if(FACEMOTE_SANITIZE)
+  set(lsan_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0")
+endif()
+gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
 
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
 if(vulkan_tests)
@@ -23,3 +30,6 @@ foreach(script ${cli_tests})
   get_filename_component(name "${script}" NAME_WE)
   add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
 endforeach()
+if(FACEMOTE_SANITIZE AND TEST cli.plot)
+  set_tests_properties(cli.plot PROPERTIES ENVIRONMENT "${lsan_env}")
+endif()
