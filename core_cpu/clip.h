@@ -22,6 +22,11 @@ inline constexpr int kVisemeFields = 4;      // FAP 1: select1, select2, blend, 
 inline constexpr int kExpressionFields = 6;  // FAP 2: select1, intensity1, select2, intensity2,
                                              //        init_face, def
 
+// Fields a masked-in FAP has on a value line: 4 for FAP 1, 6 for FAP 2, 1 for every other.
+inline int fapFieldCount(int fap) {
+  return fap == 1 ? kVisemeFields : fap == 2 ? kExpressionFields : 1;
+}
+
 struct Clip {
   std::string version = "2.1";
   std::string name = "facemote";  // header name; may contain spaces when read
