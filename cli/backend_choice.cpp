@@ -121,8 +121,16 @@ vk::DataLayout parseLayout(const std::string& name) {
   throw InputError("unknown layout '" + name + "'; expected one of: auto, channel, interleaved");
 }
 
-Model modelFromOptions(const std::string& tablesDir, const std::string& rangesFile,
-                       std::optional<double> caricature) {
+void addModelOptions(CLI::App& cmd, ModelOptions& options) {
+  cmd.add_option("--tables", options.tablesDir,
+                 "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
+  cmd.add_option("--ranges", options.rangesFile,
+                 "Movement ranges of the face model (facemote ranges)");
+  cmd.add_option("--caricature", options.caricature, "Let movements exceed the ranges by K >= 1");
+}
+
+Model modelFromOptions(const ModelOptions& options) {
+  const auto& [tablesDir, rangesFile, caricature] = options;
   Model model{tablesDir.empty() ? defaultTables() : loadTables(tablesDir), std::nullopt};
   if (caricature && rangesFile.empty()) {
     throw InputError("--caricature needs --ranges (it scales the model's movement ranges)");

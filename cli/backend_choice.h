@@ -37,11 +37,18 @@ std::vector<std::string> backendNames();
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
 // makeBackend with only a name.
 std::unique_ptr<Backend> makeBackend(const std::string& name);
-// Tables from `tablesDir` (the defaults if empty), ranges from `rangesFile` (none if empty) with
-// the caricature factor (1 if absent). Throws InputError for bad files, a caricature below 1, or
-// a caricature without ranges.
-Model modelFromOptions(const std::string& tablesDir, const std::string& rangesFile,
-                       std::optional<double> caricature);
+// What the model options name: `--tables DIR`, `--ranges FILE`, `--caricature K`.
+struct ModelOptions {
+  std::string tablesDir;             // the defaults if empty
+  std::string rangesFile;            // no ranges if empty
+  std::optional<double> caricature;  // 1 if absent
+};
+// Adds --tables, --ranges and --caricature to `cmd`, filling `options` (which must outlive the
+// parse); every command that runs jobs uses the same flags.
+void addModelOptions(CLI::App& cmd, ModelOptions& options);
+// The model `options` name. Throws InputError for bad files, a caricature below 1, or a
+// caricature without ranges.
+Model modelFromOptions(const ModelOptions& options);
 // Adds --backend, --device, --validate and --layout to `cmd`, filling `options` (which must
 // outlive the parse); every command that runs jobs uses the same flags.
 void addBackendOptions(CLI::App& cmd, BackendOptions& options);

@@ -18,9 +18,7 @@ struct ApplyArgs {
   std::string output;
   std::optional<float> space, weight, time, flow;
   std::string preset;
-  std::string tables;
-  std::string ranges;
-  std::optional<double> caricature;
+  ModelOptions model;
   BackendOptions backend;
 };
 
@@ -46,7 +44,7 @@ void runApply(const ApplyArgs& args) {
   const Effort effort = effortFrom(args);
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
   refuseOverwritingInput(args.input, args.output);
-  const Model model = modelFromOptions(args.tables, args.ranges, args.caricature);
+  const Model model = modelFromOptions(args.model);
   const std::vector<Clip> clips{readFap(args.input)};
   const std::vector<Job> jobs{{0, effort}};
   backend->run(clips, jobs, model, [&](size_t, const Clip& out) { writeFap(out, args.output); });
@@ -68,10 +66,7 @@ void addApplyCommand(CLI::App& app) {
                                    std::tuple{"--flow", &args->flow, "-1 Free .. +1 Bound"}}) {
     cmd->add_option(flag, *value, help)->excludes(preset);
   }
-  cmd->add_option("--tables", args->tables,
-                  "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
-  cmd->add_option("--ranges", args->ranges, "Movement ranges of the face model (facemote ranges)");
-  cmd->add_option("--caricature", args->caricature, "Let movements exceed the ranges by K >= 1");
+  addModelOptions(*cmd, args->model);
   addBackendOptions(*cmd, args->backend);
   cmd->callback([args] { runApply(*args); });
 }

@@ -29,9 +29,7 @@ struct SweepArgs {
   std::string output;
   std::array<std::optional<std::string>, 4> lists;  // Effort order
   std::vector<std::string> presets;
-  std::string tables;
-  std::string ranges;
-  std::optional<double> caricature;
+  ModelOptions model;
   BackendOptions backend;
 };
 
@@ -149,7 +147,7 @@ class OutputWriter {
 
 void runSweep(const SweepArgs& args) {
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
-  const Model model = modelFromOptions(args.tables, args.ranges, args.caricature);
+  const Model model = modelFromOptions(args.model);
   const SweepPlan plan = makePlan(args);
   validateJobs(plan.clips, plan.jobs, model);
   createDirectories(args.output, plan);
@@ -193,10 +191,7 @@ void addSweepCommand(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->delimiter(',');
-  cmd->add_option("--tables", args->tables,
-                  "Directory with primary.json, secondary.json, constants.json (docs/tables.md)");
-  cmd->add_option("--ranges", args->ranges, "Movement ranges of the face model (facemote ranges)");
-  cmd->add_option("--caricature", args->caricature, "Let movements exceed the ranges by K >= 1");
+  addModelOptions(*cmd, args->model);
   addBackendOptions(*cmd, args->backend);
   cmd->callback([args] { runSweep(*args); });
 }
