@@ -21,9 +21,10 @@ ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity
       jobs_(context, capacity.parts * sizeof(gpu::JobDesc)),
       stats_(context, VkDeviceSize{capacity.parts} * gpu::kChannels * sizeof(gpu::ChannelStats)),
       model_(context, sizeof(gpu::ModelTables)) {
-  if (staging || !input_.mapped() || !output_.mapped() || !jobs_.mapped()) {
+  if (staging || !input_.mapped() || !output_.mapped() || !jobs_.mapped() || !stats_.mapped()) {
     stageIn_ = makeStage(context, input_.size(), kUploadMemory);
     stageJobs_ = makeStage(context, jobs_.size(), kUploadMemory);
+    stageStats_ = makeStage(context, stats_.size(), kUploadMemory);
     stageOut_ = makeStage(context, output_.size(), kReadbackMemory);
   }
   if (stageIn_ || !model_.mapped()) {
@@ -45,12 +46,15 @@ void ChunkBuffers::recordUpload(CommandBuffer& commands, std::uint64_t inputFloa
                                 std::uint32_t parts) const {
   const VkDeviceSize inBytes = inputFloats * kFloat;
   const VkDeviceSize jobBytes = VkDeviceSize{parts} * sizeof(gpu::JobDesc);
+  const VkDeviceSize statBytes = VkDeviceSize{parts} * gpu::kChannels * sizeof(gpu::ChannelStats);
   hostIn().flush(0, inBytes);
   hostJobs().flush(0, jobBytes);
+  hostStats().flush(0, statBytes);
   if (!stageIn_) return;  // the passes read the mapped device buffers the host just wrote
   commands.copy(*stageIn_, input_, inBytes);
   commands.copy(*stageJobs_, jobs_, jobBytes);
-  // Orders the staging copies' writes of input and jobs before the passes read them.
+  commands.copy(*stageStats_, stats_, statBytes);
+  // Orders the staging copies' writes of input, jobs and stats before the passes read them.
   commands.transferToCompute();
 }
 

@@ -33,10 +33,11 @@ class ChunkBuffers {
   // Where the host writes the chunk's inputs and job parts, and reads its outputs.
   std::span<float> inputs() const { return hostIn().as<float>(); }
   std::span<gpu::JobDesc> jobs() const { return hostJobs().as<gpu::JobDesc>(); }
+  std::span<gpu::ChannelStats> stats() const { return hostStats().as<gpu::ChannelStats>(); }
   std::span<const float> outputs() const { return hostOut().as<const float>(); }
 
-  // Flushes what the host wrote (the first `inputFloats` and `parts`) and, when staged, records
-  // the copies to the device buffers and the barrier before the passes.
+  // Flushes what the host wrote (the first `inputFloats`, and `parts` jobs and their stats) and,
+  // when staged, records the copies to the device buffers and the barrier before the passes.
   void recordUpload(CommandBuffer& commands, std::uint64_t inputFloats, std::uint32_t parts) const;
   // Records what makes the first `outputFloats` outputs readable by the host after the wait.
   void recordDownload(CommandBuffer& commands, std::uint64_t outputFloats) const;
@@ -49,11 +50,12 @@ class ChunkBuffers {
  private:
   const Buffer& hostIn() const { return stageIn_ ? *stageIn_ : input_; }
   const Buffer& hostJobs() const { return stageJobs_ ? *stageJobs_ : jobs_; }
+  const Buffer& hostStats() const { return stageStats_ ? *stageStats_ : stats_; }
   const Buffer& hostOut() const { return stageOut_ ? *stageOut_ : output_; }
 
   const Context* context_;
   Buffer input_, output_, envelope_, jobs_, stats_, model_;
-  std::optional<Buffer> stageIn_, stageJobs_, stageOut_;  // only when staged
+  std::optional<Buffer> stageIn_, stageJobs_, stageStats_, stageOut_;  // only when staged
 };
 
 }  // namespace facemote::vk

@@ -78,15 +78,18 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
     const Clip& clip = clips[jobs[part.job].clip];
     const auto frames = static_cast<std::uint32_t>(clip.frames);
     work.frames = std::max(work.frames, frames);
-    mask.free = mask.free || e.flow < 0;
-    mask.quick = mask.quick || e.time > 0;
-    mask.sustain = mask.sustain || e.time < 0;
     // The same float values the shaders see (JobDesc::radius, ::repeats).
     const gpu::JobDesc d = describeJob(e, clip.fps, k);
+    const bool fused = d.fused != 0;
+    mask.fused = mask.fused || fused;
+    mask.modulate = mask.modulate || !fused;
+    mask.free = mask.free || (!fused && e.flow < 0);
+    mask.quick = mask.quick || (!fused && e.time > 0);
+    mask.sustain = mask.sustain || e.time < 0;
     if (e.flow < 0 || e.time > 0) {
-      const double taps = 2.0 * std::floor(d.radius) + 1;
-      work.analyzeTaps = std::max<std::uint32_t>(
-          work.analyzeTaps, static_cast<std::uint32_t>(std::min<double>(taps, frames)));
+      const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, frames);
+      std::uint32_t& most = fused ? work.fusedTaps : work.analyzeTaps;
+      most = std::max(most, static_cast<std::uint32_t>(taps));
     }
     const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
     const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
@@ -95,6 +98,33 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
   }
   mask.analyze = mask.free || mask.quick;
   return work;
+}
+
+std::vector<ClipRanges> inputRanges(std::span<const Clip> clips) {
+  std::vector<ClipRanges> ranges(clips.size());
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+      const int fap = channelFaps()[c];
+      float lo = clips[i].frames > 0 ? clips[i].value(0, fap) : 0.0f;
+      float hi = lo;
+      for (int f = 1; f < clips[i].frames; ++f) {
+        const float x = clips[i].value(f, fap);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      ranges[i][c] = {0.0f, lo, hi, 0.0f};
+    }
+  }
+  return ranges;
+}
+
+void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const ClipRanges> ranges,
+                std::span<gpu::ChannelStats> stats) {
+  for (std::size_t p = 0; p < chunk.parts.size(); ++p) {
+    const JobPart& part = chunk.parts[p];
+    const ClipRanges& r = ranges[jobs[part.job].clip];
+    std::copy_n(r.begin() + part.firstChannel, part.channels, stats.begin() + p * gpu::kChannels);
+  }
 }
 
 void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs, Clip& out) {

@@ -1,8 +1,10 @@
 #pragma once
 // Moving one chunk's data between the batch's clips and the mapped buffers, in either data
 // layout, and what the chunk needs of the device (its job parts, the passes it runs).
+#include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "batch.h"
 #include "batch_planner.h"
@@ -33,6 +35,14 @@ void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const 
 // most Sustained box passes.
 ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
                     const Model& model);
+
+// Each clip's 51 affected channels' input range (ChannelStats::xmin, ::xmax; peak 0), once a run.
+using ClipRanges = std::array<gpu::ChannelStats, gpu::kChannels>;
+std::vector<ClipRanges> inputRanges(std::span<const Clip> clips);
+
+// The stats of every part of `chunk` as the passes start: its channels' input ranges.
+void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const ClipRanges> ranges,
+                std::span<gpu::ChannelStats> stats);
 
 // Copies part `part`'s channels from `outputs` into `out` (a copy of the job's input clip),
 // holding masked-out frames at the last masked-in output as modifyClip does. Throws InputError

@@ -7,6 +7,7 @@
 #include "clamp_spv.h"
 #include "error.h"
 #include "free_spv.h"
+#include "fused_spv.h"
 #include "group_count.h"
 #include "modifier_layout.h"
 #include "modulate_spv.h"
@@ -27,13 +28,14 @@ ComputePipeline makePass(const Context& context, std::span<const std::uint32_t> 
 }  // namespace
 
 const char* passName(int pass) {
-  static constexpr const char* kNames[kPassKinds] = {"modulate", "analyze", "free",
-                                                     "quick",    "sustain", "clamp"};
+  static constexpr const char* kNames[kPassKinds] = {"fused", "modulate", "analyze", "free",
+                                                     "quick", "sustain",  "clamp"};
   return pass >= 0 && pass < kPassKinds ? kNames[pass] : "?";
 }
 
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize)
-    : context_(&context), pipelines_{makePass(context, kModulateSpv, workgroupSize),
+    : context_(&context), pipelines_{makePass(context, kFusedSpv, workgroupSize),
+                                     makePass(context, kModulateSpv, workgroupSize),
                                      makePass(context, kAnalyzeSpv, workgroupSize),
                                      makePass(context, kFreeSpv, workgroupSize),
                                      makePass(context, kQuickSpv, workgroupSize),
@@ -65,7 +67,8 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
                              const ChunkWork& work, const TimestampPool* marks) const {
   const PassMask& m = work.mask;
-  const std::array<bool, kPassCount> run{true, m.analyze, m.free, m.quick, m.sustain, m.clamp};
+  const std::array<bool, kPassCount> run{m.fused, m.modulate, m.analyze, m.free,
+                                         m.quick, m.sustain,  m.clamp};
   if (marks) {
     commands.resetTimestamps(*marks, 0, kPassMarks);
     commands.writeTimestamp(*marks, 0);
@@ -78,18 +81,22 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
     const std::uint32_t steps = pass == kSustain ? work.sustainSteps : 1;
     for (std::uint32_t step = 0; step < steps; ++step) {
       // Orders the previous dispatch's writes (output, envelope, stats) before this pass reads
-      // them: every pass, and every box pass of Sustained, reads what the one before it wrote.
+      // them: every pass, and every box pass of Sustained, reads what the one before it wrote
+      // (modulate, after fused, only writes other parts: the barrier is harmless there).
       if (!first) commands.computeToCompute();
       first = false;
       // Back-edges a frame costs: lavapipe counts n + 1 for a loop of n iterations (the exit
       // test is one more trip), so analyze's window loop costs taps + 1, plus the frame loop's.
       // sustain.comp's cascade runs kSustainFuse + 2 a step, and up to 6 * kSustainFuse steps
       // more than its window: the halo of 2 * kSustainFuse each side, and 2 a stage to drain.
+      // fused.comp costs what analyze does, plus a window's worth twice (filling the ring and
+      // its first scan, each at most taps + 2).
       const bool sustain = pass == kSustain;
       const std::uint32_t cost = pass == kAnalyze ? work.analyzeTaps + 2
+                                 : pass == kFused ? work.fusedTaps + 2
                                  : sustain        ? gpu::kSustainFuse + 2
                                                   : 1;
-      const std::uint32_t extra = sustain ? 6 * gpu::kSustainFuse : 0;
+      const std::uint32_t extra = sustain ? 6 * gpu::kSustainFuse : pass == kFused ? 2 : 0;
       recordWindows(commands, set, pass, parts, step, cost, extra, work);
     }
   }

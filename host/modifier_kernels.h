@@ -1,5 +1,5 @@
 #pragma once
-// The modifier's six passes (shaders/modulate.comp ... clamp.comp) and the order they run in.
+// The modifier's seven passes (shaders/fused.comp, modulate.comp ... clamp.comp) and their order.
 #include <array>
 #include <cstdint>
 
@@ -11,13 +11,16 @@
 
 namespace facemote::vk {
 
-// Which optional passes a chunk needs (modulate always runs): a pass no part uses is skipped.
+// Which passes a chunk needs: a pass no part uses is skipped. Fused parts run fused.comp; the
+// others modulate and, as they need, analyze, free and quick.
 struct PassMask {
-  bool analyze = false;  // some part has Quick, or Free on a Free region
-  bool free = false;     // some part has flow < 0
-  bool quick = false;    // some part has time > 0
-  bool sustain = false;  // some part has time < 0
-  bool clamp = false;    // the model has ranges
+  bool fused = false;     // some part is fused (JobDesc::fused)
+  bool modulate = false;  // some part is not
+  bool analyze = false;   // some unfused part has Quick, or Free on a Free region
+  bool free = false;      // some unfused part has flow < 0
+  bool quick = false;     // some unfused part has time > 0
+  bool sustain = false;   // some part has time < 0
+  bool clamp = false;     // the model has ranges
 };
 
 // What a chunk asks of the passes: which run, and how many frame windows and box passes.
@@ -25,6 +28,7 @@ struct ChunkWork {
   PassMask mask;
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
+  std::uint32_t fusedTaps = 1;     // the same for fused.comp's ring
   std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups of box passes + copy back
 };
 
@@ -33,14 +37,14 @@ struct ChunkWork {
 inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
 
 // The passes in the order they run; a profile's GPU times are indexed by them.
-enum class PassKind { kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp };
-inline constexpr int kPassKinds = 6;
-// "modulate", "analyze", "free", "quick", "sustain", "clamp".
+enum class PassKind { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp };
+inline constexpr int kPassKinds = 7;
+// "fused", "modulate", "analyze", "free", "quick", "sustain", "clamp".
 const char* passName(int pass);
 // Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
-// The pipelines, built once per device. All six share one descriptor layout: bindings 0 input,
+// The pipelines, built once per device. All seven share one descriptor layout: bindings 0 input,
 // 1 output, 2 envelope, 3 jobs, 4 stats, 5 model (shaders/modifier_common.glsl).
 class ModifierKernels {
  public:
@@ -48,16 +52,16 @@ class ModifierKernels {
 
   // The layout the chunk's descriptor set is made from.
   const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
-  // Records every needed pass over `parts` job parts, in the order M, A, F, T(Quick),
-  // T(Sustained), C, each in frame windows within kLoopBudget, with a barrier between dependent
-  // dispatches. With `marks`, resets it and writes mark 0 before the passes and mark p + 1
-  // after pass kind p (run or skipped). Throws InputError when one frame alone needs more than
-  // the budget.
+  // Records every needed pass over `parts` job parts, in the order fused (M, A, F, T(Quick) of
+  // the fused parts), M, A, F, T(Quick) of the others, T(Sustained), C, each in frame windows
+  // within kLoopBudget, with a barrier between dependent dispatches. With `marks`, resets it and
+  // writes mark 0 before the passes and mark p + 1 after pass kind p (run or skipped). Throws
+  // InputError when one frame alone needs more than the budget.
   void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
               const ChunkWork& work, const TimestampPool* marks = nullptr) const;
 
  private:
-  enum Pass { kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
+  enum Pass { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
   static_assert(kPassCount == kPassKinds);
 
   // Dispatches `pass` over every window of `work.frames` frames at `cost` iterations a frame,

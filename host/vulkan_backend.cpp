@@ -65,6 +65,7 @@ class VulkanBackend::Run {
       longest = std::max(longest, frames.back());
     }
     const gpu::ModelTables tables = packModel(model_);
+    ranges_ = inputRanges(clips_);
     PlanLimits limits = backend_.limits();
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
@@ -106,6 +107,7 @@ class VulkanBackend::Run {
       written_ = chunk.inputs;
     }
     writeJobs(chunk, clips_, jobs_, model_, layout, buffers_->jobs());
+    writeStats(chunk, jobs_, ranges_, buffers_->stats());
     if (profile_) profile_->packNs += nsSince(start);
     const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
     commands.begin();
@@ -155,6 +157,7 @@ class VulkanBackend::Run {
   std::optional<ChunkBuffers> buffers_;
   std::map<std::size_t, Clip> pending_;  // outputs of jobs whose parts are not all done
   std::vector<InputSlice> written_;      // the input slices the input buffer holds
+  std::vector<ClipRanges> ranges_;       // each clip's channels' input ranges
   StageProfile* profile_;                // null unless profiling
   std::optional<TimestampPool> marks_;   // the chunk's pass marks, when profiling
 };

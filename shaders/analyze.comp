@@ -27,7 +27,7 @@ void main() {
   JobDesc d = jobs[l.job];
   bool quick = d.time > 0.0;
   bool free = d.flow < 0.0 && model.region[l.ch] != kRegionNone;
-  if (!quick && !free) return;
+  if (d.fused != 0u || (!quick && !free)) return;
   int r0 = int(floor(d.radius));
   float phi = d.radius - float(r0);
   int last = int(d.frames) - 1;

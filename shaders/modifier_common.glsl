@@ -102,3 +102,32 @@ float intensityThreshold(JobDesc d, float peak) {
 float gate(float e, float epsI) {
   return epsI > 0.0 ? clamp((e - epsI) / epsI, 0.0, 1.0) : 0.0;
 }
+
+float regionPhase(uint region) {
+  return region == kRegionBrows ? model.phaseBrows
+       : region == kRegionCornerLips ? model.phaseCornerLips : model.phaseCheeks;
+}
+
+// nu * f / fps + phase in cycles, reduced to [-0.5, 0.5): the whole-frame parts f_j * cyclesHi[j]
+// are exact (layout header), so only the small cyclesLo terms and two sums round.
+float sineCycles(JobDesc d, uint f, float phase) {
+  float f0 = float(f & 1023u), f1 = float((f >> 10u) & 1023u), f2 = float(f >> 20u);
+  float hi = fract(fract(f0 * d.cyclesHi[0]) + fract(f1 * d.cyclesHi[1]));
+  hi = fract(hi + fract(f2 * d.cyclesHi[2]));  // exact: multiples of 2^-12 below 2
+  float lo = (f0 * d.cyclesLo[0] + f1 * d.cyclesLo[1]) + f2 * d.cyclesLo[2];
+  float c = fract(fract(hi + phase) + lo);
+  return c >= 0.5 ? c - 1.0 : c;
+}
+
+// Step F's movement at frame f for envelope value e (strength = -flow * the Free amplitude).
+float freeMovement(JobDesc d, uint f, float e, float epsI, float strength, float phase) {
+  return strength * e * gate(e, epsI) * sin(kTwoPi * sineCycles(d, f, phase));
+}
+
+// Step T's Quick (eq. 3) of y for envelope value e and exponent n - 1.
+float quickened(float y, float e, float exponent) {
+  if (e <= 0.0 || exponent == 0.0) return y;
+  float ratio = min(abs(y) / e, 1.0);
+  // GLSL's pow(x, y) is undefined for x = 0 (and y <= 0); y = 0 there, so the result is 0.
+  return ratio > 0.0 ? y * pow(ratio, exponent) : 0.0;
+}

@@ -49,7 +49,12 @@ struct JobDesc {
   // phase stays exact to ~1e-7 cycles for clips of any length (docs/conformance.md).
   float cyclesHi[3];
   float cyclesLo[3];
+  uint fused;  // 1: fused.comp serves the part (steps M, A, F, Quick); 0: the separate passes
 };
+
+// Frames of y fused.comp keeps in its ring: frames f - r0 - 1 .. f + r0 + 1 of the envelope's
+// window, so a part is fused when 2 * r0 + 3 <= kFusedRing (or it needs no envelope).
+FM_CONST uint kFusedRing = 32;
 
 // Box passes one sustain.comp dispatch runs as a register cascade (one stage per pass), and the
 // frames of halo it reads on each side of its window: each stage narrows what is exact by at
@@ -57,7 +62,8 @@ struct JobDesc {
 FM_CONST uint kSustainFuse = 6;
 FM_CONST uint kSustainHalo = 2 * kSustainFuse;
 
-// Per (job, channel) results of the modulation pass that later passes need.
+// Per (job, channel) statistics: the input's range, which the host writes before the passes
+// (modulate.comp rewrites the same values), and max |y| from modulate.comp (unfused parts only).
 struct ChannelStats {
   float peak;  // max |y|
   float xmin;  // min of the input

@@ -8,6 +8,7 @@ void main() {
   Lane l;
   if (!invocation(l)) return;
   JobDesc d = jobs[l.job];
+  if (d.fused != 0u) return;  // fused.comp serves it
   uint begin, end;
   frameWindow(d, begin, end);
   if (begin >= end) return;

@@ -7,7 +7,7 @@ void main() {
   Lane l;
   if (!invocation(l)) return;
   JobDesc d = jobs[l.job];
-  if (d.time <= 0.0) return;
+  if (d.fused != 0u || d.time <= 0.0) return;
   float epsI = intensityThreshold(d, stats[d.statsBase + l.local].peak);
   float gain = d.time * (model.nMax - 1.0);
   uint begin, end;
@@ -15,11 +15,6 @@ void main() {
   for (uint f = begin; f < end; ++f) {
     uint at = outIndex(d, l.local, f);
     float e = envelope[at];
-    float exponent = gain * gate(e, epsI);  // n - 1
-    if (e <= 0.0 || exponent == 0.0) continue;
-    float y = outputs[at];
-    float ratio = min(abs(y) / e, 1.0);
-    // GLSL's pow(x, y) is undefined for x = 0 (and y <= 0); y = 0 there, so the result is 0.
-    outputs[at] = ratio > 0.0 ? y * pow(ratio, exponent) : 0.0;
+    outputs[at] = quickened(outputs[at], e, gain * gate(e, epsI));
   }
 }

@@ -15,6 +15,7 @@
 #include "batch.h"
 #include "conformance_support.h"
 #include "fap_io.h"
+#include "modifier_model.h"
 #include "ranges.h"
 #include "synth.h"
 #include "vk_test_env.h"
@@ -174,6 +175,21 @@ TEST_P(VulkanConformanceTest, HundredThousandFrames) {
   const std::vector<Clip> clips{synthesizeClip(SynthOptions{.seed = 5, .frames = 100000})};
   const std::vector<Effort> grid{{1, 1, 0, 0}, {0, 0, 0, -1}, {0, 0, 1, 0}, {0.5f, -1, -1, -1}};
   check("100000 frames", clips, grid, plainModel());
+}
+
+// At 200 fps the time threshold spans more frames than fused.comp's ring holds: those jobs take
+// the separate passes (modulate, analyze, free, quick), in the same chunks as the fused jobs of
+// the 25 fps clip, and both must match the reference.
+TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedRing) {
+  const std::vector<Clip> clips{synthesizeClip(SynthOptions{.seed = 21, .frames = 700, .fps = 200}),
+                                synthesizeClip(SynthOptions{.seed = 22, .frames = 300})};
+  const std::vector<Effort> grid{{0, 0, 1, 0}, {0, 0, 0, -1}, {1, -1, 0.5f, -1}, {0, 0, -1, -1}};
+  const Constants& k = plainModel().tables.constants;
+  for (const Effort& e : grid) {
+    EXPECT_EQ(describeJob(e, clips[0].fps, k).fused, 0u) << "200 fps, time " << e.time;
+    EXPECT_EQ(describeJob(e, clips[1].fps, k).fused, 1u) << "25 fps, time " << e.time;
+  }
+  check("beyond the ring", clips, grid, plainModel());
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, VulkanConformanceTest,
