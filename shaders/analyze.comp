@@ -6,7 +6,9 @@
 #extension GL_GOOGLE_include_directive : require
 #include "modifier_common.glsl"
 
-float magnitude(JobDesc d, uint local, int g) { return abs(outputs[outIndex(d, local, uint(g))]); }
+float magnitude(JobDesc d, uint local, int g) {
+  return abs(outputs[outIndex(d, local, uint(g))]);
+}
 
 // The max of |y| over [lo, hi] into m, and the last frame holding it into at.
 void windowMax(JobDesc d, uint local, int lo, int hi, out float m, out int at) {

@@ -10,9 +10,15 @@
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const uint kItemsPerInvocation = 1;
 
-layout(set = 0, binding = 0, std430) readonly buffer Src { uvec4 src[]; };
-layout(set = 0, binding = 1, std430) writeonly buffer Dst { uvec4 dst[]; };
-layout(push_constant) uniform Push { CopyPush p; };
+layout(set = 0, binding = 0, std430) readonly buffer Src {
+  uvec4 src[];
+};
+layout(set = 0, binding = 1, std430) writeonly buffer Dst {
+  uvec4 dst[];
+};
+layout(push_constant) uniform Push {
+  CopyPush p;
+};
 
 void main() {
   // 2-D grids lift the maxComputeWorkGroupCount[0] limit: groups are numbered row by row.

@@ -20,7 +20,9 @@ struct Stream {
   float b;
 };
 
-float magnitude(int g) { return abs(ring[g & kRingMask]); }
+float magnitude(int g) {
+  return abs(ring[g & kRingMask]);
+}
 
 // The max of |y| over [lo, hi] (all in the ring) into m, and the last frame holding it into at.
 void ringMax(int lo, int hi, out float m, out int at) {

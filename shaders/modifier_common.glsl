@@ -4,14 +4,28 @@
 
 layout(local_size_x_id = 0) in;
 
-layout(std430, binding = 0) readonly buffer Input { float inputs[]; };
-layout(std430, binding = 1) buffer Output { float outputs[]; };
-layout(std430, binding = 2) buffer Envelope { float envelope[]; };
-layout(std430, binding = 3) readonly buffer Jobs { JobDesc jobs[]; };
-layout(std430, binding = 4) buffer Stats { ChannelStats stats[]; };
-layout(std430, binding = 5) readonly buffer Model { ModelTables model; };
+layout(std430, binding = 0) readonly buffer Input {
+  float inputs[];
+};
+layout(std430, binding = 1) buffer Output {
+  float outputs[];
+};
+layout(std430, binding = 2) buffer Envelope {
+  float envelope[];
+};
+layout(std430, binding = 3) readonly buffer Jobs {
+  JobDesc jobs[];
+};
+layout(std430, binding = 4) buffer Stats {
+  ChannelStats stats[];
+};
+layout(std430, binding = 5) readonly buffer Model {
+  ModelTables model;
+};
 
-layout(push_constant) uniform Pass { PassConstants pass; };
+layout(push_constant) uniform Pass {
+  PassConstants pass;
+};
 
 const float kTwoPi = 6.28318530717958647692;
 
@@ -42,8 +56,12 @@ void frameWindow(JobDesc d, out uint begin, out uint end) {
   end = min(pass.frameEnd, d.frames);
 }
 
-uint inIndex(JobDesc d, uint local, uint f) { return d.inBase + local * d.chStride + f * d.frameStride; }
-uint outIndex(JobDesc d, uint local, uint f) { return d.outBase + local * d.chStride + f * d.frameStride; }
+uint inIndex(JobDesc d, uint local, uint f) {
+  return d.inBase + local * d.chStride + f * d.frameStride;
+}
+uint outIndex(JobDesc d, uint local, uint f) {
+  return d.outBase + local * d.chStride + f * d.frameStride;
+}
 
 // Strength in [0, 1] of Effort element k (docs/algorithm.md, "Effort elements").
 float elementStrength(JobDesc d, uint k) {
@@ -104,8 +122,9 @@ float gate(float e, float epsI) {
 }
 
 float regionPhase(uint region) {
-  return region == kRegionBrows ? model.phaseBrows
-       : region == kRegionCornerLips ? model.phaseCornerLips : model.phaseCheeks;
+  return region == kRegionBrows        ? model.phaseBrows
+         : region == kRegionCornerLips ? model.phaseCornerLips
+                                       : model.phaseCheeks;
 }
 
 // nu * f / fps + phase in cycles, reduced to [-0.5, 0.5): the whole-frame parts f_j * cyclesHi[j]

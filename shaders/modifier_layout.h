@@ -99,7 +99,7 @@ struct PassConstants {
   uint jobCount;    // JobDescs (job parts) in this dispatch; invocation i serves part i / kChannels
   uint frameBegin;  // the frame window of this dispatch
   uint frameEnd;
-  uint step;        // sustain.comp: the group of kSustainFuse box passes it runs (0-based); else 0
+  uint step;  // sustain.comp: the group of kSustainFuse box passes it runs (0-based); else 0
 };
 
 #ifdef __cplusplus

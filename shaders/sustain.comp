@@ -16,7 +16,9 @@
 #extension GL_GOOGLE_include_directive : require
 #include "modifier_common.glsl"
 
-float source(bool fromEnvelope, uint at) { return fromEnvelope ? envelope[at] : outputs[at]; }
+float source(bool fromEnvelope, uint at) {
+  return fromEnvelope ? envelope[at] : outputs[at];
+}
 
 void store(bool toOutput, uint at, float v) {
   if (toOutput) {
@@ -87,6 +89,7 @@ void main() {
     uint e = min(end + kSustainHalo, d.frames);
     cascade(d, l.local, first, stages, fraction, whole, odd, s, e, begin, end);
   } else if (g == groups && (groups & 1u) == 1u) {
-    for (uint f = begin; f < end; ++f) outputs[outIndex(d, l.local, f)] = envelope[outIndex(d, l.local, f)];
+    for (uint f = begin; f < end; ++f)
+      outputs[outIndex(d, l.local, f)] = envelope[outIndex(d, l.local, f)];
   }
 }
