@@ -94,12 +94,6 @@ std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
   throw InputError("unknown backend '" + options.name + "'; expected one of: " + known);
 }
 
-std::unique_ptr<Backend> makeBackend(const std::string& name) {
-  BackendOptions options;
-  options.name = name;
-  return makeBackend(options);
-}
-
 void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
   cmd.add_option("--backend", options.name,
                  "Backend: " + CLI::detail::join(backendNames()) +

@@ -35,8 +35,6 @@ std::vector<std::string> backendNames();
 // VulkanError when "vulkan" was asked for and no device can be made. With `validate`, a run
 // throws (before handing over any further output) once the layer has reported anything.
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
-// makeBackend with only a name.
-std::unique_ptr<Backend> makeBackend(const std::string& name);
 // What the model options name: `--tables DIR`, `--ranges FILE`, `--caricature K`.
 struct ModelOptions {
   std::string tablesDir;             // the defaults if empty
