@@ -21,7 +21,7 @@ class ChunkBuilder {
 
   void add(std::size_t job, std::uint32_t clip, std::uint32_t first, std::uint32_t channels,
            std::uint64_t frames, bool last) {
-    const std::uint64_t floats = std::uint64_t{channels} * frames;
+    const std::uint64_t floats = std::uint64_t{channels} * paddedFrames(frames);
     const std::pair key{clip, first};
     const bool haveInput = inputIndex_.contains(key);
     if (!fits(floats, haveInput ? 0 : floats)) close();
@@ -64,16 +64,21 @@ class ChunkBuilder {
 
 }  // namespace
 
+std::uint64_t paddedFrames(std::uint64_t frames) {
+  return (frames + gpu::kQuad - 1) / gpu::kQuad * gpu::kQuad;
+}
+
 std::uint32_t channelsPerPart(std::uint64_t frames, const PlanLimits& limits) {
   const std::uint64_t maxFloats = limits.bindingBytes / kFloatBytes;
-  if (frames == 0 || frames > maxFloats) {
+  const std::uint64_t row = paddedFrames(frames);
+  if (frames == 0 || row > maxFloats) {
     throw InputError("a clip of " + std::to_string(frames) + " frames does not fit the device: " +
-                     "one channel needs " + std::to_string(frames * kFloatBytes) +
+                     "one channel needs " + std::to_string(row * kFloatBytes) +
                      " bytes, but a buffer binding holds at most " +
                      std::to_string(limits.bindingBytes) + " (at most " +
-                     std::to_string(maxFloats) + " frames)");
+                     std::to_string(maxFloats / gpu::kQuad * gpu::kQuad) + " frames)");
   }
-  const std::uint64_t fit = std::min<std::uint64_t>(gpu::kChannels, maxFloats / frames);
+  const std::uint64_t fit = std::min<std::uint64_t>(gpu::kChannels, maxFloats / row);
   const std::uint64_t parts = (gpu::kChannels + fit - 1) / fit;
   return static_cast<std::uint32_t>((gpu::kChannels + parts - 1) / parts);
 }

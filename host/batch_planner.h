@@ -25,7 +25,7 @@ struct PlanJob {
 };
 
 // Channels [firstChannel, firstChannel + channels) of clip `clip`, at `offset` floats in the
-// chunk's input buffer (channels x frames floats).
+// chunk's input buffer (channels x paddedFrames(frames) floats).
 struct InputSlice {
   std::uint32_t clip = 0;
   std::uint32_t firstChannel = 0;
@@ -58,6 +58,10 @@ struct BatchPlan {
   std::uint64_t maxOutputFloats = 0;
   std::uint32_t maxParts = 0;
 };
+
+// The frames a part's rows hold: `frames` padded to a whole quad (gpu::kQuad), so that the
+// streaming passes move vec4s and every part starts on a quad.
+std::uint64_t paddedFrames(std::uint64_t frames);
 
 // The channels of each part of a clip of `frames` frames: all 51 when they fit one binding, else
 // as few equal parts as fit. Throws InputError when one channel alone exceeds the binding.

@@ -11,14 +11,22 @@
 namespace facemote::vk {
 namespace {
 
-// Strides of a part of `channels` channels over `frames` frames.
+// Strides of a part of `channels` channels over `frames` frames (rows padded to whole quads).
 struct Strides {
   std::uint64_t channel;
   std::uint64_t frame;
 };
 
 Strides stridesOf(DataLayout layout, std::uint64_t frames, std::uint32_t channels) {
-  return layout == DataLayout::kInterleaved ? Strides{1, channels} : Strides{frames, 1};
+  return layout == DataLayout::kInterleaved ? Strides{1, channels}
+                                            : Strides{paddedFrames(frames), 1};
+}
+
+// Sustained box-pass groups (sustain.comp dispatches that filter) of a part.
+std::uint32_t sustainGroups(const gpu::JobDesc& d) {
+  const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
+  const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
+  return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
 }
 
 }  // namespace
@@ -38,11 +46,14 @@ void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout lay
                  std::span<float> inputs) {
   for (const InputSlice& slice : chunk.inputs) {
     const Clip& clip = clips[slice.clip];
-    const Strides s = stridesOf(layout, static_cast<std::uint64_t>(clip.frames), slice.channels);
+    const auto frames = static_cast<std::uint64_t>(clip.frames);
+    const Strides s = stridesOf(layout, frames, slice.channels);
     for (std::uint32_t l = 0; l < slice.channels; ++l) {
       const int fap = channelFaps()[slice.firstChannel + l];
       float* base = inputs.data() + slice.offset + l * s.channel;
       for (int f = 0; f < clip.frames; ++f) base[f * s.frame] = clip.value(f, fap);
+      // The padding to a whole quad, which the streaming passes read.
+      for (std::uint64_t f = frames; f < paddedFrames(frames); ++f) base[f * s.frame] = 0.0f;
     }
   }
 }
@@ -63,6 +74,8 @@ void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const 
     d.channels = part.channels;
     d.chStride = static_cast<gpu::uint>(s.channel);
     d.frameStride = static_cast<gpu::uint>(s.frame);
+    // A fused part's y can start where an odd count of groups ends in the output.
+    d.sustainFrom = d.fused != 0 && sustainGroups(d) % 2 == 1 ? 1 : 0;
     descs[p] = d;
   }
 }
@@ -86,15 +99,14 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
     mask.free = mask.free || (!fused && e.flow < 0);
     mask.quick = mask.quick || (!fused && e.time > 0);
     mask.sustain = mask.sustain || e.time < 0;
-    if (e.flow < 0 || e.time > 0) {
+    if (!fused && (e.flow < 0 || e.time > 0)) {
       const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, frames);
-      std::uint32_t& most = fused ? work.fusedTaps : work.analyzeTaps;
-      most = std::max(most, static_cast<std::uint32_t>(taps));
+      work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
     }
-    const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
-    const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
-    const std::uint32_t groups = (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
-    work.sustainSteps = std::max(work.sustainSteps, groups + groups % 2);
+    // A part that starts in the output with an odd group count copies back at the end.
+    const std::uint32_t groups = sustainGroups(d);
+    const std::uint32_t copyBack = !fused && groups % 2 == 1 ? 1 : 0;
+    work.sustainSteps = std::max(work.sustainSteps, groups + copyBack);
   }
   mask.analyze = mask.free || mask.quick;
   return work;

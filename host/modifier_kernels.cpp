@@ -19,10 +19,41 @@ namespace {
 
 constexpr std::uint32_t kBindings = 6;
 
+// sustain.comp's cascade lags by 3 frames per 2 stages and waits kDelay = a whole quad's rest
+// more, which it keeps in an array: one of 0 would not compile.
+constexpr std::uint32_t kSustainLag = 3 * gpu::kSustainFuse / 2;
+static_assert(gpu::kSustainFuse % 2 == 0 && kSustainLag % gpu::kQuad != 0);
+static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQuad == 0);
+
 ComputePipeline makePass(const Context& context, std::span<const std::uint32_t> spirv,
-                         std::uint32_t workgroupSize) {
+                         std::uint32_t workgroupSize, bool channelLayout) {
   return ComputePipeline(
-      context, KernelSpec{spirv, kBindings, workgroupSize, {}, sizeof(gpu::PassConstants)});
+      context,
+      KernelSpec{
+          spirv, kBindings, workgroupSize, {channelLayout ? 1u : 0u}, sizeof(gpu::PassConstants)});
+}
+
+// The most frames one dispatch of a pass may cover within kLoopBudget, a whole number of quads.
+// Back-edges: lavapipe counts n + 1 for a loop of n iterations (the exit test is one more trip).
+// fused.comp and sustain.comp loop once a quad: fused.comp first slides 2 * kFusedReach frames
+// in; sustain.comp reads kSustainHalo frames more each side and drains its lag. The per-frame
+// passes loop once a frame, analyze.comp's window loop taps + 1 more.
+std::uint32_t windowFrames(bool fused, bool sustain, bool analyze, std::uint32_t analyzeTaps) {
+  std::uint32_t quads = 0;
+  if (fused) {
+    quads = kLoopBudget - (2 * gpu::kFusedReach / gpu::kQuad + 2);
+  } else if (sustain) {
+    quads = kLoopBudget - (2 * gpu::kSustainHalo + kSustainLag) / gpu::kQuad - 3;
+  } else {
+    const std::uint32_t perFrame = analyze ? analyzeTaps + 2 : 1;
+    if (perFrame > kLoopBudget / gpu::kQuad) {
+      throw InputError("the time threshold spans " + std::to_string(perFrame) +
+                       " frames, more than one shader invocation may loop over (" +
+                       std::to_string(kLoopBudget / gpu::kQuad) + ")");
+    }
+    quads = kLoopBudget / perFrame / gpu::kQuad;
+  }
+  return quads * gpu::kQuad;
 }
 
 }  // namespace
@@ -33,24 +64,22 @@ const char* passName(int pass) {
   return pass >= 0 && pass < kPassKinds ? kNames[pass] : "?";
 }
 
-ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize)
-    : context_(&context), pipelines_{makePass(context, kFusedSpv, workgroupSize),
-                                     makePass(context, kModulateSpv, workgroupSize),
-                                     makePass(context, kAnalyzeSpv, workgroupSize),
-                                     makePass(context, kFreeSpv, workgroupSize),
-                                     makePass(context, kQuickSpv, workgroupSize),
-                                     makePass(context, kSustainSpv, workgroupSize),
-                                     makePass(context, kClampSpv, workgroupSize)} {}
+ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize,
+                                 bool channelLayout)
+    : context_(&context),
+      pipelines_{makePass(context, kFusedSpv, workgroupSize, channelLayout),
+                 makePass(context, kModulateSpv, workgroupSize, channelLayout),
+                 makePass(context, kAnalyzeSpv, workgroupSize, channelLayout),
+                 makePass(context, kFreeSpv, workgroupSize, channelLayout),
+                 makePass(context, kQuickSpv, workgroupSize, channelLayout),
+                 makePass(context, kSustainSpv, workgroupSize, channelLayout),
+                 makePass(context, kClampSpv, workgroupSize, channelLayout)} {}
 
 void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
-                                    std::uint32_t parts, std::uint32_t step, std::uint32_t cost,
-                                    std::uint32_t extra, const ChunkWork& work) const {
-  if (std::uint64_t{cost} * (extra + 1) > kLoopBudget) {
-    throw InputError("the time threshold spans " + std::to_string(cost) +
-                     " frames, more than one shader invocation may loop over (" +
-                     std::to_string(kLoopBudget) + ")");
-  }
-  const std::uint32_t window = kLoopBudget / cost - extra;
+                                    std::uint32_t parts, std::uint32_t step,
+                                    const ChunkWork& work) const {
+  const std::uint32_t window =
+      windowFrames(pass == kFused, pass == kSustain, pass == kAnalyze, work.analyzeTaps);
   const std::uint32_t local = pipelines_[pass].workgroupSize();
   const Grid grid = gridFor(groupCount(std::uint64_t{parts} * gpu::kChannels, local),
                             context_->info().maxWorkGroupCount);
@@ -85,19 +114,7 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       // (modulate, after fused, only writes other parts: the barrier is harmless there).
       if (!first) commands.computeToCompute();
       first = false;
-      // Back-edges a frame costs: lavapipe counts n + 1 for a loop of n iterations (the exit
-      // test is one more trip), so analyze's window loop costs taps + 1, plus the frame loop's.
-      // sustain.comp's cascade runs kSustainFuse + 2 a step, and up to 6 * kSustainFuse steps
-      // more than its window: the halo of 2 * kSustainFuse each side, and 2 a stage to drain.
-      // fused.comp costs what analyze does, plus a window's worth twice (filling the ring and
-      // its first scan, each at most taps + 2).
-      const bool sustain = pass == kSustain;
-      const std::uint32_t cost = pass == kAnalyze ? work.analyzeTaps + 2
-                                 : pass == kFused ? work.fusedTaps + 2
-                                 : sustain        ? gpu::kSustainFuse + 2
-                                                  : 1;
-      const std::uint32_t extra = sustain ? 6 * gpu::kSustainFuse : pass == kFused ? 2 : 0;
-      recordWindows(commands, set, pass, parts, step, cost, extra, work);
+      recordWindows(commands, set, pass, parts, step, work);
     }
   }
   if (marks) commands.writeTimestamp(*marks, kPassCount);

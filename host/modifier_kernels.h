@@ -28,7 +28,6 @@ struct ChunkWork {
   PassMask mask;
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
-  std::uint32_t fusedTaps = 1;     // the same for fused.comp's ring
   std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups of box passes + copy back
 };
 
@@ -48,7 +47,9 @@ inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 // 1 output, 2 envelope, 3 jobs, 4 stats, 5 model (shaders/modifier_common.glsl).
 class ModifierKernels {
  public:
-  ModifierKernels(const Context& context, std::uint32_t workgroupSize);
+  // `channelLayout`: the data is in DataLayout::kChannel (quads are vec4s there), else
+  // kInterleaved.
+  ModifierKernels(const Context& context, std::uint32_t workgroupSize, bool channelLayout);
 
   // The layout the chunk's descriptor set is made from.
   const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
@@ -64,11 +65,10 @@ class ModifierKernels {
   enum Pass { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
   static_assert(kPassCount == kPassKinds);
 
-  // Dispatches `pass` over every window of `work.frames` frames at `cost` iterations a frame,
-  // each window also running `extra` frames' worth of iterations (a halo, a pipeline's drain).
+  // Dispatches `pass` over every window of `work.frames` frames, each within kLoopBudget and
+  // starting on a quad.
   void recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
-                     std::uint32_t parts, std::uint32_t step, std::uint32_t cost,
-                     std::uint32_t extra, const ChunkWork& work) const;
+                     std::uint32_t parts, std::uint32_t step, const ChunkWork& work) const;
 
   const Context* context_;
   std::array<ComputePipeline, kPassCount> pipelines_;

@@ -4,7 +4,7 @@
 
 namespace facemote::gpu {
 
-static_assert(sizeof(JobDesc) == 21 * 4);
+static_assert(sizeof(JobDesc) == 24 * 4);
 static_assert(sizeof(ChannelStats) == 4 * 4);
 static_assert(sizeof(PassConstants) == 4 * 4);
 static_assert(sizeof(ModelTables) ==

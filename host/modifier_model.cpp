@@ -96,9 +96,9 @@ gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& cons
     d.cyclesHi[j] = static_cast<float>(hi);
     d.cyclesLo[j] = static_cast<float>(perStep - hi);
   }
-  // fused.comp keeps the envelope's window, 2 * r0 + 3 frames, in a ring of kFusedRing.
+  // fused.comp's envelope reaches r0 + 1 frames either side, at most kFusedReach.
   const bool envelope = effort.time > 0 || effort.flow < 0;
-  d.fused = !envelope || 2 * std::floor(d.radius) + 3 <= gpu::kFusedRing ? 1 : 0;
+  d.fused = !envelope || std::floor(d.radius) + 1 <= gpu::kFusedReach ? 1 : 0;
   return d;
 }
 

@@ -167,13 +167,15 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options)
       context_(owned_.get()),
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),
-      kernels_(*context_, resolveWorkgroup(options.workgroupSize, context_->info())) {}
+      kernels_(*context_, resolveWorkgroup(options.workgroupSize, context_->info()),
+               layout_ == DataLayout::kChannel) {}
 
 VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& options)
     : context_(&context),
       options_(options),
       layout_(resolveLayout(options.layout, context.info())),
-      kernels_(context, resolveWorkgroup(options.workgroupSize, context.info())) {}
+      kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
+               layout_ == DataLayout::kChannel) {}
 
 VulkanBackend::~VulkanBackend() = default;
 

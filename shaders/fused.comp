@@ -1,16 +1,21 @@
 #version 450
 // Steps M, A, F and T(Quick) in one pass, for the parts the host marked fused (JobDesc::fused):
-// each input sample is read once and each output written once. y = a * x + b on the fly; the
+// each input quad is read once and each output quad written once. y = a * x + b on the fly; the
 // peak of y is max(|a * xmin + b|, |a * xmax + b|), y being affine in x (the input's range from
-// the stats, written by the host); the envelope slides over a ring of the y of frames
-// f - r0 - 1 .. f + r0 + 1 exactly as analyze.comp slides over the output buffer, so the result
-// does not depend on where a dispatch's frame window starts.
+// the stats, written by the host). The envelope of frame f needs |y| of frames f - r0 - 1 ..
+// f + r0 + 1: a window of |y| of frames 4q - kFusedReach .. 4q + 3 + kFusedReach slides over the
+// channel a quad at a time, in registers (every index is a constant once the loops unroll), and
+// each frame's inner and outer maxima are picked from it by r0. Frames outside the clip count as
+// |y| = 0 (no |y| is below it), so the result does not depend on where a dispatch's window starts.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "modifier_common.glsl"
 
-const int kRingMask = int(kFusedRing) - 1;
+const uint kReachQuads = kFusedReach / kQuad;
+const uint kSpan = 2u * kFusedReach + kQuad;
 
-float ring[kFusedRing];  // y of frame g at ring[g & kRingMask]
+float magnitudes[kSpan];    // |y| of frames 4q - kFusedReach .. 4q + 3 + kFusedReach
+vec4 ys[kReachQuads + 1u];  // y of quads q .. q + kReachQuads
 
 // The part's channel and its F_m, read through by every frame.
 struct Stream {
@@ -20,32 +25,48 @@ struct Stream {
   float b;
 };
 
-float magnitude(int g) {
-  return abs(ring[g & kRingMask]);
+uint quadCount(JobDesc d) {
+  return (d.frames + kQuad - 1u) / kQuad;
 }
 
-// The max of |y| over [lo, hi] (all in the ring) into m, and the last frame holding it into at.
-void ringMax(int lo, int hi, out float m, out int at) {
-  m = 0.0;
-  at = lo;
-  for (int g = lo; g <= hi; ++g) {
-    float v = magnitude(g);
-    if (v >= m) {
-      m = v;
-      at = g;
+// Slides the window on by quad p (p may lie outside the clip: its |y| are 0 then).
+void push(Stream s, int p) {
+  vec4 y = vec4(0.0);
+  vec4 m = vec4(0.0);
+  if (p >= 0 && uint(p) < quadCount(s.d)) {
+    y = s.a * inputQuad(s.d, s.local, uint(p)) + s.b;
+    [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
+      m[j] = uint(p) * kQuad + j < s.d.frames ? abs(y[j]) : 0.0;
     }
   }
+  [[unroll]] for (uint i = 0u; i < kSpan - kQuad; ++i) magnitudes[i] = magnitudes[i + kQuad];
+  [[unroll]] for (uint j = 0u; j < kQuad; ++j) magnitudes[kSpan - kQuad + j] = m[j];
+  [[unroll]] for (uint i = 0u; i < kReachQuads; ++i) ys[i] = ys[i + 1u];
+  ys[kReachQuads] = y;
+}
+
+// E of frame 4q + j: (1 - phi) * (max |y| within r0) + phi * (max |y| within r0 + 1).
+float envelopeAt(uint j, int r0, float phi) {
+  uint c = kFusedReach + j;
+  float inner = magnitudes[c];
+  float rim = 0.0;  // max |y| at distance r0 + 1
+  [[unroll]] for (uint k = 1u; k <= kFusedReach; ++k) {
+    float m = max(magnitudes[c - k], magnitudes[c + k]);
+    inner = int(k) <= r0 ? max(inner, m) : inner;
+    rim = int(k) == r0 + 1 ? m : rim;
+  }
+  return (1.0 - phi) * inner + phi * max(inner, rim);
 }
 
 // Step M alone, for parts that use no envelope.
-void modulateOnly(Stream s, uint begin, uint end) {
-  for (uint f = begin; f < end; ++f) {
-    outputs[outIndex(s.d, s.local, f)] = s.a * inputs[inIndex(s.d, s.local, f)] + s.b;
+void modulateOnly(Stream s, bool toEnvelope, uint qBegin, uint qEnd) {
+  for (uint q = qBegin; q < qEnd; ++q) {
+    storeQuad(toEnvelope, s.d, s.local, q, s.a * inputQuad(s.d, s.local, q) + s.b);
   }
 }
 
-// Steps M, A, F (when `free`) and Quick (when time > 0) over frames [begin, end).
-void streamEnvelope(Stream s, uint ch, bool free, int begin, int end) {
+// Steps M, A, F (when `free`) and Quick (when time > 0) over quads [qBegin, qEnd).
+void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, uint qEnd) {
   JobDesc d = s.d;
   ChannelStats st = stats[d.statsBase + s.local];
   float epsI = intensityThreshold(d, max(abs(s.a * st.xmin + s.b), abs(s.a * st.xmax + s.b)));
@@ -54,35 +75,18 @@ void streamEnvelope(Stream s, uint ch, bool free, int begin, int end) {
   float gain = max(d.time, 0.0) * (model.nMax - 1.0);
   int r0 = int(floor(d.radius));
   float phi = d.radius - float(r0);
-  int last = int(d.frames) - 1;
-  for (int g = max(begin - r0 - 1, 0); g <= min(begin + r0, last); ++g) {
-    ring[g & kRingMask] = s.a * inputs[inIndex(d, s.local, uint(g))] + s.b;
-  }
-  float inner;  // max over |g - f| <= r0
-  int at;       // the last frame in the ring holding it
-  ringMax(max(begin - r0, 0), min(begin + r0, last), inner, at);
-  float entering = 0.0;  // |y| of frame f + r0, from the frame before
-  for (int f = begin; f < end; ++f) {
-    int ahead = f + r0 + 1;
-    float yAhead = 0.0;  // y of frame ahead, 0 past the clip (no |y| is below it)
-    if (ahead <= last) {
-      yAhead = s.a * inputs[inIndex(d, s.local, uint(ahead))] + s.b;
-      ring[ahead & kRingMask] = yAhead;  // overwrites frame ahead - kFusedRing < f - r0 - 1
+  [[unroll]] for (uint i = 0u; i < kSpan; ++i) magnitudes[i] = 0.0;
+  for (int p = int(qBegin) - int(kReachQuads); p < int(qBegin + kReachQuads); ++p) push(s, p);
+  for (uint q = qBegin; q < qEnd; ++q) {
+    push(s, int(q + kReachQuads));
+    vec4 out4;
+    [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
+      float e = envelopeAt(j, r0, phi);
+      float y = ys[0][j];
+      if (free) y += freeMovement(d, q * kQuad + j, e, epsI, strength, phase);
+      out4[j] = quickened(y, e, gain * gate(e, epsI));
     }
-    if (f > begin) {
-      if (f + r0 <= last && entering >= inner) {
-        inner = entering;
-        at = f + r0;
-      }
-      if (at < f - r0) ringMax(f - r0, min(f + r0, last), inner, at);
-    }
-    float outer = max(inner, abs(yAhead));  // max over |g - f| <= r0 + 1
-    if (f - r0 - 1 >= 0) outer = max(outer, magnitude(f - r0 - 1));
-    entering = abs(yAhead);
-    float e = (1.0 - phi) * inner + phi * outer;
-    float y = ring[f & kRingMask];
-    if (free) y += freeMovement(d, uint(f), e, epsI, strength, phase);
-    outputs[outIndex(d, s.local, uint(f))] = quickened(y, e, gain * gate(e, epsI));
+    storeQuad(toEnvelope, d, s.local, q, out4);
   }
 }
 
@@ -96,11 +100,14 @@ void main() {
   uint begin, end;
   frameWindow(s.d, begin, end);
   if (begin >= end) return;
+  uint qBegin = begin / kQuad;  // the host starts every window on a quad
+  uint qEnd = (end + kQuad - 1u) / kQuad;
   channelFunction(l.ch, s.d, s.a, s.b);
   bool free = s.d.flow < 0.0 && model.region[l.ch] != kRegionNone;
+  bool toEnvelope = s.d.sustainFrom != 0u;
   if (s.d.time > 0.0 || free) {
-    streamEnvelope(s, l.ch, free, int(begin), int(end));
+    streamEnvelope(s, l.ch, free, toEnvelope, qBegin, qEnd);
   } else {
-    modulateOnly(s, begin, end);
+    modulateOnly(s, toEnvelope, qBegin, qEnd);
   }
 }

@@ -3,6 +3,8 @@
 #include "modifier_layout.h"
 
 layout(local_size_x_id = 0) in;
+// 1 for the channel layout (JobDesc::frameStride = 1): a quad of frames is one vec4 there.
+layout(constant_id = 1) const uint kChannelLayout = 0;
 
 layout(std430, binding = 0) readonly buffer Input {
   float inputs[];
@@ -12,6 +14,16 @@ layout(std430, binding = 1) buffer Output {
 };
 layout(std430, binding = 2) buffer Envelope {
   float envelope[];
+};
+// The same three buffers as quads, for the channel layout (Vulkan lets blocks alias a binding).
+layout(std430, binding = 0) readonly buffer InputQuads {
+  vec4 inputQuads[];
+};
+layout(std430, binding = 1) buffer OutputQuads {
+  vec4 outputQuads[];
+};
+layout(std430, binding = 2) buffer EnvelopeQuads {
+  vec4 envelopeQuads[];
 };
 layout(std430, binding = 3) readonly buffer Jobs {
   JobDesc jobs[];
@@ -61,6 +73,49 @@ uint inIndex(JobDesc d, uint local, uint f) {
 }
 uint outIndex(JobDesc d, uint local, uint f) {
   return d.outBase + local * d.chStride + f * d.frameStride;
+}
+
+// Frames 4q .. 4q + 3 of a channel (rows are padded to whole quads: docs/vulkan.md). In the
+// channel layout one vec4 access; lavapipe pays per access, not per float (docs/performance.md).
+vec4 inputQuad(JobDesc d, uint local, uint q) {
+  if (kChannelLayout != 0u) return inputQuads[(d.inBase + local * d.chStride) / kQuad + q];
+  vec4 x;
+  for (uint j = 0u; j < kQuad; ++j) x[j] = inputs[inIndex(d, local, q * kQuad + j)];
+  return x;
+}
+
+// The quad q of the output (toEnvelope false) or of the envelope buffer.
+vec4 loadQuad(bool fromEnvelope, JobDesc d, uint local, uint q) {
+  if (kChannelLayout != 0u) {
+    uint at = (d.outBase + local * d.chStride) / kQuad + q;
+    return fromEnvelope ? envelopeQuads[at] : outputQuads[at];
+  }
+  vec4 y;
+  for (uint j = 0u; j < kQuad; ++j) {
+    uint at = outIndex(d, local, q * kQuad + j);
+    y[j] = fromEnvelope ? envelope[at] : outputs[at];
+  }
+  return y;
+}
+
+void storeQuad(bool toEnvelope, JobDesc d, uint local, uint q, vec4 y) {
+  if (kChannelLayout != 0u) {
+    uint at = (d.outBase + local * d.chStride) / kQuad + q;
+    if (toEnvelope) {
+      envelopeQuads[at] = y;
+    } else {
+      outputQuads[at] = y;
+    }
+    return;
+  }
+  for (uint j = 0u; j < kQuad; ++j) {
+    uint at = outIndex(d, local, q * kQuad + j);
+    if (toEnvelope) {
+      envelope[at] = y[j];
+    } else {
+      outputs[at] = y[j];
+    }
+  }
 }
 
 // Strength in [0, 1] of Effort element k (docs/algorithm.md, "Effort elements").

@@ -23,11 +23,17 @@ FM_CONST uint kRegionBrows = 1;
 FM_CONST uint kRegionCornerLips = 2;
 FM_CONST uint kRegionCheeks = 3;
 
+// Frames per quad: the streaming passes (fused.comp, sustain.comp) move a channel's frames four at
+// a time, and a part's rows are padded to whole quads (the padding holds zeros in the input).
+FM_CONST uint kQuad = 4;
+
 // One part of a (clip x parameter set) job: channels [firstChannel, firstChannel + channels) of
 // it (all 51 unless the clip is too long for one binding). Sample (channel firstChannel + l,
 // frame f) of the part's input is at input[inBase + l * chStride + f * frameStride], of its output
-// and envelope at output/envelope[outBase + l * chStride + f * frameStride]: chStride = frames,
-// frameStride = 1 for channel-contiguous data, chStride = 1, frameStride = channels interleaved.
+// and envelope at output/envelope[outBase + l * chStride + f * frameStride]: chStride = the frames
+// padded to a whole quad, frameStride = 1 for channel-contiguous data (then inBase, outBase and
+// chStride are multiples of kQuad, so a quad is one vec4); chStride = 1, frameStride = channels
+// interleaved.
 struct JobDesc {
   uint inBase;
   uint outBase;
@@ -50,16 +56,22 @@ struct JobDesc {
   float cyclesHi[3];
   float cyclesLo[3];
   uint fused;  // 1: fused.comp serves the part (steps M, A, F, Quick); 0: the separate passes
+  // Where y is when Sustained starts: 0 the output, 1 the envelope. Fused parts with an odd
+  // number of sustain.comp groups start in the envelope, so that the last group ends in the output.
+  uint sustainFrom;
+  uint pad0;
+  uint pad1;
 };
 
-// Frames of y fused.comp keeps in its ring: frames f - r0 - 1 .. f + r0 + 1 of the envelope's
-// window, so a part is fused when 2 * r0 + 3 <= kFusedRing (or it needs no envelope).
-FM_CONST uint kFusedRing = 32;
+// The widest half-window fused.comp's envelope reaches, in frames (a multiple of kQuad): it keeps
+// |y| of frames f - kFusedReach .. f + kFusedReach in registers, so a part is fused when
+// r0 + 1 <= kFusedReach (or it needs no envelope). 8 covers every Time at 25 fps (r <= 7.5).
+FM_CONST uint kFusedReach = 8;
 
-// Box passes one sustain.comp dispatch runs as a register cascade (one stage per pass), and the
-// frames of halo it reads on each side of its window: each stage narrows what is exact by at
-// most 2 frames per side.
-FM_CONST uint kSustainFuse = 6;
+// Box passes one sustain.comp dispatch runs as a register cascade (one stage per pass; all of
+// them at 25 fps), and the frames of halo it reads on each side of its window: each stage
+// narrows what is exact by at most 2 frames per side.
+FM_CONST uint kSustainFuse = 12;
 FM_CONST uint kSustainHalo = 2 * kSustainFuse;
 
 // Per (job, channel) statistics: the input's range, which the host writes before the passes

@@ -29,7 +29,8 @@ std::map<std::size_t, std::uint32_t> checkPlan(const BatchPlan& plan,
     for (const InputSlice& s : chunk.inputs) {
       EXPECT_TRUE(slices.insert({s.clip, s.firstChannel}).second) << "a slice uploaded twice";
       EXPECT_EQ(s.offset, in);
-      in += s.channels * frames[s.clip];
+      EXPECT_EQ(s.offset % gpu::kQuad, 0u) << "a slice off its quads";
+      in += s.channels * paddedFrames(frames[s.clip]);
     }
     EXPECT_EQ(in, chunk.inputFloats);
     std::uint64_t out = 0;
@@ -39,7 +40,7 @@ std::map<std::size_t, std::uint32_t> checkPlan(const BatchPlan& plan,
       EXPECT_EQ(covered[p.job], p.firstChannel) << "parts out of order";
       covered[p.job] += p.channels;
       EXPECT_EQ(p.lastOfJob, covered[p.job] == gpu::kChannels);
-      out += p.channels * frames[chunk.inputs[p.input].clip];
+      out += p.channels * paddedFrames(frames[chunk.inputs[p.input].clip]);
     }
     EXPECT_EQ(out, chunk.outputFloats);
   }
@@ -71,6 +72,17 @@ TEST(BatchPlannerTest, LongClipsSplitByChannel) {
   EXPECT_EQ(covered.at(0), gpu::kChannels);
   EXPECT_EQ(covered.at(1), gpu::kChannels);
   EXPECT_LE(plan.maxOutputFloats * 4, lavapipe.bindingBytes);
+}
+
+TEST(BatchPlannerTest, RowsArePaddedToWholeQuads) {
+  EXPECT_EQ(paddedFrames(1), 4u);
+  EXPECT_EQ(paddedFrames(4), 4u);
+  EXPECT_EQ(paddedFrames(107), 108u);
+  EXPECT_EQ(paddedFrames(100000), 100000u);
+  // A clip whose padded row no longer fits one binding is refused, not cut short.
+  const PlanLimits limits{4 * 1026, 16};  // 1026 floats a binding
+  EXPECT_EQ(channelsPerPart(1024, limits), 1u);
+  EXPECT_THROW(channelsPerPart(1025, limits), InputError);  // 1028 floats padded
 }
 
 TEST(BatchPlannerTest, TinyChunksStillCoverEveryChannel) {
