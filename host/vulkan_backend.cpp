@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -137,14 +136,14 @@ class VulkanBackend::Run {
     double unpackNs = 0;
     for (const JobPart& part : chunk.parts) {
       const auto start = std::chrono::steady_clock::now();
-      auto it = pending_.find(part.job);
-      if (it == pending_.end()) it = pending_.emplace(part.job, clips_[jobs_[part.job].clip]).first;
-      readPart(part, backend_.layout_, buffers_->outputs(), it->second);
-      unpackNs += nsSince(start);
-      if (part.lastOfJob) {
-        sink(part.job, it->second);
-        pending_.erase(it);
+      const std::uint32_t clip = jobs_[part.job].clip;
+      if (!output_ || outputClip_ != clip) {
+        output_.emplace(clips_[clip]);
+        outputClip_ = clip;
       }
+      readPart(part, backend_.layout_, buffers_->outputs(), *output_);
+      unpackNs += nsSince(start);
+      if (part.lastOfJob) sink(part.job, *output_);
     }
     if (profile_) profile_->unpackNs += unpackNs;
   }
@@ -155,11 +154,16 @@ class VulkanBackend::Run {
   const Model& model_;
   BatchPlan plan_;
   std::optional<ChunkBuffers> buffers_;
-  std::map<std::size_t, Clip> pending_;  // outputs of jobs whose parts are not all done
-  std::vector<InputSlice> written_;      // the input slices the input buffer holds
-  std::vector<ClipRanges> ranges_;       // each clip's channels' input ranges
-  StageProfile* profile_;                // null unless profiling
-  std::optional<TimestampPool> marks_;   // the chunk's pass marks, when profiling
+  // The output being assembled: a copy of its job's clip. Every job rewrites all 51 affected
+  // channels and nothing else differs between jobs of one clip, so the next job of the same clip
+  // reuses it (the plan orders jobs by clip, a job's parts in order; the sink's clip is only
+  // valid during the call). A job split across chunks is held here until its last part.
+  std::optional<Clip> output_;
+  std::uint32_t outputClip_ = 0;
+  std::vector<InputSlice> written_;     // the input slices the input buffer holds
+  std::vector<ClipRanges> ranges_;      // each clip's channels' input ranges
+  StageProfile* profile_;               // null unless profiling
+  std::optional<TimestampPool> marks_;  // the chunk's pass marks, when profiling
 };
 
 VulkanBackend::VulkanBackend(const VulkanOptions& options)
