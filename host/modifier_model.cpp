@@ -40,10 +40,12 @@ float cycles(double radians) {
 
 void packChannel(const Model& model, std::size_t c, gpu::ModelTables& t) {
   const int fap = channelFaps()[c];
-  t.primaryOf[c] = channelPrimary(fap);
-  const PrimaryWeights& w = channelWeights(model.tables, fap);
-  for (std::size_t i = 0; i < gpu::kPrimaries; ++i)
-    t.weights[c * gpu::kPrimaries + i] = static_cast<float>(w[i]);
+  const ElementRow slopes = channelSlopes(model.tables, fap);
+  const ElementRow offsets = channelOffsets(model.tables, fap);
+  for (std::size_t k = 0; k < gpu::kElements; ++k) {
+    t.slope[c * gpu::kElements + k] = static_cast<float>(slopes[k]);
+    t.offset[c * gpu::kElements + k] = static_cast<float>(offsets[k]);
+  }
   t.region[c] = regionCode(freeRegion(fap));
   if (!model.ranges) return;
   if (const auto bounds = caricatureBounds(*model.ranges, fap)) {
@@ -62,12 +64,6 @@ const std::array<int, gpu::kChannels>& channelFaps() {
 
 gpu::ModelTables packModel(const Model& model) {
   gpu::ModelTables t{};
-  for (std::size_t i = 0; i < gpu::kPrimaries; ++i) {
-    for (std::size_t k = 0; k < gpu::kElements; ++k) {
-      t.primaryA[i * gpu::kElements + k] = static_cast<float>(model.tables.a[i][k]);
-      t.primaryB[i * gpu::kElements + k] = static_cast<float>(model.tables.b[i][k]);
-    }
-  }
   for (std::size_t c = 0; c < gpu::kChannels; ++c) packChannel(model, c, t);
   const Constants& k = model.tables.constants;
   t.epsI0 = static_cast<float>(k.epsI0);

@@ -12,7 +12,7 @@ namespace facemote::vk {
 // Device channel c is FAP channelFaps()[c]: the 51 affected FAPs in FAP-number order.
 const std::array<int, gpu::kChannels>& channelFaps();
 
-// The model in float: primary tables, secondary weights, primaryOf = channelPrimary(fap),
+// The model in float: each channel's slopes and offsets (channelSlopes, channelOffsets),
 // regions from freeRegion, phases in cycles, and with ranges the caricature bounds
 // [min(k*lo, lo), max(k*hi, hi)] (caricatureBounds) per channel.
 gpu::ModelTables packModel(const Model& model);

@@ -25,8 +25,8 @@ void windowMax(JobDesc d, uint local, int lo, int hi, out float m, out int at) {
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
-  JobDesc d = jobs[l.job];
+  JobDesc d;
+  if (!invocation(l, d)) return;
   bool quick = d.time > 0.0;
   bool free = d.flow < 0.0 && model.region[l.ch] != kRegionNone;
   if (d.fused != 0u || (!quick && !free)) return;

@@ -5,9 +5,9 @@
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
+  JobDesc d;
+  if (!invocation(l, d)) return;
   if (model.hasRange[l.ch] == 0u) return;
-  JobDesc d = jobs[l.job];
   ChannelStats s = stats[d.statsBase + l.local];
   float lo = min(model.rangeLo[l.ch], s.xmin);
   float hi = max(model.rangeHi[l.ch], s.xmax);

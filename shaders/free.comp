@@ -5,8 +5,8 @@
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
-  JobDesc d = jobs[l.job];
+  JobDesc d;
+  if (!invocation(l, d)) return;
   uint region = model.region[l.ch];
   if (d.fused != 0u || d.flow >= 0.0 || region == kRegionNone) return;
   float strength = -d.flow * model.freeAmplitude;

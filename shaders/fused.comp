@@ -92,9 +92,8 @@ void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, 
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
   Stream s;
-  s.d = jobs[l.job];
+  if (!invocation(l, s.d)) return;
   s.local = l.local;
   if (s.d.fused == 0u) return;
   uint begin, end;

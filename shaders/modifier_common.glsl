@@ -25,8 +25,9 @@ layout(std430, binding = 1) buffer OutputQuads {
 layout(std430, binding = 2) buffer EnvelopeQuads {
   vec4 envelopeQuads[];
 };
+// The JobDescs as words (loadJob), six uvec4 each.
 layout(std430, binding = 3) readonly buffer Jobs {
-  JobDesc jobs[];
+  uvec4 jobWords[];
 };
 layout(std430, binding = 4) buffer Stats {
   ChannelStats stats[];
@@ -49,15 +50,46 @@ struct Lane {
   uint local;
 };
 
-// This invocation's lane; false past the end of the dispatch or the part's channels. Groups are
-// numbered row by row, so a 2-D grid (vk::gridFor's y spill) lifts maxComputeWorkGroupCount[0].
-bool invocation(out Lane lane) {
+// Job part i, in six vec4 reads rather than 24 word reads: lavapipe pays per buffer access
+// (host/modifier_layout.cpp asserts the word offsets).
+JobDesc loadJob(uint i) {
+  uvec4 w0 = jobWords[i * 6u], w1 = jobWords[i * 6u + 1u], w2 = jobWords[i * 6u + 2u];
+  uvec4 w3 = jobWords[i * 6u + 3u], w4 = jobWords[i * 6u + 4u], w5 = jobWords[i * 6u + 5u];
+  vec4 f2 = uintBitsToFloat(w2), f3 = uintBitsToFloat(w3), f4 = uintBitsToFloat(w4);
+  JobDesc d;
+  d.inBase = w0.x;
+  d.outBase = w0.y;
+  d.frames = w0.z;
+  d.statsBase = w0.w;
+  d.firstChannel = w1.x;
+  d.channels = w1.y;
+  d.chStride = w1.z;
+  d.frameStride = w1.w;
+  d.space = f2.x;
+  d.weight = f2.y;
+  d.time = f2.z;
+  d.flow = f2.w;
+  d.radius = f3.x;
+  d.repeats = f3.y;
+  d.cyclesHi = float[3](f3.z, f3.w, f4.x);
+  d.cyclesLo = float[3](f4.y, f4.z, f4.w);
+  d.fused = w5.x;
+  d.sustainFrom = w5.y;
+  d.pad0 = 0u;
+  d.pad1 = 0u;
+  return d;
+}
+
+// This invocation's lane and its job part; false past the end of the dispatch or the part's
+// channels. Groups are numbered row by row, so a 2-D grid (vk::gridFor's y spill) lifts
+// maxComputeWorkGroupCount[0].
+bool invocation(out Lane lane, out JobDesc d) {
   uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   uint id = group * gl_WorkGroupSize.x + gl_LocalInvocationID.x;
   lane.job = id / kChannels;
   lane.local = id % kChannels;
   if (lane.job >= pass.jobCount) return false;
-  JobDesc d = jobs[lane.job];
+  d = loadJob(lane.job);
   lane.ch = d.firstChannel + lane.local;
   return lane.local < d.channels;
 }
@@ -127,21 +159,8 @@ float elementStrength(JobDesc d, uint k) {
 // Channel c's slope and offset at element k's extreme: a primary's own row, or the blend of the
 // primaries' deviations from the identity for a secondary (step M, "secondary blending").
 void channelExtreme(uint c, uint k, out float slope, out float offset) {
-  int p = model.primaryOf[c];
-  if (p >= 0) {
-    slope = model.primaryA[uint(p) * kElements + k];
-    offset = model.primaryB[uint(p) * kElements + k];
-    return;
-  }
-  float da = 0.0;
-  float db = 0.0;
-  for (uint i = 0u; i < kPrimaries; ++i) {
-    float w = model.weights[c * kPrimaries + i];
-    da += w * (model.primaryA[i * kElements + k] - 1.0);
-    db += w * model.primaryB[i * kElements + k];
-  }
-  slope = 1.0 + da;
-  offset = db;
+  slope = model.slope[c * kElements + k];
+  offset = model.offset[c * kElements + k];
 }
 
 // a and b of F_m: the largest enlargement plus the largest reduction among the four parameters'

@@ -14,8 +14,7 @@ using uint = std::uint32_t;
 #endif
 
 FM_CONST uint kChannels = 51;  // the affected FAPs, in FAP-number order
-FM_CONST uint kPrimaries = 8;
-FM_CONST uint kElements = 8;  // Indirect, Direct, Light, Strong, Sustained, Quick, Free, Bound
+FM_CONST uint kElements = 8;   // Indirect, Direct, Light, Strong, Sustained, Quick, Free, Bound
 
 // Free regions: which sine phase a channel's extra movement uses (0 = no Free movement).
 FM_CONST uint kRegionNone = 0;
@@ -83,15 +82,16 @@ struct ChannelStats {
   float pad0;
 };
 
-// The model: primary tables, secondary weights, constants and movement ranges. (tau0, k_beta and
-// K25 enter only through JobDesc::radius and ::repeats.)
+// The model: each channel's function at each element's extreme, constants and movement ranges.
+// (tau0, k_beta and K25 enter only through JobDesc::radius and ::repeats.)
 struct ModelTables {
-  float primaryA[kPrimaries * kElements];  // [i * kElements + k]
-  float primaryB[kPrimaries * kElements];
-  float weights[kChannels * kPrimaries];  // secondary blend weights, [c * kPrimaries + i]
-  int primaryOf[kChannels];               // primary index for primaries and their mirrors, else -1
-  uint region[kChannels];                 // kRegion*
-  float rangeLo[kChannels];               // already multiplied by the caricature factor
+  // Channel c's slope and offset at element k's extreme, [c * kElements + k]: its primary's row,
+  // or the secondary blend of the primaries' deviations (step M), computed in double on the host
+  // once per model, so that a pass reads 2 values per parameter instead of blending 8 rows.
+  float slope[kChannels * kElements];
+  float offset[kChannels * kElements];
+  uint region[kChannels];    // kRegion*
+  float rangeLo[kChannels];  // already multiplied by the caricature factor
   float rangeHi[kChannels];
   uint hasRange[kChannels];  // 0: not clamped
   float epsI0;

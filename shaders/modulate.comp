@@ -6,8 +6,8 @@
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
-  JobDesc d = jobs[l.job];
+  JobDesc d;
+  if (!invocation(l, d)) return;
   if (d.fused != 0u) return;  // fused.comp serves it
   uint begin, end;
   frameWindow(d, begin, end);

@@ -5,8 +5,8 @@
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
-  JobDesc d = jobs[l.job];
+  JobDesc d;
+  if (!invocation(l, d)) return;
   if (d.fused != 0u || d.time <= 0.0) return;
   float epsI = intensityThreshold(d, stats[d.statsBase + l.local].peak);
   float gain = d.time * (model.nMax - 1.0);

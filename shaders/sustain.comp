@@ -85,8 +85,8 @@ void cascade(JobDesc d, uint local, bool fromEnvelope, uint first, uint whole, f
 
 void main() {
   Lane l;
-  if (!invocation(l)) return;
-  JobDesc d = jobs[l.job];
+  JobDesc d;
+  if (!invocation(l, d)) return;
   if (d.time >= 0.0) return;
   uint begin, end;
   frameWindow(d, begin, end);
