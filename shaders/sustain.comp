@@ -28,56 +28,97 @@ const int kDelay = kLagQuads * int(kQuad) - kLag;
 
 float w0[kSustainFuse], w1[kSustainFuse], w2[kSustainFuse], w3[kSustainFuse];
 float weights[kSustainFuse];  // 1 for a whole pass, the fraction for the last, 0 past it
+float keeps[kSustainFuse];    // 1 - weights: no select needed, weight 0 passes the tap through
 float pending[kDelay];        // the cascade's last kDelay outputs
+float held;                   // the cascade's input, its last frame repeated past `last`
+
+// Stage k's box output (taps f-2..f+1 when even, f-1..f+2 when odd) blended with the tap at f.
+float blend(uint k) {
+  float filtered = 0.25 * (((w0[k] + w1[k]) + w2[k]) + w3[k]);
+  float old = (k & 1u) == 0u ? w2[k] : w1[k];
+  return keeps[k] * old + weights[k] * filtered;
+}
 
 // Stage k takes input x of frame i and returns its output, frame i - lag. Before the stage's
 // first frame `start` it idles; at `start` it fills its front taps with x (the clamped edge);
 // past `last` it repeats its last input (the other edge). Branch-free: every lane runs the same
 // instructions.
-float stage(uint k, float v, int i, int start, int last) {
-  bool even = (k & 1u) == 0u;
+float edgeStage(uint k, float v, int i, int start, int last) {
   float x = i <= last ? v : w3[k];
   bool fill = i == start;
   w0[k] = w1[k];
   w1[k] = fill ? x : w2[k];
   w2[k] = fill ? x : w3[k];
   w3[k] = x;
-  float filtered = 0.25 * (((w0[k] + w1[k]) + w2[k]) + w3[k]);
-  float old = even ? w2[k] : w1[k];  // the tap at frame f itself
-  float w = weights[k];
-  return w == 1.0 ? filtered : (1.0 - w) * old + w * filtered;
+  return blend(k);
+}
+
+// The same for a frame no stage sees at an edge.
+float innerStage(uint k, float x) {
+  w0[k] = w1[k];
+  w1[k] = w2[k];
+  w2[k] = w3[k];
+  w3[k] = x;
+  return blend(k);
+}
+
+// Quad t through the cascade: the outputs of frames 4t - 4 * kLagQuads .. 4t + 3 - 4 * kLagQuads.
+// With `edges` false, every stage's inputs this quad lie strictly after `start` and at or
+// before `last` (cascade's middle loop), so the edge tests drop out.
+vec4 cascadeQuad(vec4 x, int t, int start, int last, bool edges) {
+  vec4 out4;
+  [[unroll]] for (int j = 0; j < int(kQuad); ++j) {
+    int i = t * int(kQuad) + j;
+    if (edges) held = i <= last ? x[j] : held;
+    float v = edges ? held : x[j];
+    [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
+      v = edges ? edgeStage(k, v, i, start, last) : innerStage(k, v);
+      i -= (k & 1u) == 0u ? 1 : 2;
+    }
+    out4[j] = pending[0];
+    [[unroll]] for (int n = 0; n + 1 < kDelay; ++n) pending[n] = pending[n + 1];
+    pending[kDelay - 1] = v;
+  }
+  if (!edges) held = x[kQuad - 1u];
+  return out4;
 }
 
 // Streams frames [start, last] through passes [first, first + F) and writes quads
-// [qBegin, qEnd) of the other buffer.
+// [qBegin, qEnd) of the other buffer: the quads near either edge with the edge tests, those
+// between without.
 void cascade(JobDesc d, uint local, bool fromEnvelope, uint first, uint whole, float fraction,
              int start, int last, uint qBegin, uint qEnd) {
   [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
     uint p = first + k;
     weights[k] = p < whole ? 1.0 : p == whole ? fraction : 0.0;
+    keeps[k] = 1.0 - weights[k];
     w0[k] = 0.0;  // defined values for the idle steps (their outputs are never used)
     w1[k] = 0.0;
     w2[k] = 0.0;
     w3[k] = 0.0;
   }
   [[unroll]] for (int n = 0; n < kDelay; ++n) pending[n] = 0.0;
-  float held = 0.0;  // the input, its last frame repeated past `last`
+  held = 0.0;
   int lastQuad = last / int(kQuad);
-  for (int t = start / int(kQuad); t < int(qEnd) + kLagQuads; ++t) {
-    vec4 x = loadQuad(fromEnvelope, d, local, uint(min(t, lastQuad)));
-    vec4 out4;
-    [[unroll]] for (int j = 0; j < int(kQuad); ++j) {
-      int i = t * int(kQuad) + j;
-      held = i <= last ? x[j] : held;
-      float v = held;
-      [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
-        v = stage(k, v, i, start, last);
-        i -= (k & 1u) == 0u ? 1 : 2;
-      }
-      out4[j] = pending[0];  // frame t * 4 + j - kLagQuads * 4
-      [[unroll]] for (int n = 0; n + 1 < kDelay; ++n) pending[n] = pending[n + 1];
-      pending[kDelay - 1] = v;
-    }
+  int t = start / int(kQuad);
+  int tEnd = int(qEnd) + kLagQuads;
+  // The last stage's input lags kLag - 2 frames: from quad tInner on, every stage is past start.
+  int tInner = min((start + kLag - 2) / int(kQuad) + 1, tEnd);
+  int tOuter = max(tInner, min((last + 1) / int(kQuad), tEnd));  // 4t + 3 <= last before it
+  for (; t < tInner; ++t) {
+    vec4 out4 =
+        cascadeQuad(loadQuad(fromEnvelope, d, local, uint(min(t, lastQuad))), t, start, last, true);
+    int q = t - kLagQuads;
+    if (q >= int(qBegin) && q < int(qEnd)) storeQuad(!fromEnvelope, d, local, uint(q), out4);
+  }
+  for (; t < tOuter; ++t) {
+    vec4 out4 = cascadeQuad(loadQuad(fromEnvelope, d, local, uint(t)), t, start, last, false);
+    int q = t - kLagQuads;
+    if (q >= int(qBegin)) storeQuad(!fromEnvelope, d, local, uint(q), out4);
+  }
+  for (; t < tEnd; ++t) {
+    vec4 out4 =
+        cascadeQuad(loadQuad(fromEnvelope, d, local, uint(min(t, lastQuad))), t, start, last, true);
     int q = t - kLagQuads;
     if (q >= int(qBegin) && q < int(qEnd)) storeQuad(!fromEnvelope, d, local, uint(q), out4);
   }
