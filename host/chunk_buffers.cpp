@@ -4,6 +4,17 @@ namespace facemote::vk {
 namespace {
 
 constexpr VkDeviceSize kFloat = sizeof(float);
+constexpr VkDeviceSize kTexel = gpu::kQuad * kFloat;
+
+// The passes' data buffers: storage buffers, read as texels too (modifier_common.glsl).
+Buffer makeData(const Context& context, std::uint64_t floats) {
+  const std::uint64_t quads = (floats + gpu::kQuad - 1) / gpu::kQuad;
+  return Buffer(context, quads * kTexel, kStorageUsage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+}
+
+BufferView texelsOf(const Context& context, const Buffer& buffer) {
+  return BufferView(context, buffer, VK_FORMAT_R32G32B32A32_SFLOAT, kTexel);
+}
 
 Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memory) {
   return Buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -15,12 +26,15 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity,
                            const gpu::ModelTables& model, bool staging)
     : context_(&context),
-      input_(context, capacity.inputFloats * kFloat),
-      output_(context, capacity.outputFloats * kFloat),
-      envelope_(context, capacity.outputFloats * kFloat),
+      input_(makeData(context, capacity.inputFloats)),
+      output_(makeData(context, capacity.outputFloats)),
+      envelope_(makeData(context, capacity.outputFloats)),
       jobs_(context, capacity.parts * sizeof(gpu::JobDesc)),
       stats_(context, VkDeviceSize{capacity.parts} * gpu::kChannels * sizeof(gpu::ChannelStats)),
-      model_(context, sizeof(gpu::ModelTables)) {
+      model_(context, sizeof(gpu::ModelTables)),
+      inputTexels_(texelsOf(context, input_)),
+      outputTexels_(texelsOf(context, output_)),
+      envelopeTexels_(texelsOf(context, envelope_)) {
   if (staging || !input_.mapped() || !output_.mapped() || !jobs_.mapped() || !stats_.mapped()) {
     stageIn_ = makeStage(context, input_.size(), kUploadMemory);
     stageJobs_ = makeStage(context, jobs_.size(), kUploadMemory);
@@ -83,6 +97,9 @@ DescriptorSet ChunkBuffers::makeSet(const DescriptorLayout& layout) const {
   set.bind(3, jobs_);
   set.bind(4, stats_);
   set.bind(5, model_);
+  set.bindTexels(6, inputTexels_);
+  set.bindTexels(7, outputTexels_);
+  set.bindTexels(8, envelopeTexels_);
   return set;
 }
 

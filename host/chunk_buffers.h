@@ -7,6 +7,7 @@
 #include <span>
 
 #include "buffer.h"
+#include "buffer_view.h"
 #include "command.h"
 #include "context.h"
 #include "descriptor.h"
@@ -44,7 +45,8 @@ class ChunkBuffers {
   // Invalidates the outputs' host view; call after the wait, before outputs().
   void invalidateOutputs(std::uint64_t outputFloats) const;
 
-  // A set binding input, output, envelope, jobs, stats, model to bindings 0..5.
+  // A set binding input, output, envelope, jobs, stats, model to bindings 0..5, and input,
+  // output, envelope as texels to 6..8.
   DescriptorSet makeSet(const DescriptorLayout& layout) const;
 
  private:
@@ -55,6 +57,7 @@ class ChunkBuffers {
 
   const Context* context_;
   Buffer input_, output_, envelope_, jobs_, stats_, model_;
+  BufferView inputTexels_, outputTexels_, envelopeTexels_;             // RGBA32F: one texel a quad
   std::optional<Buffer> stageIn_, stageJobs_, stageStats_, stageOut_;  // only when staged
 };
 

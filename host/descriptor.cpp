@@ -10,18 +10,20 @@
 
 namespace facemote::vk {
 
-DescriptorLayout::DescriptorLayout(const Context& context, std::uint32_t storageBuffers)
-    : context_(&context), count_(storageBuffers) {
-  std::vector<VkDescriptorSetLayoutBinding> bindings(storageBuffers);
-  for (std::uint32_t i = 0; i < storageBuffers; ++i) {
+DescriptorLayout::DescriptorLayout(const Context& context, std::uint32_t storageBuffers,
+                                   std::uint32_t texelBuffers)
+    : context_(&context), count_(storageBuffers), texels_(texelBuffers) {
+  std::vector<VkDescriptorSetLayoutBinding> bindings(storageBuffers + texelBuffers);
+  for (std::uint32_t i = 0; i < bindings.size(); ++i) {
     bindings[i].binding = i;
-    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorType = i < storageBuffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                                    : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
     bindings[i].descriptorCount = 1;
     bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }
   auto info = vkStruct<VkDescriptorSetLayoutCreateInfo>(
       VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
-  info.bindingCount = storageBuffers;
+  info.bindingCount = static_cast<std::uint32_t>(bindings.size());
   info.pBindings = bindings.data();
   VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout_));
 }
@@ -33,7 +35,8 @@ DescriptorLayout::~DescriptorLayout() {
 DescriptorLayout::DescriptorLayout(DescriptorLayout&& other) noexcept
     : context_(other.context_),
       layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
-      count_(other.count_) {}
+      count_(other.count_),
+      texels_(other.texels_) {}
 
 DescriptorLayout& DescriptorLayout::operator=(DescriptorLayout&& other) noexcept {
   if (this != &other) {
@@ -41,6 +44,7 @@ DescriptorLayout& DescriptorLayout::operator=(DescriptorLayout&& other) noexcept
     context_ = other.context_;
     layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
     count_ = other.count_;
+    texels_ = other.texels_;
   }
   return *this;
 }
@@ -53,13 +57,15 @@ void DescriptorLayout::destroy() noexcept {
 }
 
 DescriptorSet::DescriptorSet(const Context& context, const DescriptorLayout& layout)
-    : context_(&context), count_(layout.storageBuffers()) {
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count_ > 0 ? count_ : 1};
+    : context_(&context), count_(layout.storageBuffers()), texels_(layout.texelBuffers()) {
+  const VkDescriptorPoolSize sizes[] = {
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count_ > 0 ? count_ : 1},
+      {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texels_}};
   auto poolInfo =
       vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 1;
-  poolInfo.pPoolSizes = &size;
+  poolInfo.poolSizeCount = texels_ > 0 ? 2 : 1;
+  poolInfo.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &pool_));
   VkDescriptorSetLayout setLayout = layout.handle();
   auto info = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
@@ -81,7 +87,8 @@ DescriptorSet::DescriptorSet(DescriptorSet&& other) noexcept
     : context_(other.context_),
       pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
       set_(std::exchange(other.set_, VK_NULL_HANDLE)),
-      count_(other.count_) {}
+      count_(other.count_),
+      texels_(other.texels_) {}
 
 DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
   if (this != &other) {
@@ -90,6 +97,7 @@ DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
     pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
     set_ = std::exchange(other.set_, VK_NULL_HANDLE);
     count_ = other.count_;
+    texels_ = other.texels_;
   }
   return *this;
 }
@@ -125,6 +133,21 @@ void DescriptorSet::bind(std::uint32_t binding, const Buffer& buffer, VkDeviceSi
   write.descriptorCount = 1;
   write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   write.pBufferInfo = &target;
+  vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
+}
+
+void DescriptorSet::bindTexels(std::uint32_t binding, const BufferView& view) {
+  if (binding < count_ || binding >= count_ + texels_) {
+    throw std::invalid_argument("DescriptorSet::bindTexels: binding " + std::to_string(binding) +
+                                " is not one of the layout's texel buffers");
+  }
+  const VkBufferView handle = view.handle();
+  auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+  write.dstSet = set_;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  write.pTexelBufferView = &handle;
   vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
 }
 

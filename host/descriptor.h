@@ -1,18 +1,22 @@
 #pragma once
-// Descriptor set layout of N storage buffers, and a descriptor set that points them at buffers.
+// Descriptor set layout of N storage buffers and M uniform texel buffers, and a descriptor set
+// that points them at buffers and buffer views.
 #include <cstdint>
 
 #include <volk.h>
 
 #include "buffer.h"
+#include "buffer_view.h"
 #include "context.h"
 
 namespace facemote::vk {
 
-// Storage buffers at bindings 0..count-1 of set 0, visible to the compute stage. Move-only.
+// Storage buffers at bindings 0..N-1 of set 0 and uniform texel buffers at N..N+M-1, visible to
+// the compute stage. Move-only.
 class DescriptorLayout {
  public:
-  DescriptorLayout(const Context& context, std::uint32_t storageBuffers);
+  DescriptorLayout(const Context& context, std::uint32_t storageBuffers,
+                   std::uint32_t texelBuffers = 0);
   ~DescriptorLayout();
   DescriptorLayout(DescriptorLayout&& other) noexcept;
   DescriptorLayout& operator=(DescriptorLayout&& other) noexcept;
@@ -21,6 +25,7 @@ class DescriptorLayout {
 
   VkDescriptorSetLayout handle() const { return layout_; }
   std::uint32_t storageBuffers() const { return count_; }
+  std::uint32_t texelBuffers() const { return texels_; }
 
  private:
   void destroy() noexcept;
@@ -28,6 +33,7 @@ class DescriptorLayout {
   const Context* context_ = nullptr;
   VkDescriptorSetLayout layout_ = VK_NULL_HANDLE;
   std::uint32_t count_ = 0;
+  std::uint32_t texels_ = 0;
 };
 
 // One descriptor set with its own pool, so it is freed with the object. Move-only; the layout
@@ -46,6 +52,8 @@ class DescriptorSet {
   // not a multiple of minStorageBufferOffsetAlignment. Not while a submission uses the set.
   void bind(std::uint32_t binding, const Buffer& buffer, VkDeviceSize offset = 0,
             VkDeviceSize range = VK_WHOLE_SIZE);
+  // Points texel-buffer `binding` (N..N+M-1) at `view`, which must outlive the set's use.
+  void bindTexels(std::uint32_t binding, const BufferView& view);
 
   VkDescriptorSet handle() const { return set_; }
 
@@ -56,6 +64,7 @@ class DescriptorSet {
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   std::uint32_t count_ = 0;
+  std::uint32_t texels_ = 0;
 };
 
 }  // namespace facemote::vk

@@ -34,6 +34,8 @@ void readProperties(DeviceInfo& info) {
   info.type = props.properties.deviceType;
   info.maxStorageBufferRange = limits.maxStorageBufferRange;
   info.minStorageBufferOffsetAlignment = limits.minStorageBufferOffsetAlignment;
+  info.maxTexelBufferElements = limits.maxTexelBufferElements;
+  info.minTexelBufferOffsetAlignment = limits.minTexelBufferOffsetAlignment;
   info.nonCoherentAtomSize = limits.nonCoherentAtomSize;
   for (int i = 0; i < 3; ++i) {
     info.maxWorkGroupCount[i] = limits.maxComputeWorkGroupCount[i];

@@ -40,6 +40,8 @@ struct DeviceInfo {
   VkDeviceSize maxStorageBufferRange = 0;
   VkDeviceSize maxMemoryAllocationSize = 0;  // Vulkan 1.1 (maintenance3).
   VkDeviceSize minStorageBufferOffsetAlignment = 0;
+  std::uint32_t maxTexelBufferElements = 0;
+  VkDeviceSize minTexelBufferOffsetAlignment = 0;
   VkDeviceSize nonCoherentAtomSize = 0;
   std::array<std::uint32_t, 3> maxWorkGroupCount{};
   std::array<std::uint32_t, 3> maxWorkGroupSize{};

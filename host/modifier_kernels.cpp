@@ -18,6 +18,7 @@ namespace facemote::vk {
 namespace {
 
 constexpr std::uint32_t kBindings = 6;
+constexpr std::uint32_t kTexelBindings = 3;  // input, output, envelope again, as RGBA32F texels
 
 // sustain.comp's cascade lags by 3 frames per 2 stages and waits kDelay = a whole quad's rest
 // more, which it keeps in an array: one of 0 would not compile.
@@ -27,10 +28,12 @@ static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQu
 
 ComputePipeline makePass(const Context& context, std::span<const std::uint32_t> spirv,
                          std::uint32_t workgroupSize, bool channelLayout) {
-  return ComputePipeline(
-      context,
-      KernelSpec{
-          spirv, kBindings, workgroupSize, {channelLayout ? 1u : 0u}, sizeof(gpu::PassConstants)});
+  return ComputePipeline(context, KernelSpec{spirv,
+                                             kBindings,
+                                             workgroupSize,
+                                             {channelLayout ? 1u : 0u},
+                                             sizeof(gpu::PassConstants),
+                                             kTexelBindings});
 }
 
 // The most frames one dispatch of a pass may cover within kLoopBudget, a whole number of quads.

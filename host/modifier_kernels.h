@@ -44,7 +44,8 @@ const char* passName(int pass);
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
 // The pipelines, built once per device. All seven share one descriptor layout: bindings 0 input,
-// 1 output, 2 envelope, 3 jobs, 4 stats, 5 model (shaders/modifier_common.glsl).
+// 1 output, 2 envelope, 3 jobs, 4 stats, 5 model as storage buffers, and 6 input, 7 output,
+// 8 envelope as uniform texel buffers (shaders/modifier_common.glsl).
 class ModifierKernels {
  public:
   // `channelLayout`: the data is in DataLayout::kChannel (quads are vec4s there), else

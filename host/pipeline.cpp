@@ -33,7 +33,7 @@ void checkSpec(const DeviceInfo& info, const KernelSpec& spec) {
 
 ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec)
     : context_(&context),
-      descriptors_(context, spec.storageBuffers),
+      descriptors_(context, spec.storageBuffers, spec.texelBuffers),
       workgroupSize_(spec.workgroupSize),
       pushBytes_(spec.pushConstantBytes) {
   checkSpec(context.info(), spec);

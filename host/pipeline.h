@@ -13,13 +13,15 @@ namespace facemote::vk {
 
 // Everything a kernel's pipeline needs. The shader declares `layout(local_size_x_id = 0) in;`,
 // `layout(constant_id = 1..N) const uint ...` for `constants`, storage buffers at set 0,
-// bindings 0..storageBuffers-1, and one push-constant block of pushConstantBytes.
+// bindings 0..storageBuffers-1, uniform texel buffers after them, and one push-constant block
+// of pushConstantBytes.
 struct KernelSpec {
   std::span<const std::uint32_t> spirv;  // A generated k<Name>Spv array.
   std::uint32_t storageBuffers = 1;
   std::uint32_t workgroupSize = 64;      // Specialization constant 0 (local_size_x).
   std::vector<std::uint32_t> constants;  // Specialization constants 1, 2, ...
   std::uint32_t pushConstantBytes = 0;   // A multiple of 4, at most 128.
+  std::uint32_t texelBuffers = 0;        // Bindings storageBuffers.. as samplerBuffers.
 };
 
 // Move-only; owns the descriptor set layout, the pipeline layout and the pipeline. Throws

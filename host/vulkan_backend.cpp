@@ -190,6 +190,8 @@ PlanLimits VulkanBackend::limits() const {
   if (info.maxMemoryAllocationSize != 0) {
     binding = std::min<std::uint64_t>(binding, info.maxMemoryAllocationSize);
   }
+  // The passes read the data buffers as RGBA32F texels too.
+  binding = std::min<std::uint64_t>(binding, std::uint64_t{info.maxTexelBufferElements} * 16);
   const std::uint64_t perPart = gpu::kChannels * sizeof(gpu::ChannelStats);  // the stats binding
   const std::uint64_t parts = std::max<std::uint64_t>(1, binding / perPart);
   return {binding,

@@ -15,16 +15,20 @@ layout(std430, binding = 1) buffer Output {
 layout(std430, binding = 2) buffer Envelope {
   float envelope[];
 };
-// The same three buffers as quads, for the channel layout (Vulkan lets blocks alias a binding).
-layout(std430, binding = 0) readonly buffer InputQuads {
-  vec4 inputQuads[];
-};
+// Output and envelope as quads, for writes in the channel layout (blocks may alias a binding).
 layout(std430, binding = 1) buffer OutputQuads {
   vec4 outputQuads[];
 };
 layout(std430, binding = 2) buffer EnvelopeQuads {
   vec4 envelopeQuads[];
 };
+// Input, output and envelope once more as RGBA32F texels, one a quad: reads go through these in
+// the channel layout, since llvmpipe gathers texels in straight-line code where a storage-buffer
+// read costs a loop over the lanes (a y = a * x + b kernel 2.3x faster, docs/performance.md).
+layout(binding = 6) uniform samplerBuffer inputTexels;
+layout(binding = 7) uniform samplerBuffer outputTexels;
+layout(binding = 8) uniform samplerBuffer envelopeTexels;
+
 // The JobDescs as words (loadJob), six uvec4 each.
 layout(std430, binding = 3) readonly buffer Jobs {
   uvec4 jobWords[];
@@ -110,7 +114,9 @@ uint outIndex(JobDesc d, uint local, uint f) {
 // Frames 4q .. 4q + 3 of a channel (rows are padded to whole quads: docs/vulkan.md). In the
 // channel layout one vec4 access; lavapipe pays per access, not per float (docs/performance.md).
 vec4 inputQuad(JobDesc d, uint local, uint q) {
-  if (kChannelLayout != 0u) return inputQuads[(d.inBase + local * d.chStride) / kQuad + q];
+  if (kChannelLayout != 0u) {
+    return texelFetch(inputTexels, int((d.inBase + local * d.chStride) / kQuad + q));
+  }
   vec4 x;
   for (uint j = 0u; j < kQuad; ++j) x[j] = inputs[inIndex(d, local, q * kQuad + j)];
   return x;
@@ -119,8 +125,8 @@ vec4 inputQuad(JobDesc d, uint local, uint q) {
 // The quad q of the output (toEnvelope false) or of the envelope buffer.
 vec4 loadQuad(bool fromEnvelope, JobDesc d, uint local, uint q) {
   if (kChannelLayout != 0u) {
-    uint at = (d.outBase + local * d.chStride) / kQuad + q;
-    return fromEnvelope ? envelopeQuads[at] : outputQuads[at];
+    int at = int((d.outBase + local * d.chStride) / kQuad + q);
+    return fromEnvelope ? texelFetch(envelopeTexels, at) : texelFetch(outputTexels, at);
   }
   vec4 y;
   for (uint j = 0u; j < kQuad; ++j) {
