@@ -26,6 +26,7 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity,
                            const gpu::ModelTables& model, bool staging)
     : context_(&context),
+      capacity_(capacity),
       input_(makeData(context, capacity.inputFloats)),
       output_(makeData(context, capacity.outputFloats)),
       envelope_(makeData(context, capacity.outputFloats)),
@@ -41,12 +42,21 @@ ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity
     stageStats_ = makeStage(context, stats_.size(), kUploadMemory);
     stageOut_ = makeStage(context, output_.size(), kReadbackMemory);
   }
+  writeModel(model);
+}
+
+bool ChunkBuffers::holds(const ChunkCapacity& capacity) const {
+  return capacity.inputFloats <= capacity_.inputFloats &&
+         capacity.outputFloats <= capacity_.outputFloats && capacity.parts <= capacity_.parts;
+}
+
+void ChunkBuffers::writeModel(const gpu::ModelTables& model) {
   if (stageIn_ || !model_.mapped()) {
-    // The model is written once: through a one-off staging copy when the device buffer is not
-    // mapped (or staging is forced), which upload() submits and orders before later kernels.
-    Buffer stage = makeStage(context, model_.size(), kUploadMemory);
+    // Through a one-off staging copy when the device buffer is not mapped (or staging is
+    // forced), submitted and ordered before later kernels.
+    Buffer stage = makeStage(*context_, model_.size(), kUploadMemory);
     stage.write(std::as_bytes(std::span(&model, 1)));
-    submitOnce(context, [&](CommandBuffer& commands) {
+    submitOnce(*context_, [&](CommandBuffer& commands) {
       commands.copy(stage, model_, model_.size());
       // Orders the model's copy before the passes of every later submission that read it.
       commands.transferToCompute();

@@ -31,6 +31,12 @@ class ChunkBuffers {
   ChunkBuffers(const Context& context, const ChunkCapacity& capacity, const gpu::ModelTables& model,
                bool staging);
 
+  // Whether these buffers hold chunks of `capacity`.
+  bool holds(const ChunkCapacity& capacity) const;
+  // Replaces the model the passes read (the constructor writes the first); not while a
+  // submission runs.
+  void writeModel(const gpu::ModelTables& model);
+
   // Where the host writes the chunk's inputs and job parts, and reads its outputs.
   std::span<float> inputs() const { return hostIn().as<float>(); }
   std::span<gpu::JobDesc> jobs() const { return hostJobs().as<gpu::JobDesc>(); }
@@ -56,6 +62,7 @@ class ChunkBuffers {
   const Buffer& hostOut() const { return stageOut_ ? *stageOut_ : output_; }
 
   const Context* context_;
+  ChunkCapacity capacity_;
   Buffer input_, output_, envelope_, jobs_, stats_, model_;
   BufferView inputTexels_, outputTexels_, envelopeTexels_;             // RGBA32F: one texel a quad
   std::optional<Buffer> stageIn_, stageJobs_, stageStats_, stageOut_;  // only when staged

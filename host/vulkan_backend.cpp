@@ -48,14 +48,23 @@ double StageProfile::gpuTotalNs() const {
 // One run(): the plan, the buffers it runs in and the outputs of jobs split across chunks.
 class VulkanBackend::Run {
  public:
-  Run(const VulkanBackend& backend, std::span<const Clip> clips, std::span<const Job> jobs,
-      const Model& model, StageProfile* profile)
-      : backend_(backend), clips_(clips), jobs_(jobs), model_(model), profile_(profile) {
+  // `buffers`: the backend's buffers, kept from run to run.
+  Run(const VulkanBackend& backend, std::optional<ChunkBuffers>& buffers,
+      std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+      StageProfile* profile)
+      : backend_(backend),
+        clips_(clips),
+        jobs_(jobs),
+        model_(model),
+        buffers_(buffers),
+        profile_(profile) {
     if (profile_) marks_.emplace(*backend.context_, kPassMarks);
   }
 
-  // Plans the jobs that are not neutral and allocates the buffers; on a failed allocation plans
-  // again with chunks half the size, down to the smallest chunk the longest clip allows.
+  // Plans the jobs that are not neutral and allocates the buffers, unless those of an earlier
+  // run hold the plan's chunks (fresh memory costs a page fault per page on first touch: W1
+  // spent ~16% of its time there); on a failed allocation plans again with chunks half the
+  // size, down to the smallest chunk the longest clip allows.
   void prepare(std::span<const PlanJob> todo) {
     std::vector<std::uint64_t> frames;
     std::uint64_t longest = 0;
@@ -68,12 +77,17 @@ class VulkanBackend::Run {
     PlanLimits limits = backend_.limits();
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
+      const ChunkCapacity need = capacityOf(plan_);
+      if (buffers_ && buffers_->holds(need)) {
+        buffers_->writeModel(tables);
+        return;
+      }
+      buffers_.reset();  // the old buffers go before the new ones are made
       try {
-        buffers_.emplace(*backend_.context_, capacityOf(plan_), tables,
-                         backend_.options_.forceStaging);
+        buffers_.emplace(*backend_.context_, need, tables, backend_.options_.forceStaging);
         return;
       } catch (const VulkanError& e) {
-        if (!outOfMemory(e) || limits.bindingBytes / 2 < longest * sizeof(float)) {
+        if (!outOfMemory(e) || limits.bindingBytes / 2 < paddedFrames(longest) * sizeof(float)) {
           throw VulkanError(e.result(), std::string("cannot allocate the modifier's buffers, ") +
                                             "even for chunks of " +
                                             std::to_string(limits.bindingBytes) +
@@ -153,7 +167,7 @@ class VulkanBackend::Run {
   std::span<const Job> jobs_;
   const Model& model_;
   BatchPlan plan_;
-  std::optional<ChunkBuffers> buffers_;
+  std::optional<ChunkBuffers>& buffers_;
   // The output being assembled: a copy of its job's clip. Every job rewrites all 51 affected
   // channels and nothing else differs between jobs of one clip, so the next job of the same clip
   // reuses it (the plan orders jobs by clip, a job's parts in order; the sink's clip is only
@@ -205,7 +219,7 @@ void VulkanBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, 
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
-  Run run(*this, clips, jobs, model, options_.profile ? &profile_ : nullptr);
+  Run run(*this, buffers_, clips, jobs, model, options_.profile ? &profile_ : nullptr);
   if (!todo.empty()) run.prepare(todo);
   // Neutral is the identity, bit for bit (docs/algorithm.md): no device work.
   for (std::size_t j = 0; j < jobs.size(); ++j) {

@@ -9,6 +9,7 @@
 
 #include "batch.h"
 #include "batch_planner.h"
+#include "chunk_buffers.h"
 #include "chunk_io.h"
 #include "context.h"
 #include "modifier_kernels.h"
@@ -73,6 +74,7 @@ class VulkanBackend final : public Backend {
   VulkanOptions options_;
   DataLayout layout_;
   ModifierKernels kernels_;
+  std::optional<ChunkBuffers> buffers_;  // kept from run to run while they hold its chunks
   StageProfile profile_;
 };
 
