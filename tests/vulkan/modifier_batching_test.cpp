@@ -6,11 +6,13 @@
 
 #include <cstring>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "batch.h"
 #include "error.h"
 #include "fap_table.h"
+#include "modifier.h"
 #include "synth.h"
 #include "vk_test_env.h"
 #include "vulkan_backend.h"
@@ -132,6 +134,39 @@ TEST_F(VulkanBackendErrorTest, BadJobsAndTooLongClipsFailBeforeAnyOutput) {
   const std::vector<Job> outOfRange{{0, Effort{}}, {0, Effort{2, 0, 0, 0}}};
   EXPECT_THROW(backend.run(clips, outOfRange, model, sink), InputError);
   EXPECT_EQ(delivered, 0);
+}
+
+// A value the modifier pushes past the float range fails the job as the reference does, naming
+// the frame and FAP, and its output is never delivered (in both layouts: the check reads the
+// part's outputs in one pass and looks for the frame only when it fails).
+TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
+  Clip clip = synthesizeClip({.seed = 5, .frames = 40});
+  clip.value(17, 3) = 3.0e38f;  // open_jaw, masked in: synthesized clips mask every FAP in
+  ASSERT_TRUE(clip.masked(17, 3));
+  const std::vector<Clip> clips{clip};
+  const std::vector<Job> jobs{{0, Effort{1, 1, 0, 0}}};  // direct, strong: the jaw opens wider
+  const Model model{defaultTables(), std::nullopt};
+  std::string expected;
+  try {
+    modifyClip(clip, jobs[0].effort, model);
+    FAIL() << "the reference kept 3e38 within the float range";
+  } catch (const InputError& e) {
+    expected = e.what();
+  }
+  EXPECT_NE(expected.find("frame 17, open_jaw"), std::string::npos) << expected;
+  for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
+    VulkanOptions options;
+    options.layout = layout;
+    VulkanBackend backend(context(), options);
+    int delivered = 0;
+    try {
+      backend.run(clips, jobs, model, [&](std::size_t, const Clip&) { ++delivered; });
+      ADD_FAILURE() << layoutName(layout) << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), expected) << layoutName(layout);
+    }
+    EXPECT_EQ(delivered, 0) << layoutName(layout);
+  }
 }
 
 TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
