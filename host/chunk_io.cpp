@@ -1,6 +1,7 @@
 #include "chunk_io.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -139,7 +140,64 @@ void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const C
   }
 }
 
-void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs, Clip& out) {
+std::vector<ClipMasks> channelMasks(std::span<const Clip> clips) {
+  std::vector<ClipMasks> masks(clips.size());
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+      const int fap = channelFaps()[c];
+      int in = 0;
+      bool zero = true;  // holdMaskedOut leaves a channel never masked in at 0, as modifyClip does
+      for (int f = 0; f < clips[i].frames; ++f) {
+        in += clips[i].masked(f, fap) ? 1 : 0;
+        zero = zero && clips[i].value(f, fap) == 0.0f;
+      }
+      masks[i][c] = in == clips[i].frames ? ChannelMask::kAll
+                    : in == 0 && zero     ? ChannelMask::kNone
+                                          : ChannelMask::kMixed;
+    }
+  }
+  return masks;
+}
+
+namespace {
+
+[[noreturn]] void throwNotFinite(int frame, int fap) {
+  throw InputError("frame " + std::to_string(frame) + ", " + std::string(fapInfo(fap).name) +
+                   ": modified value does not fit a float");
+}
+
+// Frames [begin, end) of a channel every frame of which is masked in: a plain copy, with the
+// finiteness test folded in branch-free (the frame is looked for only when one fails).
+void copyColumn(const float* base, std::uint64_t stride, int begin, int end, int fap, Clip& out) {
+  constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: an infinity or a NaN
+  std::uint32_t special = 0;
+  for (int f = begin; f < end; ++f) {
+    const float v = base[f * stride];
+    special |= (std::bit_cast<std::uint32_t>(v) & kExponent) == kExponent ? 1u : 0u;
+    out.value(f, fap) = v;
+  }
+  if (special == 0) return;
+  for (int f = begin; f < end; ++f) {
+    if (!std::isfinite(base[f * stride])) throwNotFinite(f, fap);
+  }
+}
+
+// The same for a channel masked in on some frames: the others hold the last masked-in output.
+float holdColumn(const float* base, std::uint64_t stride, int begin, int end, int fap, float held,
+                 Clip& out) {
+  for (int f = begin; f < end; ++f) {
+    const float v = base[f * stride];
+    if (!std::isfinite(v)) throwNotFinite(f, fap);
+    if (out.masked(f, fap)) held = v;
+    out.value(f, fap) = held;
+  }
+  return held;
+}
+
+}  // namespace
+
+void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
+              const ClipMasks& masks, Clip& out) {
   const Strides s = stridesOf(layout, static_cast<std::uint64_t>(out.frames), part.channels);
   // Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
   // writes its column, instead of every channel walking the whole clip (W2 unpack 1.7x faster).
@@ -148,19 +206,14 @@ void readPart(const JobPart& part, DataLayout layout, std::span<const float> out
   for (int begin = 0; begin < out.frames; begin += kBlock) {
     const int end = std::min(out.frames, begin + kBlock);
     for (std::uint32_t l = 0; l < part.channels; ++l) {
-      const int fap = channelFaps()[part.firstChannel + l];
+      const std::uint32_t c = part.firstChannel + l;
+      const int fap = channelFaps()[c];
       const float* base = outputs.data() + part.offset + l * s.channel;
-      float h = held[l];
-      for (int f = begin; f < end; ++f) {
-        const float v = base[f * s.frame];
-        if (!std::isfinite(v)) {
-          throw InputError("frame " + std::to_string(f) + ", " + std::string(fapInfo(fap).name) +
-                           ": modified value does not fit a float");
-        }
-        if (out.masked(f, fap)) h = v;
-        out.value(f, fap) = h;
+      // A channel never masked in is 0 in the input and stays 0: `out` already has it.
+      if (masks[c] == ChannelMask::kAll) copyColumn(base, s.frame, begin, end, fap, out);
+      if (masks[c] == ChannelMask::kMixed) {
+        held[l] = holdColumn(base, s.frame, begin, end, fap, held[l], out);
       }
-      held[l] = h;
     }
   }
 }

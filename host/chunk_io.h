@@ -44,9 +44,16 @@ std::vector<ClipRanges> inputRanges(std::span<const Clip> clips);
 void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const ClipRanges> ranges,
                 std::span<gpu::ChannelStats> stats);
 
-// Copies part `part`'s channels from `outputs` into `out` (a copy of the job's input clip),
-// holding masked-out frames at the last masked-in output as modifyClip does. Throws InputError
-// naming the frame and FAP when a value is not finite.
-void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs, Clip& out);
+// How a clip's channel is masked: every frame in, none with every value 0 (the output is then 0
+// too, as the input clip already has it), or otherwise.
+enum class ChannelMask : std::uint8_t { kAll, kNone, kMixed };
+using ClipMasks = std::array<ChannelMask, gpu::kChannels>;
+std::vector<ClipMasks> channelMasks(std::span<const Clip> clips);
+
+// Copies part `part`'s channels from `outputs` into `out` (a copy of the job's input clip, whose
+// masks `masks` describes), holding masked-out frames at the last masked-in output as modifyClip
+// does. Throws InputError naming the frame and FAP when a value is not finite.
+void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
+              const ClipMasks& masks, Clip& out);
 
 }  // namespace facemote::vk

@@ -74,6 +74,7 @@ class VulkanBackend::Run {
     }
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
+    masks_ = channelMasks(clips_);
     PlanLimits limits = backend_.limits();
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
@@ -155,7 +156,7 @@ class VulkanBackend::Run {
         output_.emplace(clips_[clip]);
         outputClip_ = clip;
       }
-      readPart(part, backend_.layout_, buffers_->outputs(), *output_);
+      readPart(part, backend_.layout_, buffers_->outputs(), masks_[clip], *output_);
       unpackNs += nsSince(start);
       if (part.lastOfJob) sink(part.job, *output_);
     }
@@ -176,6 +177,7 @@ class VulkanBackend::Run {
   std::uint32_t outputClip_ = 0;
   std::vector<InputSlice> written_;     // the input slices the input buffer holds
   std::vector<ClipRanges> ranges_;      // each clip's channels' input ranges
+  std::vector<ClipMasks> masks_;        // how each clip's channels are masked
   StageProfile* profile_;               // null unless profiling
   std::optional<TimestampPool> marks_;  // the chunk's pass marks, when profiling
 };
