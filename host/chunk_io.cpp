@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <exception>
 #include <string>
+#include <thread>
 
 #include "error.h"
 #include "fap_table.h"
@@ -196,26 +198,72 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
 
 }  // namespace
 
-void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
-              const ClipMasks& masks, Clip& out) {
-  const Strides s = stridesOf(layout, static_cast<std::uint64_t>(out.frames), part.channels);
-  // Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
-  // writes its column, instead of every channel walking the whole clip (W2 unpack 1.7x faster).
-  constexpr int kBlock = 256;
-  std::array<float, gpu::kChannels> held{};
-  for (int begin = 0; begin < out.frames; begin += kBlock) {
-    const int end = std::min(out.frames, begin + kBlock);
+namespace {
+
+// Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
+// writes its column, instead of every channel walking the whole clip (W2 unpack 1.7x faster).
+constexpr int kBlock = 256;
+// Parts of at least this many frames are unpacked by several threads (the device is idle then).
+constexpr int kParallelFrames = 16384;
+
+// Frames [begin, end) of the part's channels masked in on every frame (`mixed` false) or on some
+// (`mixed` true: `held` carries each one's last masked-in output, so those go in frame order).
+void readFrames(const JobPart& part, const Strides& s, const float* data, const ClipMasks& masks,
+                bool mixed, int begin, int end, std::array<float, gpu::kChannels>& held,
+                Clip& out) {
+  const ChannelMask kind = mixed ? ChannelMask::kMixed : ChannelMask::kAll;
+  for (int block = begin; block < end; block += kBlock) {
+    const int blockEnd = std::min(end, block + kBlock);
     for (std::uint32_t l = 0; l < part.channels; ++l) {
       const std::uint32_t c = part.firstChannel + l;
+      if (masks[c] != kind) continue;
       const int fap = channelFaps()[c];
-      const float* base = outputs.data() + part.offset + l * s.channel;
-      // A channel never masked in is 0 in the input and stays 0: `out` already has it.
-      if (masks[c] == ChannelMask::kAll) copyColumn(base, s.frame, begin, end, fap, out);
-      if (masks[c] == ChannelMask::kMixed) {
-        held[l] = holdColumn(base, s.frame, begin, end, fap, held[l], out);
+      const float* base = data + part.offset + l * s.channel;
+      if (mixed) {
+        held[l] = holdColumn(base, s.frame, block, blockEnd, fap, held[l], out);
+      } else {
+        copyColumn(base, s.frame, block, blockEnd, fap, out);
       }
     }
   }
+}
+
+// The fully masked channels' copies, split by frames over `workers` threads.
+void copyFrames(const JobPart& part, const Strides& s, const float* data, const ClipMasks& masks,
+                unsigned workers, Clip& out) {
+  std::vector<std::exception_ptr> errors(workers);
+  const auto run = [&](unsigned t) {
+    const int blocks = (out.frames + kBlock - 1) / kBlock;
+    const int begin = static_cast<int>(std::int64_t{blocks} * t / workers) * kBlock;
+    const int end =
+        std::min(out.frames, static_cast<int>(std::int64_t{blocks} * (t + 1) / workers) * kBlock);
+    std::array<float, gpu::kChannels> unused{};
+    try {
+      readFrames(part, s, data, masks, false, begin, end, unused, out);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> threads;
+    for (unsigned t = 1; t < workers; ++t) threads.emplace_back(run, t);
+    run(0);
+  }  // joined
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+}  // namespace
+
+void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
+              const ClipMasks& masks, Clip& out, unsigned threads) {
+  const Strides s = stridesOf(layout, static_cast<std::uint64_t>(out.frames), part.channels);
+  const unsigned workers = out.frames >= kParallelFrames ? std::max(threads, 1u) : 1u;
+  copyFrames(part, s, outputs.data(), masks, workers, out);
+  // A channel never masked in is 0 in the input and stays 0: `out` already has it.
+  std::array<float, gpu::kChannels> held{};
+  readFrames(part, s, outputs.data(), masks, true, 0, out.frames, held, out);
 }
 
 }  // namespace facemote::vk

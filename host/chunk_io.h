@@ -52,8 +52,9 @@ std::vector<ClipMasks> channelMasks(std::span<const Clip> clips);
 
 // Copies part `part`'s channels from `outputs` into `out` (a copy of the job's input clip, whose
 // masks `masks` describes), holding masked-out frames at the last masked-in output as modifyClip
-// does. Throws InputError naming the frame and FAP when a value is not finite.
+// does, on up to `threads` threads for long clips. Throws InputError naming a frame and FAP
+// whose value is not finite.
 void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
-              const ClipMasks& masks, Clip& out);
+              const ClipMasks& masks, Clip& out, unsigned threads = 1);
 
 }  // namespace facemote::vk

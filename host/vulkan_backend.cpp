@@ -5,6 +5,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "chunk_buffers.h"
@@ -17,6 +18,10 @@ namespace {
 DataLayout resolveLayout(DataLayout asked, const DeviceInfo& info) {
   if (asked != DataLayout::kAuto) return asked;
   return info.type == VK_PHYSICAL_DEVICE_TYPE_CPU ? DataLayout::kChannel : DataLayout::kInterleaved;
+}
+
+unsigned resolveHostThreads(unsigned asked) {
+  return asked != 0 ? asked : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
 }
 
 std::uint32_t resolveWorkgroup(std::uint32_t asked, const DeviceInfo& info) {
@@ -156,7 +161,8 @@ class VulkanBackend::Run {
         output_.emplace(clips_[clip]);
         outputClip_ = clip;
       }
-      readPart(part, backend_.layout_, buffers_->outputs(), masks_[clip], *output_);
+      readPart(part, backend_.layout_, buffers_->outputs(), masks_[clip], *output_,
+               backend_.hostThreads_);
       unpackNs += nsSince(start);
       if (part.lastOfJob) sink(part.job, *output_);
     }
@@ -188,14 +194,16 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options)
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),
       kernels_(*context_, resolveWorkgroup(options.workgroupSize, context_->info()),
-               layout_ == DataLayout::kChannel) {}
+               layout_ == DataLayout::kChannel),
+      hostThreads_(resolveHostThreads(options.hostThreads)) {}
 
 VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& options)
     : context_(&context),
       options_(options),
       layout_(resolveLayout(options.layout, context.info())),
       kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
-               layout_ == DataLayout::kChannel) {}
+               layout_ == DataLayout::kChannel),
+      hostThreads_(resolveHostThreads(options.hostThreads)) {}
 
 VulkanBackend::~VulkanBackend() = default;
 

@@ -27,6 +27,9 @@ struct VulkanOptions {
   // groups spread a chunk's few channels over its threads: W2 1.5x measured), else 64.
   std::uint32_t workgroupSize = 0;
   bool profile = false;  // per-stage GPU timestamps and host times, into VulkanBackend::profile()
+  // Threads that unpack a long clip's outputs (the device is idle then); 0: the hardware's, at
+  // most 8.
+  unsigned hostThreads = 0;
 };
 
 // Where a profiled backend's time went, summed over the runs since the last resetProfile().
@@ -74,6 +77,7 @@ class VulkanBackend final : public Backend {
   VulkanOptions options_;
   DataLayout layout_;
   ModifierKernels kernels_;
+  unsigned hostThreads_;
   std::optional<ChunkBuffers> buffers_;  // kept from run to run while they hold its chunks
   StageProfile profile_;
 };

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "batch.h"
@@ -137,35 +138,33 @@ TEST_F(VulkanBackendErrorTest, BadJobsAndTooLongClipsFailBeforeAnyOutput) {
 }
 
 // A value the modifier pushes past the float range fails the job as the reference does, naming
-// the frame and FAP, and its output is never delivered (in both layouts: the check reads the
-// part's outputs in one pass and looks for the frame only when it fails).
+// the frame and FAP, and its output is never delivered: in both layouts, on a short clip and on
+// one long enough to be unpacked by several threads (the bad frame in the second thread's half).
 TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
-  Clip clip = synthesizeClip({.seed = 5, .frames = 40});
-  clip.value(17, 3) = 3.0e38f;  // open_jaw, masked in: synthesized clips mask every FAP in
-  ASSERT_TRUE(clip.masked(17, 3));
-  const std::vector<Clip> clips{clip};
-  const std::vector<Job> jobs{{0, Effort{1, 1, 0, 0}}};  // direct, strong: the jaw opens wider
   const Model model{defaultTables(), std::nullopt};
-  std::string expected;
-  try {
-    modifyClip(clip, jobs[0].effort, model);
-    FAIL() << "the reference kept 3e38 within the float range";
-  } catch (const InputError& e) {
-    expected = e.what();
-  }
-  EXPECT_NE(expected.find("frame 17, open_jaw"), std::string::npos) << expected;
-  for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
-    VulkanOptions options;
-    options.layout = layout;
-    VulkanBackend backend(context(), options);
-    int delivered = 0;
-    try {
-      backend.run(clips, jobs, model, [&](std::size_t, const Clip&) { ++delivered; });
-      ADD_FAILURE() << layoutName(layout) << ": no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()), expected) << layoutName(layout);
+  for (const auto& [frames, bad] : {std::pair{40, 17}, std::pair{40000, 31000}}) {
+    Clip clip = synthesizeClip({.seed = 5, .frames = frames});
+    clip.value(bad, 3) = 3.0e38f;  // open_jaw, masked in: synthesized clips mask every FAP in
+    ASSERT_TRUE(clip.masked(bad, 3));
+    const std::vector<Clip> clips{clip};
+    const std::vector<Job> jobs{{0, Effort{1, 1, 0, 0}}};  // direct, strong: the jaw opens wider
+    const std::string expected = "frame " + std::to_string(bad) + ", open_jaw";
+    EXPECT_THROW(modifyClip(clip, jobs[0].effort, model), InputError);
+    for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
+      VulkanOptions options;
+      options.layout = layout;
+      options.hostThreads = 2;
+      VulkanBackend backend(context(), options);
+      int delivered = 0;
+      try {
+        backend.run(clips, jobs, model, [&](std::size_t, const Clip&) { ++delivered; });
+        ADD_FAILURE() << layoutName(layout) << ", " << frames << " frames: no error";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+            << layoutName(layout) << ": " << e.what();
+      }
+      EXPECT_EQ(delivered, 0) << layoutName(layout);
     }
-    EXPECT_EQ(delivered, 0) << layoutName(layout);
   }
 }
 
