@@ -37,7 +37,7 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
     auto alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
     alloc.allocationSize = needs.size;
     alloc.memoryTypeIndex = type;
-    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory_));
+    allocate(alloc);
     VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
     if (flags_ & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
       void* pointer = nullptr;
@@ -47,6 +47,19 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   } catch (...) {
     destroy();
     throw;
+  }
+}
+
+void Buffer::allocate(const VkMemoryAllocateInfo& alloc) {
+  VkResult result = context_->faults().beforeAllocation(alloc.allocationSize);
+  if (result == VK_SUCCESS) {
+    result = vkAllocateMemory(context_->device(), &alloc, nullptr, &memory_);
+  }
+  if (result != VK_SUCCESS) {
+    throw VulkanError(result, "cannot allocate " + std::to_string(alloc.allocationSize) +
+                                  " bytes of memory type " + std::to_string(alloc.memoryTypeIndex) +
+                                  " for a buffer on " + context_->info().name +
+                                  ": vkAllocateMemory failed with " + resultName(result));
   }
 }
 

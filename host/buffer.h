@@ -67,6 +67,8 @@ class Buffer {
   void invalidate(VkDeviceSize offset = 0, VkDeviceSize size = VK_WHOLE_SIZE) const;
 
  private:
+  // vkAllocateMemory into memory_; the VulkanError names the size, type and device.
+  void allocate(const VkMemoryAllocateInfo& alloc);
   VkMappedMemoryRange atomRange(VkDeviceSize offset, VkDeviceSize size) const;
   void checkRange(VkDeviceSize offset, VkDeviceSize size) const;
   void destroy() noexcept;

@@ -181,16 +181,20 @@ void CommandBuffer::wait(std::chrono::nanoseconds timeout) {
   if (!inFlight_) {
     throw std::logic_error("CommandBuffer::wait without a submission");
   }
-  const VkResult result = vkWaitForFences(context_->device(), 1, &fence_, VK_TRUE,
-                                          static_cast<std::uint64_t>(timeout.count()));
+  VkResult result = vkWaitForFences(context_->device(), 1, &fence_, VK_TRUE,
+                                    static_cast<std::uint64_t>(timeout.count()));
+  result = context_->faults().afterWait(result);  // tests may turn success into a lost device
   if (result == VK_TIMEOUT) {
     throw VulkanError(VK_TIMEOUT, "CommandBuffer::wait: the submission did not finish within " +
                                       std::to_string(timeout.count() / 1000000) + " ms");
   }
   if (result == VK_ERROR_DEVICE_LOST) {
     inFlight_ = false;  // Nothing will complete on a lost device.
+    throw VulkanError(result, "the Vulkan device " + context_->info().name +
+                                  " was lost (VK_ERROR_DEVICE_LOST) while running a submission; "
+                                  "its results are gone");
   }
-  VK_CHECK(result);
+  if (result != VK_SUCCESS) throwVkError(result, "vkWaitForFences", __FILE__, __LINE__);
   inFlight_ = false;
 }
 

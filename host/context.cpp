@@ -10,7 +10,8 @@
 
 namespace facemote::vk {
 
-Context::Context(const ContextOptions& options) : instance_(options.validation) {
+Context::Context(const ContextOptions& options, const FaultInjection& faults)
+    : instance_(options.validation), faults_(faults) {
   const std::vector<DeviceInfo> devices = surveyDevices(instance_, options.requirements);
   info_ = selectDevice(devices, options.deviceIndex);
   vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);

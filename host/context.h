@@ -8,6 +8,7 @@
 #include <volk.h>
 
 #include "device_info.h"
+#include "fault_injection.h"
 #include "instance.h"
 #include "validation_log.h"
 
@@ -25,7 +26,8 @@ struct ContextOptions {
 // reference to it.
 class Context {
  public:
-  explicit Context(const ContextOptions& options = {});
+  // `faults`: test-only failures of its Vulkan calls (host/fault_injection.h); none by default.
+  explicit Context(const ContextOptions& options = {}, const FaultInjection& faults = {});
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -49,6 +51,8 @@ class Context {
   VkMemoryPropertyFlags memoryFlags(std::uint32_t type) const;
   // vkDeviceWaitIdle, checked.
   void waitIdle() const;
+  // Consulted by Buffer, CommandBuffer and ComputePipeline around the calls that can fail.
+  const FaultInjector& faults() const { return faults_; }
 
  private:
   Instance instance_;
@@ -56,6 +60,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
+  FaultInjector faults_;
 };
 
 }  // namespace facemote::vk

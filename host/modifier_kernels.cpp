@@ -13,6 +13,7 @@
 #include "modulate_spv.h"
 #include "quick_spv.h"
 #include "sustain_spv.h"
+#include "vk_check.h"
 
 namespace facemote::vk {
 namespace {
@@ -25,12 +26,18 @@ constexpr std::uint32_t kSustainLag = 3 * gpu::kSustainFuse / 2;
 static_assert(gpu::kSustainFuse % 2 == 0 && kSustainLag % gpu::kQuad != 0);
 static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQuad == 0);
 
-ComputePipeline makePass(const Context& context, std::span<const std::uint32_t> spirv,
-                         std::uint32_t workgroupSize, bool channelLayout) {
-  return ComputePipeline(
-      context,
-      KernelSpec{
-          spirv, kBindings, workgroupSize, {channelLayout ? 1u : 0u}, sizeof(gpu::PassConstants)});
+// The pipeline of `pass`; a failure names the pass.
+ComputePipeline makePass(const Context& context, PassKind pass,
+                         std::span<const std::uint32_t> spirv, std::uint32_t workgroupSize,
+                         bool channelLayout) {
+  const std::uint32_t layout = channelLayout ? 1u : 0u;
+  try {
+    return ComputePipeline(
+        context, KernelSpec{spirv, kBindings, workgroupSize, {layout}, sizeof(gpu::PassConstants)});
+  } catch (const VulkanError& e) {
+    throw VulkanError(e.result(), std::string("cannot create the modifier's ") +
+                                      passName(static_cast<int>(pass)) + " pipeline: " + e.what());
+  }
 }
 
 // The most frames one dispatch of a pass may cover within kLoopBudget, a whole number of quads.
@@ -67,13 +74,13 @@ const char* passName(int pass) {
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize,
                                  bool channelLayout)
     : context_(&context),
-      pipelines_{makePass(context, kFusedSpv, workgroupSize, channelLayout),
-                 makePass(context, kModulateSpv, workgroupSize, channelLayout),
-                 makePass(context, kAnalyzeSpv, workgroupSize, channelLayout),
-                 makePass(context, kFreeSpv, workgroupSize, channelLayout),
-                 makePass(context, kQuickSpv, workgroupSize, channelLayout),
-                 makePass(context, kSustainSpv, workgroupSize, channelLayout),
-                 makePass(context, kClampSpv, workgroupSize, channelLayout)} {}
+      pipelines_{makePass(context, PassKind::kFused, kFusedSpv, workgroupSize, channelLayout),
+                 makePass(context, PassKind::kModulate, kModulateSpv, workgroupSize, channelLayout),
+                 makePass(context, PassKind::kAnalyze, kAnalyzeSpv, workgroupSize, channelLayout),
+                 makePass(context, PassKind::kFree, kFreeSpv, workgroupSize, channelLayout),
+                 makePass(context, PassKind::kQuick, kQuickSpv, workgroupSize, channelLayout),
+                 makePass(context, PassKind::kSustain, kSustainSpv, workgroupSize, channelLayout),
+                 makePass(context, PassKind::kClamp, kClampSpv, workgroupSize, channelLayout)} {}
 
 void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
                                     std::uint32_t parts, std::uint32_t step,

@@ -81,7 +81,10 @@ void ComputePipeline::create(const KernelSpec& spec) {
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = &specialization;
   info.layout = layout_;
-  VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+  VkResult result = context_->faults().beforePipeline();
+  if (result == VK_SUCCESS) {
+    result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+  }
   vkDestroyShaderModule(device, module, nullptr);
   if (result != VK_SUCCESS) {
     throwVkError(result, "vkCreateComputePipelines", __FILE__, __LINE__);

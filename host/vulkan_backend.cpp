@@ -163,7 +163,7 @@ class VulkanBackend::Run {
 };
 
 VulkanBackend::VulkanBackend(const VulkanOptions& options)
-    : owned_(std::make_unique<Context>(options.context)),
+    : owned_(std::make_unique<Context>(options.context, options.faults)),
       context_(owned_.get()),
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),

@@ -11,6 +11,7 @@
 #include "batch_planner.h"
 #include "chunk_io.h"
 #include "context.h"
+#include "fault_injection.h"
 #include "modifier_kernels.h"
 
 namespace facemote::vk {
@@ -26,6 +27,8 @@ struct VulkanOptions {
   // groups spread a chunk's few channels over its threads: W2 1.5x measured), else 64.
   std::uint32_t workgroupSize = 0;
   bool profile = false;  // per-stage GPU timestamps and host times, into VulkanBackend::profile()
+  // Test-only failures of the Context the backend makes (host/fault_injection.h).
+  FaultInjection faults;
 };
 
 // Where a profiled backend's time went, summed over the runs since the last resetProfile().
@@ -41,10 +44,11 @@ struct StageProfile {
 
 class VulkanBackend final : public Backend {
  public:
-  // Makes its own Context from options.context; throws VulkanError (no device: with every
-  // device's rejection) or InputError (bad `--device`).
+  // Makes its own Context from options.context and options.faults; throws VulkanError (no device:
+  // with every device's rejection) or InputError (bad `--device`).
   explicit VulkanBackend(const VulkanOptions& options = {});
-  // Borrows `context`, which must outlive the backend (options.context is ignored).
+  // Borrows `context`, which must outlive the backend (options.context and options.faults are
+  // ignored: the context's own faults apply).
   VulkanBackend(const Context& context, const VulkanOptions& options);
   ~VulkanBackend() override;
 

@@ -33,12 +33,13 @@ inline void expectNoValidationMessages(const ValidationLog& log, const char* whe
   }
 }
 
-// Makes a validated Context or fails the test with the reason (no device: every device's
-// rejection; no layer: the layer's name). Returns null after a failure.
-inline std::unique_ptr<Context> makeValidatedContext(ContextOptions options = {}) {
+// Makes a validated Context, with `faults` injected, or fails the test with the reason (no
+// device: every device's rejection; no layer: the layer's name). Returns null after a failure.
+inline std::unique_ptr<Context> makeValidatedContext(ContextOptions options = {},
+                                                     const FaultInjection& faults = {}) {
   options.validation = true;
   try {
-    auto context = std::make_unique<Context>(options);
+    auto context = std::make_unique<Context>(options, faults);
     if (context->validationLog() == nullptr) {
       ADD_FAILURE() << "the Context was made without its validation log";
       return nullptr;
