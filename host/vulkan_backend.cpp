@@ -59,10 +59,11 @@ class VulkanBackend::Run {
   // again with chunks half the size, down to the smallest chunk the longest clip allows.
   void prepare(std::span<const PlanJob> todo) {
     std::vector<std::uint64_t> frames;
-    std::uint64_t longest = 0;
-    for (const Clip& c : clips_) {
-      frames.push_back(static_cast<std::uint64_t>(c.frames));
-      longest = std::max(longest, frames.back());
+    for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
+    // The smallest binding the plan can use: one channel, padded to a quad, of its longest clip.
+    std::uint64_t smallest = 0;
+    for (const PlanJob& j : todo) {
+      smallest = std::max(smallest, paddedFrames(frames[j.clip]) * sizeof(float));
     }
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
@@ -74,7 +75,8 @@ class VulkanBackend::Run {
                          backend_.options_.forceStaging);
         return;
       } catch (const VulkanError& e) {
-        if (!outOfMemory(e) || limits.bindingBytes / 2 < longest * sizeof(float)) {
+        if (!outOfMemory(e)) throw;  // e.g. a device lost while the model was staged
+        if (limits.bindingBytes / 2 < smallest) {
           throw VulkanError(e.result(), std::string("cannot allocate the modifier's buffers, ") +
                                             "even for chunks of " +
                                             std::to_string(limits.bindingBytes) +

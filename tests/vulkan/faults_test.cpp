@@ -143,6 +143,24 @@ TEST_F(VulkanFaultTest, AFailedAllocationIsRetriedWithSmallerChunksAndGivesTheSa
   expectSameOutputs(got, expected);
 }
 
+TEST_F(VulkanFaultTest, AnAllocationFailingEvenForTheSmallestChunkIsAClearErrorAndNoOutput) {
+  // 1000-byte bindings halve to 500 and stop there: 250 would not hold one 61-frame channel,
+  // which is padded to a quad (64 frames, 256 bytes).
+  const std::vector<Clip> clips{synthesizeClip({.seed = 1, .frames = 61})};
+  const std::vector<Job> jobs{{0, Effort{}}, {0, Effort{1, 0, 0, 0}}};
+  VulkanOptions options;
+  options.maxChunkBytes = 1000;
+  const FaultyDevice device(FaultInjection{.failAllocationsFromBytes = 1});  // every allocation
+  ASSERT_TRUE(device.made());
+  VulkanBackend backend(device.context(), options);
+  const Failure failure = runExpectingError(
+      backend, clips, jobs, VK_ERROR_OUT_OF_DEVICE_MEMORY,
+      {"cannot allocate the modifier's buffers, even for chunks of 500 bytes",
+       "bytes of memory type", "vkAllocateMemory failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"});
+  EXPECT_TRUE(failure.delivered.empty())
+      << "the sink got " << failure.delivered.size() << " output(s), the neutral one included";
+}
+
 // The jobs whose every part is in the first `done` chunks of `plan`, and the neutral jobs (which
 // the backend delivers before any chunk).
 std::set<std::size_t> completeAfter(const BatchPlan& plan, std::size_t done,
@@ -198,6 +216,21 @@ TEST_F(VulkanFaultTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsCompleteBeforeIt
     EXPECT_EQ(keysOf(failure.delivered), completeAfter(plan, lost - 1, jobs));
     expectSameOutputs(failure.delivered, expected);
   }
+}
+
+TEST_F(VulkanFaultTest, ADeviceLostWhileStagingTheModelIsReportedAsALossAndDeliversNothing) {
+  const std::vector<Clip> clips{synthesizeClip({.seed = 3, .frames = 40})};
+  const std::vector<Job> jobs{{0, Effort{}}, {0, Effort{0, 1, 0, 0}}};
+  VulkanOptions options;
+  options.forceStaging = true;  // the model goes up in its own submission as the buffers are made
+  const FaultyDevice device(FaultInjection{.loseDeviceAtSubmission = 1});
+  ASSERT_TRUE(device.made());
+  VulkanBackend backend(device.context(), options);
+  const Failure failure =
+      runExpectingError(backend, clips, jobs, VK_ERROR_DEVICE_LOST, {"was lost"});
+  EXPECT_EQ(failure.message.find("cannot allocate"), std::string::npos)
+      << "a lost device reported as a failed allocation: " << failure.message;
+  EXPECT_TRUE(failure.delivered.empty()) << "the sink got " << failure.delivered.size();
 }
 
 TEST_F(VulkanFaultTest, AFailedPipelineFailsTheConstructorNamingThePassAndLeaksNothing) {
