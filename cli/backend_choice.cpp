@@ -1,11 +1,13 @@
 #include "backend_choice.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 #include <utility>
 
 #include "error.h"
+#include "fault_injection.h"
 #include "vk_check.h"
 #include "vulkan_backend.h"
 
@@ -41,11 +43,19 @@ class ValidatedBackend final : public Backend {
   std::unique_ptr<vk::VulkanBackend> inner_;
 };
 
+// Testing hook (docs/vulkan.md, "Faults"): FACEMOTE_INJECT_FAULT makes the device fail on
+// demand, so tests/cli/faults.sh can check what a user sees. Unset, it injects nothing.
+vk::FaultInjection faultsFromEnvironment() {
+  const char* text = std::getenv("FACEMOTE_INJECT_FAULT");
+  return text == nullptr ? vk::FaultInjection{} : vk::parseFaultInjection(text);
+}
+
 std::unique_ptr<Backend> makeVulkan(const BackendOptions& options) {
   vk::VulkanOptions v;
   v.context.validation = options.validate;
   v.context.deviceIndex = options.device;
   v.layout = options.layout;
+  v.faults = faultsFromEnvironment();
   auto backend = std::make_unique<vk::VulkanBackend>(v);
   if (options.validate) return std::make_unique<ValidatedBackend>(std::move(backend));
   return backend;
@@ -58,7 +68,7 @@ std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
     return makeVulkan(options);
   } catch (const vk::VulkanError& e) {
     const std::string line =
-        std::string("no Vulkan device (") + e.what() + "); using the CPU reference";
+        std::string("Vulkan is unavailable (") + e.what() + "); using the CPU reference";
     if (options.notice) {
       options.notice(line);
     } else {

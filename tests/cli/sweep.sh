@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # facemote sweep as a user runs it: job count = clips x product of the lists, every manifest
 # line names a complete file with its hash, neutral outputs are the input re-formatted, directory
-# arguments, shared stems, a failure mid-run keeps the finished outputs (exit 1), and bad input is
-# refused before anything is written (exit 2).
+# arguments, shared stems, a failure mid-run (an unwritable output, a lost device) keeps the
+# finished outputs (exit 1), and bad input is refused before anything is written (exit 2).
 # Usage: sweep.sh FACEMOTE_BINARY SHARED_DATA_DIR
 set -euo pipefail
 bin=$1
@@ -87,6 +87,28 @@ check_manifest "$out"
 [ -e "$out/beg/s+0.00_w+0.00_t+1.00_f+0.00.fap" ] && fail "a job after the failure was written"
 # ... and that directory, holding a manifest, is not swept into again.
 expect_exit 2 "already holds a sweep" "$bin" sweep "$xface/beg.fap" -o "$out" --backend cpu
+
+# The device lost mid-run (injected: docs/vulkan.md, "Faults"). Allocations of 64 KiB or more
+# fail, so the backend retries with chunks of a job or two, and the device is lost at the third
+# submission. What finished before (the 2 neutral jobs, and the first two chunks' jobs) stays:
+# listed, hashed and identical to an uninjected run's files; DIR holds nothing else, no temporary
+# file either; exit 1 naming the count and the manifest.
+grid=("$xface/beg.fap" "$xface/joy.fap" --space "0,1" --time -1:1:3 --backend vulkan)
+"$bin" sweep "${grid[@]}" -o "$tmp/clean" 2>/dev/null || fail "uninjected vulkan sweep"
+out="$tmp/lost"
+expect_exit 1 "of 12 jobs finished, listed in $out/manifest.jsonl: the Vulkan device .* was lost" \
+  env FACEMOTE_INJECT_FAULT=allocations-fail-from:65536,device-lost-at-submission:3 \
+  "$bin" sweep "${grid[@]}" -o "$out" --validate
+finished=$(sed -n 's/.*sweep stopped: \([0-9]*\) of 12 jobs.*/\1/p' "$tmp/err")
+[ "$(wc -l <"$out/manifest.jsonl")" -eq "$finished" ] || fail "the count differs from the manifest"
+((finished > 2 && finished < 12)) || fail "lost device: $finished jobs finished"
+check_manifest "$out"
+listed=$(sed -n 's/.*"output":"\([^"]*\)".*/\1/p' "$out/manifest.jsonl" | sort)
+present=$(cd "$out" && find . -type f ! -name manifest.jsonl | sed 's|^\./||' | sort)
+[ "$present" = "$listed" ] || fail "DIR holds files the manifest does not list: $present"
+for file in $listed; do
+  cmp -s "$out/$file" "$tmp/clean/$file" || fail "$file differs from the uninjected run's"
+done
 
 # Bad input: exit 2, and nothing written (the output directory is not even created).
 printf 'not a fap file\n' >"$tmp/bad.fap"

@@ -15,6 +15,7 @@
 
 #include "batch.h"
 #include "batch_planner.h"
+#include "error.h"
 #include "fault_injection.h"
 #include "synth.h"
 #include "vk_check.h"
@@ -260,6 +261,30 @@ TEST(VulkanFaultOptionsTest, TheOptionsFaultsReachTheBackendsOwnContext) {
     ADD_FAILURE() << "options.faults did not reach the backend's context";
   } catch (const VulkanError& e) {
     expectError(e, VK_ERROR_OUT_OF_HOST_MEMORY, {"cannot create the modifier's fused pipeline"});
+  }
+}
+
+TEST(FaultInjectionParseTest, ReadsEveryFaultAndNothingFromEmptyText) {
+  EXPECT_EQ(parseFaultInjection(""), FaultInjection{});
+  const FaultInjection all = parseFaultInjection(
+      "allocations-fail-from:65536,device-lost-at-submission:3,pipelines-fail-from:2");
+  EXPECT_EQ(all.failAllocationsFromBytes, 65536u);
+  EXPECT_EQ(all.loseDeviceAtSubmission, 3u);
+  EXPECT_EQ(all.failPipelinesFrom, 2u);
+  EXPECT_EQ(parseFaultInjection("device-lost-at-submission:1").loseDeviceAtSubmission, 1u);
+}
+
+TEST(FaultInjectionParseTest, RefusesUnknownFaultsAndBadNumbersNamingThem) {
+  for (const char* bad : {"disk-full:1", "device-lost-at-submission", "device-lost-at-submission:0",
+                          "pipelines-fail-from:x", "pipelines-fail-from:-1",
+                          "pipelines-fail-from:99999999999", "allocations-fail-from:1,,"}) {
+    SCOPED_TRACE(bad);
+    try {
+      parseFaultInjection(bad);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("fault injection '"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# facemote apply when the Vulkan device fails (docs/vulkan.md, "Faults"): no driver at all, and,
+# injected through FACEMOTE_INJECT_FAULT, a failed allocation (retried with smaller chunks: the
+# same output; else a clear error), a lost device and a failed pipeline. Each failure exits 1
+# naming what failed and leaves nothing in the output's directory; `--backend auto` uses the CPU
+# reference instead, saying why. A device lost in the middle of a sweep: sweep.sh.
+# Usage: faults.sh FACEMOTE_BINARY SHARED_DATA_DIR
+set -euo pipefail
+bin=$1
+data=$2
+clip="$data/xface/beg.fap"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# Runs the command, expecting exit code $1 and stderr containing $2.
+expect_exit() {
+  local want=$1 pattern=$2; shift 2
+  local rc=0
+  "$@" 2>"$tmp/err" >/dev/null || rc=$?
+  [ "$rc" -eq "$want" ] || fail "$* exited $rc, expected $want: $(cat "$tmp/err")"
+  grep -q -- "$pattern" "$tmp/err" || fail "$*: stderr lacks '$pattern': $(cat "$tmp/err")"
+}
+
+# Outputs go to $out, which must still be empty after a failure: no output, no temporary file.
+out="$tmp/out"
+mkdir "$out"
+expect_nothing_written() {
+  [ -z "$(ls -A "$out")" ] || fail "$1 left files: $(ls -A "$out")"
+}
+
+"$bin" apply "$clip" -o "$tmp/vulkan.fap" --preset direct-strong --backend vulkan \
+  || fail "uninjected vulkan apply"
+"$bin" apply "$clip" -o "$tmp/cpu.fap" --preset direct-strong --backend cpu || fail "cpu apply"
+
+# No Vulkan driver (the loader finds none): --backend vulkan is an error naming the reason;
+# auto says so and uses the CPU reference; `devices` fails; a sweep creates nothing.
+no_driver=(env VK_ICD_FILENAMES="$tmp/none.json" VK_DRIVER_FILES="$tmp/none.json")
+expect_exit 1 "no Vulkan driver (ICD)" \
+  "${no_driver[@]}" "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan
+expect_nothing_written "apply without a driver"
+expect_exit 0 "Vulkan is unavailable (vkCreateInstance: no Vulkan driver.*); using the CPU reference" \
+  "${no_driver[@]}" "$bin" apply "$clip" -o "$tmp/auto.fap" --preset direct-strong
+cmp -s "$tmp/auto.fap" "$tmp/cpu.fap" || fail "auto without a driver is not the CPU reference"
+expect_exit 1 "no Vulkan driver (ICD)" "${no_driver[@]}" "$bin" devices
+expect_exit 1 "no Vulkan driver (ICD)" \
+  "${no_driver[@]}" "$bin" sweep "$clip" -o "$out/sweep" --backend vulkan
+expect_nothing_written "sweep without a driver"
+
+# Allocations of 4 KiB or more fail: the backend retries with chunks small enough, and the
+# output is the uninjected one, byte for byte. When every allocation fails, the error says what.
+FACEMOTE_INJECT_FAULT=allocations-fail-from:4096 \
+  "$bin" apply "$clip" -o "$tmp/retried.fap" --preset direct-strong --backend vulkan --validate \
+  || fail "apply with allocations of 4 KiB failing"
+cmp -s "$tmp/retried.fap" "$tmp/vulkan.fap" || fail "smaller chunks changed the output"
+expect_exit 1 "cannot allocate the modifier's buffers, even for chunks of .*vkAllocateMemory failed" \
+  env FACEMOTE_INJECT_FAULT=allocations-fail-from:1 \
+  "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan --validate
+expect_nothing_written "a failed allocation"
+
+# A device lost during the run.
+expect_exit 1 "the Vulkan device .* was lost (VK_ERROR_DEVICE_LOST)" \
+  env FACEMOTE_INJECT_FAULT=device-lost-at-submission:1 \
+  "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan --validate
+expect_nothing_written "a lost device"
+
+# A failed pipeline (the third: analyze): an error naming it, or with auto the CPU reference.
+expect_exit 1 "cannot create the modifier's analyze pipeline: vkCreateComputePipelines failed" \
+  env FACEMOTE_INJECT_FAULT=pipelines-fail-from:3 \
+  "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan
+expect_nothing_written "a failed pipeline"
+expect_exit 0 "Vulkan is unavailable (cannot create the modifier's analyze pipeline" \
+  env FACEMOTE_INJECT_FAULT=pipelines-fail-from:3 \
+  "$bin" apply "$clip" -o "$tmp/auto-pipeline.fap" --preset direct-strong
+cmp -s "$tmp/auto-pipeline.fap" "$tmp/cpu.fap" || fail "auto after a failed pipeline is not cpu"
+
+# A malformed FACEMOTE_INJECT_FAULT is a usage error, not silently ignored.
+expect_exit 2 "fault injection 'device-lost-at-submission:0'" \
+  env FACEMOTE_INJECT_FAULT=device-lost-at-submission:0 \
+  "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan
+expect_nothing_written "a malformed FACEMOTE_INJECT_FAULT"
+echo "faults: ok"
