@@ -72,10 +72,11 @@ class VulkanBackend::Run {
   // size, down to the smallest chunk the longest clip allows.
   void prepare(std::span<const PlanJob> todo) {
     std::vector<std::uint64_t> frames;
-    std::uint64_t longest = 0;
-    for (const Clip& c : clips_) {
-      frames.push_back(static_cast<std::uint64_t>(c.frames));
-      longest = std::max(longest, frames.back());
+    for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
+    // The smallest binding the plan can use: one channel, padded to a quad, of its longest clip.
+    std::uint64_t smallest = 0;
+    for (const PlanJob& j : todo) {
+      smallest = std::max(smallest, paddedFrames(frames[j.clip]) * sizeof(float));
     }
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
@@ -93,7 +94,8 @@ class VulkanBackend::Run {
         buffers_.emplace(*backend_.context_, need, tables, backend_.options_.forceStaging);
         return;
       } catch (const VulkanError& e) {
-        if (!outOfMemory(e) || limits.bindingBytes / 2 < paddedFrames(longest) * sizeof(float)) {
+        if (!outOfMemory(e)) throw;  // e.g. a device lost while the model was staged
+        if (limits.bindingBytes / 2 < smallest) {
           throw VulkanError(e.result(), std::string("cannot allocate the modifier's buffers, ") +
                                             "even for chunks of " +
                                             std::to_string(limits.bindingBytes) +
@@ -189,7 +191,7 @@ class VulkanBackend::Run {
 };
 
 VulkanBackend::VulkanBackend(const VulkanOptions& options)
-    : owned_(std::make_unique<Context>(options.context)),
+    : owned_(std::make_unique<Context>(options.context, options.faults)),
       context_(owned_.get()),
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),

@@ -12,6 +12,7 @@
 #include "chunk_buffers.h"
 #include "chunk_io.h"
 #include "context.h"
+#include "fault_injection.h"
 #include "modifier_kernels.h"
 
 namespace facemote::vk {
@@ -30,6 +31,8 @@ struct VulkanOptions {
   // Threads that unpack a long clip's outputs (the device is idle then); 0: the hardware's, at
   // most 8.
   unsigned hostThreads = 0;
+  // Test-only failures of the Context the backend makes (host/fault_injection.h).
+  FaultInjection faults;
 };
 
 // Where a profiled backend's time went, summed over the runs since the last resetProfile().
@@ -45,10 +48,11 @@ struct StageProfile {
 
 class VulkanBackend final : public Backend {
  public:
-  // Makes its own Context from options.context; throws VulkanError (no device: with every
-  // device's rejection) or InputError (bad `--device`).
+  // Makes its own Context from options.context and options.faults; throws VulkanError (no device:
+  // with every device's rejection) or InputError (bad `--device`).
   explicit VulkanBackend(const VulkanOptions& options = {});
-  // Borrows `context`, which must outlive the backend (options.context is ignored).
+  // Borrows `context`, which must outlive the backend (options.context and options.faults are
+  // ignored: the context's own faults apply).
   VulkanBackend(const Context& context, const VulkanOptions& options);
   ~VulkanBackend() override;
 
