@@ -75,16 +75,19 @@ void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, 
   float gain = max(d.time, 0.0) * (model.nMax - 1.0);
   int r0 = int(floor(d.radius));
   float phi = d.radius - float(r0);
+  vec3 cosTurn, sinTurn;
+  sineTurns(d, cosTurn, sinTurn);
   [[unroll]] for (uint i = 0u; i < kSpan; ++i) magnitudes[i] = 0.0;
   for (int p = int(qBegin) - int(kReachQuads); p < int(qBegin + kReachQuads); ++p) push(s, p);
   for (uint q = qBegin; q < qEnd; ++q) {
     push(s, int(q + kReachQuads));
     vec4 out4;
+    vec4 sines = free ? quadSines(d, q, phase, cosTurn, sinTurn) : vec4(0.0);
     [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
       float e = envelopeAt(j, r0, phi);
-      float y = ys[0][j];
-      if (free) y += freeMovement(d, q * kQuad + j, e, epsI, strength, phase);
-      out4[j] = quickened(y, e, gain * gate(e, epsI));
+      float g = gate(e, epsI);
+      float y = ys[0][j] + strength * e * g * sines[j];  // step F (strength 0 unless free)
+      out4[j] = quickened(y, e, gain * g);
     }
     storeQuad(toEnvelope, d, s.local, q, out4);
   }

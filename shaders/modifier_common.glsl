@@ -223,6 +223,24 @@ float freeMovement(JobDesc d, uint f, float e, float epsI, float strength, float
   return strength * e * gate(e, epsI) * sin(kTwoPi * sineCycles(d, f, phase));
 }
 
+// The Free sine's turn over j = 1, 2, 3 frames, as cos and sin of 2 pi j (nu / fps).
+void sineTurns(JobDesc d, out vec3 cosTurn, out vec3 sinTurn) {
+  float perFrame = d.cyclesHi[0] + d.cyclesLo[0];  // fract(nu / fps)
+  vec3 angles = kTwoPi * perFrame * vec3(1.0, 2.0, 3.0);
+  cosTurn = cos(angles);
+  sinTurn = sin(angles);
+}
+
+// The Free sine at frames 4q .. 4q + 3: one sin and one cos of the first frame's phase, turned
+// by angle addition for the other three (a sine costs llvmpipe some 30 instructions; the error
+// added is a few float roundings, docs/conformance.md).
+vec4 quadSines(JobDesc d, uint q, float phase, vec3 cosTurn, vec3 sinTurn) {
+  float angle = kTwoPi * sineCycles(d, q * kQuad, phase);
+  float s = sin(angle);
+  float c = cos(angle);
+  return vec4(s, vec3(s) * cosTurn + vec3(c) * sinTurn);
+}
+
 // Step T's Quick (eq. 3) of y for envelope value e and exponent n - 1.
 float quickened(float y, float e, float exponent) {
   if (e <= 0.0 || exponent == 0.0) return y;
