@@ -70,6 +70,7 @@ void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, 
   JobDesc d = s.d;
   ChannelStats st = stats[d.statsBase + s.local];
   float epsI = intensityThreshold(d, max(abs(s.a * st.xmin + s.b), abs(s.a * st.xmax + s.b)));
+  float inverseEpsI = epsI > 0.0 ? 1.0 / epsI : 0.0;
   float strength = free ? -d.flow * model.freeAmplitude : 0.0;
   float phase = regionPhase(model.region[ch]);
   float gain = max(d.time, 0.0) * (model.nMax - 1.0);
@@ -85,7 +86,7 @@ void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, 
     vec4 sines = free ? quadSines(d, q, phase, cosTurn, sinTurn) : vec4(0.0);
     [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
       float e = envelopeAt(j, r0, phi);
-      float g = gate(e, epsI);
+      float g = gateBy(e, epsI, inverseEpsI);
       float y = ys[0][j] + strength * e * g * sines[j];  // step F (strength 0 unless free)
       out4[j] = quickened(y, e, gain * g);
     }

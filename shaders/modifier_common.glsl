@@ -201,6 +201,11 @@ float gate(float e, float epsI) {
   return epsI > 0.0 ? clamp((e - epsI) / epsI, 0.0, 1.0) : 0.0;
 }
 
+// The same with 1 / epsI given: a multiply a frame instead of a divide, for streaming passes.
+float gateBy(float e, float epsI, float inverse) {
+  return epsI > 0.0 ? clamp(e * inverse - 1.0, 0.0, 1.0) : 0.0;
+}
+
 float regionPhase(uint region) {
   return region == kRegionBrows        ? model.phaseBrows
          : region == kRegionCornerLips ? model.phaseCornerLips
