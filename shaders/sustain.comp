@@ -26,40 +26,40 @@ const int kLagQuads = (kLag + int(kQuad) - 1) / int(kQuad);
 // asserts it is not 0).
 const int kDelay = kLagQuads * int(kQuad) - kLag;
 
-float w0[kSustainFuse], w1[kSustainFuse], w2[kSustainFuse], w3[kSustainFuse];
-float weights[kSustainFuse];  // 1 for a whole pass, the fraction for the last, 0 past it
-float keeps[kSustainFuse];    // 1 - weights: no select needed, weight 0 passes the tap through
-float pending[kDelay];        // the cascade's last kDelay outputs
-float held;                   // the cascade's input, its last frame repeated past `last`
+// Stage k's state after its input frame i: the taps x[i-2], x[i-1], x[i] and the pair sums
+// x[i-3] + x[i-2] and x[i-2] + x[i-1], so that the box sum of x[i-3..i] costs two adds a frame.
+float w1[kSustainFuse], w2[kSustainFuse], w3[kSustainFuse];
+float pairs0[kSustainFuse], pairs1[kSustainFuse];
+float quarters[kSustainFuse];  // the weight / 4: 1/4 for a whole pass, less for the last, 0 past
+float keeps[kSustainFuse];     // 1 - the weight: no select needed, weight 0 passes the tap through
+float pending[kDelay];         // the cascade's last kDelay outputs
+float held;                    // the cascade's input, its last frame repeated past `last`
 
-// Stage k's box output (taps f-2..f+1 when even, f-1..f+2 when odd) blended with the tap at f.
-float blend(uint k) {
-  float filtered = 0.25 * (((w0[k] + w1[k]) + w2[k]) + w3[k]);
-  float old = (k & 1u) == 0u ? w2[k] : w1[k];
-  return keeps[k] * old + weights[k] * filtered;
-}
-
-// Stage k takes input x of frame i and returns its output, frame i - lag. Before the stage's
-// first frame `start` it idles; at `start` it fills its front taps with x (the clamped edge);
-// past `last` it repeats its last input (the other edge). Branch-free: every lane runs the same
-// instructions.
-float edgeStage(uint k, float v, int i, int start, int last) {
-  float x = i <= last ? v : w3[k];
-  bool fill = i == start;
-  w0[k] = w1[k];
+// Stage k takes input x of frame i (with `fill`, its first frame: the taps before it are x, the
+// clamped edge) and returns its output, frame i - lag: the box average (taps f-2..f+1 when even,
+// f-1..f+2 when odd) blended with the tap at f.
+float step(uint k, float x, bool fill) {
+  float newPair = (fill ? x : w3[k]) + x;  // x[i-1] + x[i]
+  float sum = (fill ? newPair : pairs0[k]) + newPair;
+  pairs0[k] = fill ? newPair : pairs1[k];
+  pairs1[k] = newPair;
   w1[k] = fill ? x : w2[k];
   w2[k] = fill ? x : w3[k];
   w3[k] = x;
-  return blend(k);
+  float old = (k & 1u) == 0u ? w2[k] : w1[k];  // the tap at frame f itself
+  return keeps[k] * old + quarters[k] * sum;
+}
+
+// Stage k at input frame i: before the stage's first frame `start` it idles; at `start` it
+// fills; past `last` it repeats its last input (the other edge). Branch-free: every lane runs
+// the same instructions.
+float edgeStage(uint k, float v, int i, int start, int last) {
+  return step(k, i <= last ? v : w3[k], i == start);
 }
 
 // The same for a frame no stage sees at an edge.
 float innerStage(uint k, float x) {
-  w0[k] = w1[k];
-  w1[k] = w2[k];
-  w2[k] = w3[k];
-  w3[k] = x;
-  return blend(k);
+  return step(k, x, false);
 }
 
 // Quad t through the cascade: the outputs of frames 4t - 4 * kLagQuads .. 4t + 3 - 4 * kLagQuads.
@@ -90,12 +90,14 @@ void cascade(JobDesc d, uint local, bool fromEnvelope, uint first, uint whole, f
              int start, int last, uint qBegin, uint qEnd) {
   [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
     uint p = first + k;
-    weights[k] = p < whole ? 1.0 : p == whole ? fraction : 0.0;
-    keeps[k] = 1.0 - weights[k];
-    w0[k] = 0.0;  // defined values for the idle steps (their outputs are never used)
-    w1[k] = 0.0;
+    float weight = p < whole ? 1.0 : p == whole ? fraction : 0.0;
+    quarters[k] = 0.25 * weight;
+    keeps[k] = 1.0 - weight;
+    w1[k] = 0.0;  // defined values for the idle steps (their outputs are never used)
     w2[k] = 0.0;
     w3[k] = 0.0;
+    pairs0[k] = 0.0;
+    pairs1[k] = 0.0;
   }
   [[unroll]] for (int n = 0; n < kDelay; ++n) pending[n] = 0.0;
   held = 0.0;
