@@ -126,14 +126,8 @@ void DescriptorSet::bind(std::uint32_t binding, const Buffer& buffer, VkDeviceSi
         std::to_string(info.maxStorageBufferRange) + " or minStorageBufferOffsetAlignment " +
         std::to_string(info.minStorageBufferOffsetAlignment) + "; bind it in chunks");
   }
-  VkDescriptorBufferInfo target{buffer.handle(), offset, bytes};
-  auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-  write.dstSet = set_;
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  write.pBufferInfo = &target;
-  vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
+  const VkDescriptorBufferInfo target{buffer.handle(), offset, bytes};
+  write(binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &target, nullptr);
 }
 
 void DescriptorSet::bindTexels(std::uint32_t binding, const BufferView& view) {
@@ -142,13 +136,19 @@ void DescriptorSet::bindTexels(std::uint32_t binding, const BufferView& view) {
                                 " is not one of the layout's texel buffers");
   }
   const VkBufferView handle = view.handle();
-  auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-  write.dstSet = set_;
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-  write.pTexelBufferView = &handle;
-  vkUpdateDescriptorSets(context_->device(), 1, &write, 0, nullptr);
+  write(binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, nullptr, &handle);
+}
+
+void DescriptorSet::write(std::uint32_t binding, VkDescriptorType type,
+                          const VkDescriptorBufferInfo* buffer, const VkBufferView* view) {
+  auto update = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+  update.dstSet = set_;
+  update.dstBinding = binding;
+  update.descriptorCount = 1;
+  update.descriptorType = type;
+  update.pBufferInfo = buffer;
+  update.pTexelBufferView = view;
+  vkUpdateDescriptorSets(context_->device(), 1, &update, 0, nullptr);
 }
 
 }  // namespace facemote::vk

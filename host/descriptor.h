@@ -59,6 +59,9 @@ class DescriptorSet {
 
  private:
   void destroy() noexcept;
+  // One descriptor of `binding`: a buffer range or a texel view.
+  void write(std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
+             const VkBufferView* view);
 
   const Context* context_ = nullptr;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;

@@ -9,18 +9,7 @@ set -euo pipefail
 bin=$1
 data=$2
 clip="$data/xface/beg.fap"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# Runs the command, expecting exit code $1 and stderr containing $2.
-expect_exit() {
-  local want=$1 pattern=$2; shift 2
-  local rc=0
-  "$@" 2>"$tmp/err" >/dev/null || rc=$?
-  [ "$rc" -eq "$want" ] || fail "$* exited $rc, expected $want: $(cat "$tmp/err")"
-  grep -q -- "$pattern" "$tmp/err" || fail "$*: stderr lacks '$pattern': $(cat "$tmp/err")"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash"
 
 # Outputs go to $out, which must still be empty after a failure: no output, no temporary file.
 out="$tmp/out"

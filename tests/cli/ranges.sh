@@ -4,9 +4,7 @@
 set -euo pipefail
 bin=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash"
 
 "$bin" ranges "$data/xface" -o "$tmp/all.json" >/dev/null || fail "ranges over a directory"
 "$bin" ranges "$data/xface/beg.fap" -o "$tmp/beg.json" >/dev/null || fail "ranges over a file"

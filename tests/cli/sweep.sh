@@ -8,19 +8,8 @@ set -euo pipefail
 bin=$1
 data=$2
 xface="$data/xface"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash"
 command -v xxhsum >/dev/null || fail "xxhsum missing (scripts/setup.sh installs xxhash)"
-
-# Runs the command, expecting exit code $1 and stderr containing $2.
-expect_exit() {
-  local want=$1 pattern=$2; shift 2
-  local rc=0
-  "$@" 2>"$tmp/err" >/dev/null || rc=$?
-  [ "$rc" -eq "$want" ] || fail "$* exited $rc, expected $want: $(cat "$tmp/err")"
-  grep -q -- "$pattern" "$tmp/err" || fail "$*: stderr lacks '$pattern': $(cat "$tmp/err")"
-}
 
 field() { sed -n "s/.*\"$1\":\"\([^\"]*\)\".*/\1/p" <<<"$2"; }
 

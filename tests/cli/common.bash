@@ -1,0 +1,14 @@
+# Sourced by the fail-fast tests/cli scripts (not a test itself: only *.sh files are): a
+# temporary directory removed on exit, fail, and expect_exit.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# Runs the command, expecting exit code $1 and stderr containing $2.
+expect_exit() {
+  local want=$1 pattern=$2; shift 2
+  local rc=0
+  "$@" 2>"$tmp/err" >/dev/null || rc=$?
+  [ "$rc" -eq "$want" ] || fail "$* exited $rc, expected $want: $(cat "$tmp/err")"
+  grep -q -- "$pattern" "$tmp/err" || fail "$*: stderr lacks '$pattern': $(cat "$tmp/err")"
+}
