@@ -21,7 +21,10 @@ inline constexpr double kU = 0x1p-24;  // float's unit roundoff: half an ulp of 
 // Per-stage constants, in units of the channel's scale S = max_f (|a x_f| + |b|) unless noted.
 inline constexpr double kRtol = 8 * kU;           // both sides' final roundings and a * x + b
 inline constexpr double kAtolModulate = 24 * kU;  // a, b from float tables: ~12u each
-inline constexpr double kSinAbs = 2e-7;           // lavapipe's sin, absolute, on [-pi, pi]
+// lavapipe's sin and cos, ~1e-7 absolute each on [-pi, pi]; fused.comp turns a quad's first sine
+// by angle addition (s cos t + c sin t) for the other three frames: |cos t| + |sin t| <= sqrt 2
+// times that, plus 3 roundings.
+inline constexpr double kSinAbs = 1.5e-7 + 3 * 6e-8;
 inline constexpr double kPhaseCycles = 2e-7;      // the split phase's two roundings (<= 1.2e-7)
 inline constexpr double kPowRel = 1e-5;           // lavapipe's pow, relative, per unit exponent
 inline constexpr double kBoxPass = 2.25 * kU;     // one window-4 box pass: 3 float adds / 4

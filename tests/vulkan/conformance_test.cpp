@@ -177,10 +177,10 @@ TEST_P(VulkanConformanceTest, HundredThousandFrames) {
   check("100000 frames", clips, grid, plainModel());
 }
 
-// At 200 fps the time threshold spans more frames than fused.comp's ring holds: those jobs take
+// At 200 fps the time threshold spans more frames than fused.comp's window reaches: those jobs take
 // the separate passes (modulate, analyze, free, quick), in the same chunks as the fused jobs of
 // the 25 fps clip, and both must match the reference.
-TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedRing) {
+TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedWindow) {
   const std::vector<Clip> clips{synthesizeClip(SynthOptions{.seed = 21, .frames = 700, .fps = 200}),
                                 synthesizeClip(SynthOptions{.seed = 22, .frames = 300})};
   const std::vector<Effort> grid{{0, 0, 1, 0}, {0, 0, 0, -1}, {1, -1, 0.5f, -1}, {0, 0, -1, -1}};
@@ -189,7 +189,7 @@ TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedRing) {
     EXPECT_EQ(describeJob(e, clips[0].fps, k).fused, 0u) << "200 fps, time " << e.time;
     EXPECT_EQ(describeJob(e, clips[1].fps, k).fused, 1u) << "25 fps, time " << e.time;
   }
-  check("beyond the ring", clips, grid, plainModel());
+  check("beyond the fused window", clips, grid, plainModel());
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, VulkanConformanceTest,
