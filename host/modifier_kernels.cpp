@@ -75,8 +75,9 @@ const char* passName(int pass) {
 }
 
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize,
-                                 bool channelLayout)
+                                 bool channelLayout, std::uint32_t maxWindowFrames)
     : context_(&context),
+      maxWindowFrames_(maxWindowFrames / gpu::kQuad * gpu::kQuad),
       pipelines_{makePass(context, PassKind::kFused, kFusedSpv, workgroupSize, channelLayout),
                  makePass(context, PassKind::kModulate, kModulateSpv, workgroupSize, channelLayout),
                  makePass(context, PassKind::kAnalyze, kAnalyzeSpv, workgroupSize, channelLayout),
@@ -88,8 +89,9 @@ ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroup
 void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
                                     std::uint32_t parts, std::uint32_t step,
                                     const ChunkWork& work) const {
-  const std::uint32_t window =
+  std::uint32_t window =
       windowFrames(pass == kFused, pass == kSustain, pass == kAnalyze, work.analyzeTaps);
+  if (maxWindowFrames_ != 0) window = std::min(window, maxWindowFrames_);
   const std::uint32_t local = pipelines_[pass].workgroupSize();
   const Grid grid = gridFor(groupCount(std::uint64_t{parts} * gpu::kChannels, local),
                             context_->info().maxWorkGroupCount);

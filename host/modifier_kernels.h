@@ -50,7 +50,10 @@ class ModifierKernels {
  public:
   // `channelLayout`: the data is in DataLayout::kChannel (quads are vec4s there), else
   // kInterleaved.
-  ModifierKernels(const Context& context, std::uint32_t workgroupSize, bool channelLayout);
+  // `maxWindowFrames` (0: none) caps every dispatch's frame window below what kLoopBudget
+  // allows, rounded down to a quad: tests use it to cut clips into many windows.
+  ModifierKernels(const Context& context, std::uint32_t workgroupSize, bool channelLayout,
+                  std::uint32_t maxWindowFrames = 0);
 
   // The layout the chunk's descriptor set is made from.
   const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
@@ -72,6 +75,7 @@ class ModifierKernels {
                      std::uint32_t parts, std::uint32_t step, const ChunkWork& work) const;
 
   const Context* context_;
+  std::uint32_t maxWindowFrames_;
   std::array<ComputePipeline, kPassCount> pipelines_;
 };
 

@@ -196,7 +196,7 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options)
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),
       kernels_(*context_, resolveWorkgroup(options.workgroupSize, context_->info()),
-               layout_ == DataLayout::kChannel),
+               layout_ == DataLayout::kChannel, options.maxWindowFrames),
       hostThreads_(resolveHostThreads(options.hostThreads)) {}
 
 VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& options)
@@ -204,7 +204,7 @@ VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& option
       options_(options),
       layout_(resolveLayout(options.layout, context.info())),
       kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
-               layout_ == DataLayout::kChannel),
+               layout_ == DataLayout::kChannel, options.maxWindowFrames),
       hostThreads_(resolveHostThreads(options.hostThreads)) {}
 
 VulkanBackend::~VulkanBackend() = default;

@@ -28,6 +28,9 @@ struct VulkanOptions {
   // groups spread a chunk's few channels over its threads: W2 1.5x measured), else 64.
   std::uint32_t workgroupSize = 0;
   bool profile = false;  // per-stage GPU timestamps and host times, into VulkanBackend::profile()
+  // Caps each dispatch's frame window (0: only lavapipe's loop budget does; test-only: many
+  // windows on short clips).
+  std::uint32_t maxWindowFrames = 0;
   // Threads that unpack a long clip's outputs (the device is idle then); 0: the hardware's, at
   // most 8.
   unsigned hostThreads = 0;

@@ -72,6 +72,29 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
   }
 }
 
+// Frame windows (one dispatch each, lavapipe's loop budget) do not change a bit: every pass
+// reads the halo it needs, however small the window (4 frames is below Sustained's 24-frame
+// halo and the envelope's 8-frame reach).
+TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
+  const std::vector<Clip> clips = someClips();
+  std::vector<Job> jobs;
+  for (std::uint32_t c = 0; c < clips.size(); ++c)
+    for (const Effort& e : kEfforts) jobs.push_back({c, e});
+  VulkanOptions options;
+  options.layout = GetParam();
+  VulkanBackend whole(context(), options);
+  const Outputs reference = runAll(whole, clips, jobs);
+  for (const std::uint32_t window : {4u, 64u, 100u}) {
+    options.maxWindowFrames = window;
+    VulkanBackend windowed(context(), options);
+    const Outputs out = runAll(windowed, clips, jobs);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      EXPECT_TRUE(sameBits(reference.at(j).values, out.at(j).values))
+          << "job " << j << ", windows of " << window << " frames";
+    }
+  }
+}
+
 TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
   const std::vector<Clip> clips = someClips();
   std::vector<Job> jobs;
