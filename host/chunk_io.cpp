@@ -115,19 +115,22 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
   return work;
 }
 
+// Frame by frame, each clip row once (a clip is frame-major: a channel at a time would walk
+// the whole clip 51 times), every channel's range.
 std::vector<ClipRanges> inputRanges(std::span<const Clip> clips) {
   std::vector<ClipRanges> ranges(clips.size());
   for (std::size_t i = 0; i < clips.size(); ++i) {
+    ClipRanges& r = ranges[i];
     for (std::size_t c = 0; c < gpu::kChannels; ++c) {
-      const int fap = channelFaps()[c];
-      float lo = clips[i].frames > 0 ? clips[i].value(0, fap) : 0.0f;
-      float hi = lo;
-      for (int f = 1; f < clips[i].frames; ++f) {
-        const float x = clips[i].value(f, fap);
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
+      const float first = clips[i].frames > 0 ? clips[i].value(0, channelFaps()[c]) : 0.0f;
+      r[c] = {0.0f, first, first, 0.0f};
+    }
+    for (int f = 1; f < clips[i].frames; ++f) {
+      for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+        const float x = clips[i].value(f, channelFaps()[c]);
+        r[c].xmin = std::min(r[c].xmin, x);
+        r[c].xmax = std::max(r[c].xmax, x);
       }
-      ranges[i][c] = {0.0f, lo, hi, 0.0f};
     }
   }
   return ranges;
@@ -145,17 +148,20 @@ void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const C
 std::vector<ClipMasks> channelMasks(std::span<const Clip> clips) {
   std::vector<ClipMasks> masks(clips.size());
   for (std::size_t i = 0; i < clips.size(); ++i) {
-    for (std::size_t c = 0; c < gpu::kChannels; ++c) {
-      const int fap = channelFaps()[c];
-      int in = 0;
-      bool zero = true;  // holdMaskedOut leaves a channel never masked in at 0, as modifyClip does
-      for (int f = 0; f < clips[i].frames; ++f) {
-        in += clips[i].masked(f, fap) ? 1 : 0;
-        zero = zero && clips[i].value(f, fap) == 0.0f;
+    std::array<int, gpu::kChannels> in{};
+    std::array<bool, gpu::kChannels> zero;  // holdMaskedOut leaves a channel never masked in at 0
+    zero.fill(true);
+    for (int f = 0; f < clips[i].frames; ++f) {  // frame by frame, as inputRanges
+      for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+        const int fap = channelFaps()[c];
+        in[c] += clips[i].masked(f, fap) ? 1 : 0;
+        zero[c] = zero[c] && clips[i].value(f, fap) == 0.0f;
       }
-      masks[i][c] = in == clips[i].frames ? ChannelMask::kAll
-                    : in == 0 && zero     ? ChannelMask::kNone
-                                          : ChannelMask::kMixed;
+    }
+    for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+      masks[i][c] = in[c] == clips[i].frames ? ChannelMask::kAll
+                    : in[c] == 0 && zero[c]  ? ChannelMask::kNone
+                                             : ChannelMask::kMixed;
     }
   }
   return masks;
