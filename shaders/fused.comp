@@ -99,14 +99,14 @@ void main() {
   Stream s;
   if (!invocation(l, s.d)) return;
   s.local = l.local;
-  if (s.d.fused == 0u) return;
+  if (s.d.fused == 0u || modulatedBySustain(s.d, l.ch)) return;
   uint begin, end;
   frameWindow(s.d, begin, end);
   if (begin >= end) return;
   uint qBegin = begin / kQuad;  // the host starts every window on a quad
   uint qEnd = (end + kQuad - 1u) / kQuad;
   channelFunction(l.ch, s.d, s.a, s.b);
-  bool free = s.d.flow < 0.0 && model.region[l.ch] != kRegionNone;
+  bool free = freeChannel(s.d, l.ch);
   bool toEnvelope = s.d.sustainFrom != 0u;
   if (s.d.time > 0.0 || free) {
     streamEnvelope(s, l.ch, free, toEnvelope, qBegin, qEnd);

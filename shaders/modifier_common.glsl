@@ -156,6 +156,30 @@ void storeQuad(bool toEnvelope, JobDesc d, uint local, uint q, vec4 y) {
   }
 }
 
+// Step T's Sustained repeats as whole passes and the last one's fraction, and the sustain.comp
+// groups (dispatches of kSustainFuse passes) they take.
+void sustainPasses(JobDesc d, out uint whole, out float fraction, out uint groups) {
+  whole = uint(floor(d.repeats));
+  fraction = d.repeats - float(whole);
+  uint passes = whole + (fraction > 0.0 ? 1u : 0u);
+  groups = (passes + kSustainFuse - 1u) / kSustainFuse;
+}
+
+// Whether channel ch of a part gets Free movements (step F).
+bool freeChannel(JobDesc d, uint ch) {
+  return d.flow < 0.0 && model.region[ch] != kRegionNone;
+}
+
+// A fused part's channel whose y is a * x + b alone (no envelope: no Quick, no Free) and which
+// Sustained then filters: sustain.comp's first group modulates it as it reads the input, and
+// fused.comp leaves it alone (saving a write and a read of it).
+bool modulatedBySustain(JobDesc d, uint ch) {
+  uint whole, groups;
+  float fraction;
+  sustainPasses(d, whole, fraction, groups);
+  return d.fused != 0u && d.time < 0.0 && groups > 0u && !freeChannel(d, ch);
+}
+
 // Strength in [0, 1] of Effort element k (docs/algorithm.md, "Effort elements").
 float elementStrength(JobDesc d, uint k) {
   float v = k < 2u ? d.space : k < 4u ? d.weight : k < 6u ? d.time : d.flow;

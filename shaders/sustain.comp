@@ -83,11 +83,25 @@ vec4 cascadeQuad(vec4 x, int t, int start, int last, bool edges) {
   return out4;
 }
 
+// Where a cascade reads: the output or the envelope buffer, or (the first group of a channel
+// modulatedBySustain) the input, with step M's a * x + b applied on load.
+struct Source {
+  bool fromInput;
+  bool fromEnvelope;
+  float a;
+  float b;
+};
+
+vec4 sourceQuad(Source src, JobDesc d, uint local, uint q) {
+  if (src.fromInput) return src.a * inputQuad(d, local, q) + src.b;
+  return loadQuad(src.fromEnvelope, d, local, q);
+}
+
 // Streams frames [start, last] through passes [first, first + F) and writes quads
 // [qBegin, qEnd) of the other buffer: the quads near either edge with the edge tests, those
 // between without.
-void cascade(JobDesc d, uint local, bool fromEnvelope, uint first, uint whole, float fraction,
-             int start, int last, uint qBegin, uint qEnd) {
+void cascade(JobDesc d, uint local, Source src, uint first, uint whole, float fraction, int start,
+             int last, uint qBegin, uint qEnd) {
   [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
     uint p = first + k;
     float weight = p < whole ? 1.0 : p == whole ? fraction : 0.0;
@@ -109,20 +123,20 @@ void cascade(JobDesc d, uint local, bool fromEnvelope, uint first, uint whole, f
   int tOuter = max(tInner, min((last + 1) / int(kQuad), tEnd));  // 4t + 3 <= last before it
   for (; t < tInner; ++t) {
     vec4 out4 =
-        cascadeQuad(loadQuad(fromEnvelope, d, local, uint(min(t, lastQuad))), t, start, last, true);
+        cascadeQuad(sourceQuad(src, d, local, uint(min(t, lastQuad))), t, start, last, true);
     int q = t - kLagQuads;
-    if (q >= int(qBegin) && q < int(qEnd)) storeQuad(!fromEnvelope, d, local, uint(q), out4);
+    if (q >= int(qBegin) && q < int(qEnd)) storeQuad(!src.fromEnvelope, d, local, uint(q), out4);
   }
   for (; t < tOuter; ++t) {
-    vec4 out4 = cascadeQuad(loadQuad(fromEnvelope, d, local, uint(t)), t, start, last, false);
+    vec4 out4 = cascadeQuad(sourceQuad(src, d, local, uint(t)), t, start, last, false);
     int q = t - kLagQuads;
-    if (q >= int(qBegin)) storeQuad(!fromEnvelope, d, local, uint(q), out4);
+    if (q >= int(qBegin)) storeQuad(!src.fromEnvelope, d, local, uint(q), out4);
   }
   for (; t < tEnd; ++t) {
     vec4 out4 =
-        cascadeQuad(loadQuad(fromEnvelope, d, local, uint(min(t, lastQuad))), t, start, last, true);
+        cascadeQuad(sourceQuad(src, d, local, uint(min(t, lastQuad))), t, start, last, true);
     int q = t - kLagQuads;
-    if (q >= int(qBegin) && q < int(qEnd)) storeQuad(!fromEnvelope, d, local, uint(q), out4);
+    if (q >= int(qBegin) && q < int(qEnd)) storeQuad(!src.fromEnvelope, d, local, uint(q), out4);
   }
 }
 
@@ -136,17 +150,21 @@ void main() {
   if (begin >= end) return;
   uint qBegin = begin / kQuad;  // the host starts every window on a quad
   uint qEnd = (end + kQuad - 1u) / kQuad;
-  uint whole = uint(floor(d.repeats));
-  float fraction = d.repeats - float(whole);
-  uint passes = whole + (fraction > 0.0 ? 1u : 0u);
-  uint groups = (passes + kSustainFuse - 1u) / kSustainFuse;
+  uint whole, groups;
+  float fraction;
+  sustainPasses(d, whole, fraction, groups);
   uint g = pass.step;
   bool fromEnvelope = ((g & 1u) == 1u) != (d.sustainFrom != 0u);
   if (g < groups) {
     uint s = begin > kSustainHalo ? begin - kSustainHalo : 0u;
     uint e = min(end + kSustainHalo, d.frames);
-    cascade(d, l.local, fromEnvelope, g * kSustainFuse, whole, fraction, int(s), int(e) - 1, qBegin,
-            qEnd);
+    Source src;
+    src.fromInput = g == 0u && modulatedBySustain(d, l.ch);
+    src.fromEnvelope = fromEnvelope;
+    src.a = 1.0;
+    src.b = 0.0;
+    if (src.fromInput) channelFunction(l.ch, d, src.a, src.b);
+    cascade(d, l.local, src, g * kSustainFuse, whole, fraction, int(s), int(e) - 1, qBegin, qEnd);
   } else if (g == groups && (groups & 1u) == 1u && d.sustainFrom == 0u) {
     for (uint q = qBegin; q < qEnd; ++q)
       storeQuad(false, d, l.local, q, loadQuad(true, d, l.local, q));
