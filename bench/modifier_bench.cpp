@@ -17,8 +17,8 @@
 // workloads, one iteration each: a smoke run that checks, for CI), --device N, --layout NAME
 // (auto, channel, interleaved; as `facemote sweep`), --profile (the Vulkan arm with per-stage
 // GPU timestamps: a table of where its time went after each of its benchmarks; with it,
-// --workgroup N sets the passes' workgroup size), --w2-frames N (W2's clip length), plus every
-// --benchmark_* flag.
+// --workgroup N sets the passes' workgroup size), --w2-frames N (W2's clip length), --w2-fps F
+// (W2's frame rate, 25 by default), plus every --benchmark_* flag.
 // Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
 #include <benchmark/benchmark.h>
 
@@ -121,11 +121,10 @@ std::vector<Clip> realClips() {
   return clips;
 }
 
-std::vector<Clip> longClips(int count, int frames) {
+std::vector<Clip> longClips(int count, int frames, double fps) {
   std::vector<Clip> clips;
   for (int i = 0; i < count; ++i) {
-    clips.push_back(
-        synthesizeClip({static_cast<std::uint64_t>(100 + i), frames, 25.0, i % 2 == 0}));
+    clips.push_back(synthesizeClip({static_cast<std::uint64_t>(100 + i), frames, fps, i % 2 == 0}));
   }
   return clips;
 }
@@ -329,6 +328,8 @@ int main(int argc, char** argv) {
     if (auto wg = takeValue(argc, argv, "--workgroup")) workgroup = std::stoul(*wg);
     int w2Frames = quick ? 2000 : 100000;
     if (auto frames = takeValue(argc, argv, "--w2-frames")) w2Frames = std::stoi(*frames);
+    double w2Fps = 25.0;
+    if (auto fps = takeValue(argc, argv, "--w2-fps")) w2Fps = std::stod(*fps);
     cli::BackendOptions options;
     options.name = "vulkan";
     if (auto device = takeValue(argc, argv, "--device")) options.device = std::stoul(*device);
@@ -341,7 +342,7 @@ int main(int argc, char** argv) {
     const Model model{defaultTables(), std::nullopt};
     const std::vector<Workload> workloads{
         makeWorkload("W1", realClips(), quick ? 8 : 1000),
-        makeWorkload("W2", longClips(quick ? 2 : 16, w2Frames), quick ? 2 : 16)};
+        makeWorkload("W2", longClips(quick ? 2 : 16, w2Frames, w2Fps), quick ? 2 : 16)};
     CpuBackend cpu;
     std::unique_ptr<Backend> vulkan = makeVulkan(options, profile, workgroup);
     for (const Workload& w : workloads) {
