@@ -97,7 +97,8 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
     // The same float values the shaders see (JobDesc::radius, ::repeats).
     const gpu::JobDesc d = describeJob(e, clip.fps, k);
     const bool fused = d.fused != 0;
-    mask.fused = mask.fused || fused;
+    mask.fused = mask.fused || d.fused == 1;
+    mask.fusedWide = mask.fusedWide || d.fused == 2;
     mask.modulate = mask.modulate || !fused;
     mask.free = mask.free || (!fused && e.flow < 0);
     mask.quick = mask.quick || (!fused && e.time > 0);

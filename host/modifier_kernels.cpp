@@ -25,18 +25,22 @@ constexpr std::uint32_t kTexelBindings = 3;  // input, output, envelope again, a
 // more, which it keeps in an array: one of 0 would not compile.
 constexpr std::uint32_t kSustainLag = 3 * gpu::kSustainFuse / 2;
 static_assert(gpu::kSustainFuse % 2 == 0 && kSustainLag % gpu::kQuad != 0);
-static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQuad == 0);
+static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQuad == 0 &&
+              gpu::kFusedReachWide % gpu::kQuad == 0);
 
-// The pipeline of `pass`; a failure names the pass.
+// The pipeline of `pass`; a failure names the pass. Specialization constant 1 is the layout, 2
+// fused.comp's reach (the other passes have no constant 2: Vulkan ignores it there).
 ComputePipeline makePass(const Context& context, PassKind pass,
                          std::span<const std::uint32_t> spirv, std::uint32_t workgroupSize,
-                         bool channelLayout) {
+                         bool channelLayout, std::uint32_t reach = gpu::kFusedReach) {
   const std::uint32_t layout = channelLayout ? 1u : 0u;
   try {
-    return ComputePipeline(
-        context,
-        KernelSpec{
-            spirv, kBindings, workgroupSize, {layout}, sizeof(gpu::PassConstants), kTexelBindings});
+    return ComputePipeline(context, KernelSpec{spirv,
+                                               kBindings,
+                                               workgroupSize,
+                                               {layout, reach},
+                                               sizeof(gpu::PassConstants),
+                                               kTexelBindings});
   } catch (const VulkanError& e) {
     throw VulkanError(e.result(), std::string("cannot create the modifier's ") +
                                       passName(static_cast<int>(pass)) + " pipeline: " + e.what());
@@ -51,7 +55,7 @@ ComputePipeline makePass(const Context& context, PassKind pass,
 std::uint32_t windowFrames(bool fused, bool sustain, bool analyze, std::uint32_t analyzeTaps) {
   std::uint32_t quads = 0;
   if (fused) {
-    quads = kLoopBudget - (2 * gpu::kFusedReach / gpu::kQuad + 2);
+    quads = kLoopBudget - (2 * gpu::kFusedReachWide / gpu::kQuad + 2);
   } else if (sustain) {
     quads = kLoopBudget - (2 * gpu::kSustainHalo + kSustainLag) / gpu::kQuad - 3;
   } else {
@@ -84,15 +88,17 @@ ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroup
                  makePass(context, PassKind::kFree, kFreeSpv, workgroupSize, channelLayout),
                  makePass(context, PassKind::kQuick, kQuickSpv, workgroupSize, channelLayout),
                  makePass(context, PassKind::kSustain, kSustainSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kClamp, kClampSpv, workgroupSize, channelLayout)} {}
+                 makePass(context, PassKind::kClamp, kClampSpv, workgroupSize, channelLayout)},
+      fusedWide_(makePass(context, PassKind::kFused, kFusedSpv, workgroupSize, channelLayout,
+                          gpu::kFusedReachWide)) {}
 
-void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
-                                    std::uint32_t parts, std::uint32_t step,
-                                    const ChunkWork& work) const {
+void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set,
+                                    const ComputePipeline& pipeline, Pass pass, std::uint32_t parts,
+                                    std::uint32_t step, const ChunkWork& work) const {
   std::uint32_t window =
       windowFrames(pass == kFused, pass == kSustain, pass == kAnalyze, work.analyzeTaps);
   if (maxWindowFrames_ != 0) window = std::min(window, maxWindowFrames_);
-  const std::uint32_t local = pipelines_[pass].workgroupSize();
+  const std::uint32_t local = pipeline.workgroupSize();
   const Grid grid = gridFor(groupCount(std::uint64_t{parts} * gpu::kChannels, local),
                             context_->info().maxWorkGroupCount);
   for (std::uint32_t begin = 0; begin < work.frames; begin += window) {
@@ -101,15 +107,15 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
     // disjoint frames and read only what earlier passes wrote, so they need no barrier.
     if (pass == kModulate && begin > 0) commands.computeToCompute();
     const std::uint32_t end = begin + std::min(window, work.frames - begin);
-    commands.dispatch(pipelines_[pass], set, grid, gpu::PassConstants{parts, begin, end, step});
+    commands.dispatch(pipeline, set, grid, gpu::PassConstants{parts, begin, end, step});
   }
 }
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
                              const ChunkWork& work, const TimestampPool* marks) const {
   const PassMask& m = work.mask;
-  const std::array<bool, kPassCount> run{m.fused, m.modulate, m.analyze, m.free,
-                                         m.quick, m.sustain,  m.clamp};
+  const std::array<bool, kPassCount> run{
+      m.fused || m.fusedWide, m.modulate, m.analyze, m.free, m.quick, m.sustain, m.clamp};
   if (marks) {
     commands.resetTimestamps(*marks, 0, kPassMarks);
     commands.writeTimestamp(*marks, 0);
@@ -126,7 +132,12 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       // (modulate, after fused, only writes other parts: the barrier is harmless there).
       if (!first) commands.computeToCompute();
       first = false;
-      recordWindows(commands, set, pass, parts, step, work);
+      // The two fused pipelines serve disjoint parts and both read only the input: no barrier.
+      if (pass != kFused || m.fused)
+        recordWindows(commands, set, pipelines_[p], pass, parts, step, work);
+      if (pass == kFused && m.fusedWide) {
+        recordWindows(commands, set, fusedWide_, pass, parts, step, work);
+      }
     }
   }
   if (marks) commands.writeTimestamp(*marks, kPassCount);

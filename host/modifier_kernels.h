@@ -14,13 +14,14 @@ namespace facemote::vk {
 // Which passes a chunk needs: a pass no part uses is skipped. Fused parts run fused.comp; the
 // others modulate and, as they need, analyze, free and quick.
 struct PassMask {
-  bool fused = false;     // some part is fused (JobDesc::fused)
-  bool modulate = false;  // some part is not
-  bool analyze = false;   // some unfused part has Quick, or Free on a Free region
-  bool free = false;      // some unfused part has flow < 0
-  bool quick = false;     // some unfused part has time > 0
-  bool sustain = false;   // some part has time < 0
-  bool clamp = false;     // the model has ranges
+  bool fused = false;      // some part is fused (JobDesc::fused 1)
+  bool fusedWide = false;  // some part is fused wide (JobDesc::fused 2)
+  bool modulate = false;   // some part is not
+  bool analyze = false;    // some unfused part has Quick, or Free on a Free region
+  bool free = false;       // some unfused part has flow < 0
+  bool quick = false;      // some unfused part has time > 0
+  bool sustain = false;    // some part has time < 0
+  bool clamp = false;      // the model has ranges
 };
 
 // What a chunk asks of the passes: which run, and how many frame windows and box passes.
@@ -71,12 +72,14 @@ class ModifierKernels {
 
   // Dispatches `pass` over every window of `work.frames` frames, each within kLoopBudget and
   // starting on a quad.
-  void recordWindows(CommandBuffer& commands, const DescriptorSet& set, Pass pass,
-                     std::uint32_t parts, std::uint32_t step, const ChunkWork& work) const;
+  void recordWindows(CommandBuffer& commands, const DescriptorSet& set,
+                     const ComputePipeline& pipeline, Pass pass, std::uint32_t parts,
+                     std::uint32_t step, const ChunkWork& work) const;
 
   const Context* context_;
   std::uint32_t maxWindowFrames_;
   std::array<ComputePipeline, kPassCount> pipelines_;
+  ComputePipeline fusedWide_;  // fused.comp at reach kFusedReachWide
 };
 
 }  // namespace facemote::vk

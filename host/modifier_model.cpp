@@ -92,9 +92,10 @@ gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& cons
     d.cyclesHi[j] = static_cast<float>(hi);
     d.cyclesLo[j] = static_cast<float>(perStep - hi);
   }
-  // fused.comp's envelope reaches r0 + 1 frames either side, at most kFusedReach.
+  // fused.comp's envelope reaches r0 + 1 frames either side: kFusedReach, or ...Wide.
   const bool envelope = effort.time > 0 || effort.flow < 0;
-  d.fused = !envelope || std::floor(d.radius) + 1 <= gpu::kFusedReach ? 1 : 0;
+  const double reach = std::floor(d.radius) + 1;
+  d.fused = !envelope || reach <= gpu::kFusedReach ? 1 : reach <= gpu::kFusedReachWide ? 2 : 0;
   return d;
 }
 

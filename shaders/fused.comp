@@ -3,7 +3,7 @@
 // each input quad is read once and each output quad written once. y = a * x + b on the fly; the
 // peak of y is max(|a * xmin + b|, |a * xmax + b|), y being affine in x (the input's range from
 // the stats, written by the host). The envelope of frame f needs |y| of frames f - r0 - 1 ..
-// f + r0 + 1: a window of |y| of frames 4q - kFusedReach .. 4q + 3 + kFusedReach slides over the
+// f + r0 + 1: a window of |y| of frames 4q - kReach .. 4q + 3 + kReach slides over the
 // channel a quad at a time, in registers (every index is a constant once the loops unroll), and
 // each frame's inner and outer maxima are picked from it by r0. Frames outside the clip count as
 // |y| = 0 (no |y| is below it), so the result does not depend on where a dispatch's window starts.
@@ -11,10 +11,14 @@
 #extension GL_EXT_control_flow_attributes : require
 #include "modifier_common.glsl"
 
-const uint kReachQuads = kFusedReach / kQuad;
-const uint kSpan = 2u * kFusedReach + kQuad;
+// The window's half-width: kFusedReach or kFusedReachWide; this pipeline serves the parts whose
+// JobDesc::fused names it.
+layout(constant_id = 2) const uint kReach = kFusedReach;
+const uint kVariant = kReach == kFusedReach ? 1u : 2u;
+const uint kReachQuads = kReach / kQuad;
+const uint kSpan = 2u * kReach + kQuad;
 
-float magnitudes[kSpan];    // |y| of frames 4q - kFusedReach .. 4q + 3 + kFusedReach
+float magnitudes[kSpan];    // |y| of frames 4q - kReach .. 4q + 3 + kReach
 vec4 ys[kReachQuads + 1u];  // y of quads q .. q + kReachQuads
 
 // The part's channel and its F_m, read through by every frame.
@@ -47,10 +51,10 @@ void push(Stream s, int p) {
 
 // E of frame 4q + j: (1 - phi) * (max |y| within r0) + phi * (max |y| within r0 + 1).
 float envelopeAt(uint j, int r0, float phi) {
-  uint c = kFusedReach + j;
+  uint c = kReach + j;
   float inner = magnitudes[c];
   float rim = 0.0;  // max |y| at distance r0 + 1
-  [[unroll]] for (uint k = 1u; k <= kFusedReach; ++k) {
+  [[unroll]] for (uint k = 1u; k <= kReach; ++k) {
     float m = max(magnitudes[c - k], magnitudes[c + k]);
     inner = int(k) <= r0 ? max(inner, m) : inner;
     rim = int(k) == r0 + 1 ? m : rim;
@@ -99,7 +103,7 @@ void main() {
   Stream s;
   if (!invocation(l, s.d)) return;
   s.local = l.local;
-  if (s.d.fused == 0u || modulatedBySustain(s.d, l.ch)) return;
+  if (s.d.fused != kVariant || modulatedBySustain(s.d, l.ch)) return;
   uint begin, end;
   frameWindow(s.d, begin, end);
   if (begin >= end) return;

@@ -54,7 +54,8 @@ struct JobDesc {
   // phase stays exact to ~1e-7 cycles for clips of any length (docs/conformance.md).
   float cyclesHi[3];
   float cyclesLo[3];
-  uint fused;  // 1: fused.comp serves the part (steps M, A, F, Quick); 0: the separate passes
+  uint fused;  // 1, 2: fused.comp (reach kFusedReach, ...Wide) serves the part (steps M, A, F,
+               // Quick); 0: the separate passes
   // Where y is when Sustained starts: 0 the output, 1 the envelope. Fused parts with an odd
   // number of sustain.comp groups start in the envelope, so that the last group ends in the output.
   uint sustainFrom;
@@ -62,10 +63,13 @@ struct JobDesc {
   uint pad1;
 };
 
-// The widest half-window fused.comp's envelope reaches, in frames (a multiple of kQuad): it keeps
-// |y| of frames f - kFusedReach .. f + kFusedReach in registers, so a part is fused when
-// r0 + 1 <= kFusedReach (or it needs no envelope). 8 covers every Time at 25 fps (r <= 7.5).
+// The widest half-windows fused.comp's envelope reaches, in frames (multiples of kQuad): it keeps
+// |y| of frames f - reach .. f + reach in registers, and is built twice (specialization
+// constant 2). A part is fused (JobDesc::fused 1) when it needs no envelope or r0 + 1 <= 8,
+// which covers every Time at 25 fps (r <= 7.5); else fused wide (2) when r0 + 1 <= 24, which
+// covers every Time below 76 fps (r <= 0.3 fps) and Quick below 115 fps (r <= 0.2 fps).
 FM_CONST uint kFusedReach = 8;
+FM_CONST uint kFusedReachWide = 24;
 
 // Box passes one sustain.comp dispatch runs as a register cascade (one stage per pass; all of
 // them at 25 fps), and the frames of halo it reads on each side of its window: each stage

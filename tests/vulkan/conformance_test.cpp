@@ -177,17 +177,25 @@ TEST_P(VulkanConformanceTest, HundredThousandFrames) {
   check("100000 frames", clips, grid, plainModel());
 }
 
-// At 200 fps the time threshold spans more frames than fused.comp's window reaches: those jobs take
-// the separate passes (modulate, analyze, free, quick), in the same chunks as the fused jobs of
-// the 25 fps clip, and both must match the reference.
+// The time threshold's reach picks the path per job: at 25 fps every job takes the narrow fused
+// window (reach 8), at 60 fps most take the wide one (reach 24), at 200 fps the threshold of
+// most spans more frames than either and those jobs take the separate passes (modulate,
+// analyze, free, quick). All three run in the same chunks, and all must match the reference.
 TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedWindow) {
   const std::vector<Clip> clips{synthesizeClip(SynthOptions{.seed = 21, .frames = 700, .fps = 200}),
+                                synthesizeClip(SynthOptions{.seed = 23, .frames = 400, .fps = 60}),
                                 synthesizeClip(SynthOptions{.seed = 22, .frames = 300})};
   const std::vector<Effort> grid{{0, 0, 1, 0}, {0, 0, 0, -1}, {1, -1, 0.5f, -1}, {0, 0, -1, -1}};
+  // r = 0.2 fps (1 - time / 2). At 60 fps: 6 for time 1 (narrow), 12, 9 and 18 (wide); at
+  // 200 fps: 20 for time 1 (wide), 40, 30 and 60 (the separate passes).
+  const std::vector<std::uint32_t> at60{1, 2, 2, 2};
+  const std::vector<std::uint32_t> at200{2, 0, 0, 0};
   const Constants& k = plainModel().tables.constants;
-  for (const Effort& e : grid) {
-    EXPECT_EQ(describeJob(e, clips[0].fps, k).fused, 0u) << "200 fps, time " << e.time;
-    EXPECT_EQ(describeJob(e, clips[1].fps, k).fused, 1u) << "25 fps, time " << e.time;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const Effort& e = grid[i];
+    EXPECT_EQ(describeJob(e, clips[0].fps, k).fused, at200[i]) << "200 fps, time " << e.time;
+    EXPECT_EQ(describeJob(e, clips[1].fps, k).fused, at60[i]) << "60 fps, time " << e.time;
+    EXPECT_EQ(describeJob(e, clips[2].fps, k).fused, 1u) << "25 fps, time " << e.time;
   }
   check("beyond the fused window", clips, grid, plainModel());
 }
