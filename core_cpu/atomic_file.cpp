@@ -1,13 +1,17 @@
 // writeFileAtomic: temporary file in the target's directory, fsync, rename over the target.
+// AtomicBatch: the same for many files, made durable together.
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
+#include "atomic_batch.h"
 #include "fap_io.h"
 
 namespace facemote {
@@ -48,6 +52,22 @@ void syncDirectory(const fs::path& dir) {
   ::close(fd);
 }
 
+// Writes back every dirty page of each filesystem the `dirs` are on (syncfs: one flush each);
+// returns 0 or the errno.
+int syncFilesystems(const std::set<fs::path>& dirs) {
+  std::set<dev_t> done;
+  for (const fs::path& dir : dirs) {
+    int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return errno;
+    struct stat st {};
+    int err = ::fstat(fd, &st) != 0 ? errno : 0;
+    if (err == 0 && done.insert(st.st_dev).second && ::syncfs(fd) != 0) err = errno;
+    ::close(fd);
+    if (err != 0) return err;
+  }
+  return 0;
+}
+
 }  // namespace
 
 void writeFileAtomic(const std::string& path, std::string_view content) {
@@ -75,6 +95,59 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
     fail(path, step, err);
   }
   syncDirectory(target.parent_path());
+}
+
+AtomicBatch::~AtomicBatch() {
+  discard();
+}
+
+void AtomicBatch::add(const std::string& path, std::string_view content) {
+  fs::path target(path);
+  if (!target.has_filename()) fail(path, "expected a file name", EINVAL);
+  fs::path tmp = temporaryPathFor(target);
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) fail(path, "cannot create temporary file " + tmp.string(), errno);
+  std::string step = "cannot write temporary file";
+  int err = writeAll(fd, content);
+  if (::close(fd) != 0 && err == 0) {
+    err = errno;
+    step = "cannot close temporary file";
+  }
+  if (err != 0) {
+    ::unlink(tmp.c_str());
+    fail(path, step, err);
+  }
+  pending_.push_back({std::move(tmp), std::move(target)});
+}
+
+void AtomicBatch::commit() {
+  landed_ = 0;
+  if (pending_.empty()) return;
+  std::set<fs::path> dirs;
+  for (const Pending& p : pending_) dirs.insert(p.target.parent_path());
+  if (const int err = syncFilesystems(dirs); err != 0) {
+    const std::string first = pending_.front().target.string();
+    discard();
+    fail(first, "cannot sync the batch of " + std::to_string(dirs.size()) + " directories", err);
+  }
+  for (const Pending& p : pending_) {
+    if (::rename(p.temporary.c_str(), p.target.c_str()) != 0) {
+      const int err = errno;
+      const std::string target = p.target.string();
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(landed_));
+      discard();
+      for (const fs::path& dir : dirs) syncDirectory(dir);  // the renames that were made
+      fail(target, "cannot rename temporary file over it", err);
+    }
+    ++landed_;
+  }
+  pending_.clear();
+  for (const fs::path& dir : dirs) syncDirectory(dir);  // makes the renames durable
+}
+
+void AtomicBatch::discard() noexcept {
+  for (const Pending& p : pending_) ::unlink(p.temporary.c_str());
+  pending_.clear();
 }
 
 }  // namespace facemote

@@ -1,0 +1,105 @@
+// AtomicBatch: files land together, complete, and a failure leaves only what it says landed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "atomic_batch.h"
+
+namespace facemote {
+namespace {
+namespace fs = std::filesystem;
+
+class AtomicBatchTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("facemote-batch-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "sub");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Every file under the directory, relative, sorted: temporaries included.
+  std::vector<std::string> files() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir_)) {
+      if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir_).string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  static std::string contents(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
+  AtomicBatch batch;
+  batch.add(path("a.fap"), "alpha");
+  batch.add(path("sub/b.fap"), "beta");
+  EXPECT_EQ(batch.pending(), 2u);
+  EXPECT_FALSE(fs::exists(path("a.fap")));  // only its temporary so far
+  batch.commit();
+  EXPECT_EQ(batch.landed(), 2u);
+  EXPECT_EQ(batch.pending(), 0u);
+  EXPECT_EQ(contents(path("a.fap")), "alpha");
+  EXPECT_EQ(contents(path("sub/b.fap")), "beta");
+  EXPECT_EQ(files(), (std::vector<std::string>{"a.fap", "sub/b.fap"}));  // no temporary left
+}
+
+TEST_F(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
+  std::ofstream(path("a.fap")) << "old";
+  {
+    AtomicBatch batch;
+    batch.add(path("a.fap"), "new");
+    batch.add(path("c.fap"), "gamma");
+  }  // destroyed without a commit
+  EXPECT_EQ(contents(path("a.fap")), "old");
+  EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
+}
+
+TEST_F(AtomicBatchTest, AFailedRenameKeepsTheFilesBeforeItAndRemovesTheRest) {
+  fs::create_directories(path("b.fap"));  // a directory where the second file should go
+  AtomicBatch batch;
+  batch.add(path("a.fap"), "alpha");
+  batch.add(path("b.fap"), "beta");
+  batch.add(path("c.fap"), "gamma");
+  try {
+    batch.commit();
+    FAIL() << "renaming over a directory succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("b.fap: cannot rename temporary file over it"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(batch.landed(), 1u);
+  EXPECT_EQ(contents(path("a.fap")), "alpha");
+  EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));  // c.fap's temporary is gone too
+}
+
+TEST_F(AtomicBatchTest, AFileThatCannotBeCreatedFailsAtOnceNamingIt) {
+  AtomicBatch batch;
+  batch.add(path("a.fap"), "alpha");
+  EXPECT_THROW(batch.add(path("missing/x.fap"), "x"), std::runtime_error);
+  EXPECT_EQ(batch.pending(), 1u);  // the earlier file is still there to commit
+  batch.commit();
+  EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
+}
+
+}  // namespace
+}  // namespace facemote
