@@ -52,6 +52,31 @@ void syncDirectory(const fs::path& dir) {
   ::close(fd);
 }
 
+// Writes `content` to a new temporary beside `path` (fsynced when `sync`) and returns its path;
+// on a failure removes it and throws naming `path` and the step.
+fs::path writeTemporary(const std::string& path, std::string_view content, bool sync) {
+  const fs::path target(path);
+  if (!target.has_filename()) fail(path, "expected a file name", EINVAL);
+  fs::path tmp = temporaryPathFor(target);
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) fail(path, "cannot create temporary file " + tmp.string(), errno);
+  std::string step = "cannot write temporary file";
+  int err = writeAll(fd, content);
+  if (err == 0 && sync && ::fsync(fd) != 0) {
+    err = errno;
+    step = "cannot fsync temporary file";
+  }
+  if (::close(fd) != 0 && err == 0) {
+    err = errno;
+    step = "cannot close temporary file";
+  }
+  if (err != 0) {
+    ::unlink(tmp.c_str());
+    fail(path, step, err);
+  }
+  return tmp;
+}
+
 // Writes back every dirty page of each filesystem the `dirs` are on (syncfs: one flush each);
 // returns 0 or the errno.
 int syncFilesystems(const std::set<fs::path>& dirs) {
@@ -71,28 +96,12 @@ int syncFilesystems(const std::set<fs::path>& dirs) {
 }  // namespace
 
 void writeFileAtomic(const std::string& path, std::string_view content) {
-  fs::path target(path);
-  if (!target.has_filename()) fail(path, "expected a file name", EINVAL);
-  fs::path tmp = temporaryPathFor(target);
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) fail(path, "cannot create temporary file " + tmp.string(), errno);
-  std::string step = "cannot write temporary file";
-  int err = writeAll(fd, content);
-  if (err == 0 && ::fsync(fd) != 0) {
-    err = errno;
-    step = "cannot fsync temporary file";
-  }
-  if (::close(fd) != 0 && err == 0) {
-    err = errno;
-    step = "cannot close temporary file";
-  }
-  if (err == 0 && ::rename(tmp.c_str(), target.c_str()) != 0) {
-    err = errno;
-    step = "cannot rename temporary file over it";
-  }
-  if (err != 0) {
+  const fs::path target(path);
+  const fs::path tmp = writeTemporary(path, content, true);
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int err = errno;
     ::unlink(tmp.c_str());
-    fail(path, step, err);
+    fail(path, "cannot rename temporary file over it", err);
   }
   syncDirectory(target.parent_path());
 }
@@ -102,22 +111,8 @@ AtomicBatch::~AtomicBatch() {
 }
 
 void AtomicBatch::add(const std::string& path, std::string_view content) {
-  fs::path target(path);
-  if (!target.has_filename()) fail(path, "expected a file name", EINVAL);
-  fs::path tmp = temporaryPathFor(target);
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) fail(path, "cannot create temporary file " + tmp.string(), errno);
-  std::string step = "cannot write temporary file";
-  int err = writeAll(fd, content);
-  if (::close(fd) != 0 && err == 0) {
-    err = errno;
-    step = "cannot close temporary file";
-  }
-  if (err != 0) {
-    ::unlink(tmp.c_str());
-    fail(path, step, err);
-  }
-  pending_.push_back({std::move(tmp), std::move(target)});
+  fs::path tmp = writeTemporary(path, content, false);  // the commit syncs the whole batch
+  pending_.push_back({std::move(tmp), fs::path(path)});
 }
 
 void AtomicBatch::commit() {
