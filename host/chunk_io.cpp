@@ -25,13 +25,6 @@ Strides stridesOf(DataLayout layout, std::uint64_t frames, std::uint32_t channel
                                             : Strides{paddedFrames(frames), 1};
 }
 
-// Sustained box-pass groups (sustain.comp dispatches that filter) of a part.
-std::uint32_t sustainGroups(const gpu::JobDesc& d) {
-  const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
-  const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
-  return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
-}
-
 }  // namespace
 
 const char* layoutName(DataLayout layout) {
@@ -77,8 +70,6 @@ void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const 
     d.channels = part.channels;
     d.chStride = static_cast<gpu::uint>(s.channel);
     d.frameStride = static_cast<gpu::uint>(s.frame);
-    // A fused part's y can start where an odd count of groups ends in the output.
-    d.sustainFrom = d.fused != 0 && sustainGroups(d) % 2 == 1 ? 1 : 0;
     descs[p] = d;
   }
 }
@@ -109,7 +100,7 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
     }
     // A part that starts in the output with an odd group count copies back at the end.
     const std::uint32_t groups = sustainGroups(d);
-    const std::uint32_t copyBack = !fused && groups % 2 == 1 ? 1 : 0;
+    const std::uint32_t copyBack = d.sustainFrom == 0 && groups % 2 == 1 ? 1 : 0;
     work.sustainSteps = std::max(work.sustainSteps, groups + copyBack);
   }
   mask.analyze = mask.free || mask.quick;
@@ -202,10 +193,6 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
   }
   return held;
 }
-
-}  // namespace
-
-namespace {
 
 // Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
 // writes its column, instead of every channel walking the whole clip (W2 unpack 1.7x faster).

@@ -49,9 +49,10 @@ ComputePipeline makePass(const Context& context, PassKind pass,
 
 // The most frames one dispatch of a pass may cover within kLoopBudget, a whole number of quads.
 // Back-edges: lavapipe counts n + 1 for a loop of n iterations (the exit test is one more trip).
-// fused.comp and sustain.comp loop once a quad: fused.comp first slides 2 * kFusedReach frames
-// in; sustain.comp reads kSustainHalo frames more each side and drains its lag. The per-frame
-// passes loop once a frame, analyze.comp's window loop taps + 1 more.
+// fused.comp and sustain.comp loop once a quad: fused.comp first slides 2 * its reach frames in
+// (kFusedReachWide, the wider build, bounds both); sustain.comp reads kSustainHalo frames more each
+// side and drains its lag. The per-frame passes loop once a frame, analyze.comp's window loop taps
+// + 1 more.
 std::uint32_t windowFrames(bool fused, bool sustain, bool analyze, std::uint32_t analyzeTaps) {
   std::uint32_t quads = 0;
   if (fused) {
@@ -133,8 +134,9 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       if (!first) commands.computeToCompute();
       first = false;
       // The two fused pipelines serve disjoint parts and both read only the input: no barrier.
-      if (pass != kFused || m.fused)
+      if (pass != kFused || m.fused) {
         recordWindows(commands, set, pipelines_[p], pass, parts, step, work);
+      }
       if (pass == kFused && m.fusedWide) {
         recordWindows(commands, set, fusedWide_, pass, parts, step, work);
       }

@@ -96,7 +96,15 @@ gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& cons
   const bool envelope = effort.time > 0 || effort.flow < 0;
   const double reach = std::floor(d.radius) + 1;
   d.fused = !envelope || reach <= gpu::kFusedReach ? 1 : reach <= gpu::kFusedReachWide ? 2 : 0;
+  // A fused part's y can start where an odd count of groups ends in the output.
+  d.sustainFrom = d.fused != 0 && sustainGroups(d) % 2 == 1 ? 1 : 0;
   return d;
+}
+
+std::uint32_t sustainGroups(const gpu::JobDesc& d) {
+  const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
+  const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
+  return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
 }
 
 }  // namespace facemote::vk

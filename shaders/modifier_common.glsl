@@ -111,21 +111,24 @@ uint outIndex(JobDesc d, uint local, uint f) {
   return d.outBase + local * d.chStride + f * d.frameStride;
 }
 
+// Quad q of a channel whose row starts at `base` (inBase or outBase), in the channel layout.
+uint quadIndex(uint base, JobDesc d, uint local, uint q) {
+  return (base + local * d.chStride) / kQuad + q;
+}
+
 // Frames 4q .. 4q + 3 of a channel (rows are padded to whole quads: docs/vulkan.md). In the
-// channel layout one vec4 access; lavapipe pays per access, not per float (docs/performance.md).
+// channel layout one texel fetch: llvmpipe gathers texels without its per-lane loop.
 vec4 inputQuad(JobDesc d, uint local, uint q) {
-  if (kChannelLayout != 0u) {
-    return texelFetch(inputTexels, int((d.inBase + local * d.chStride) / kQuad + q));
-  }
+  if (kChannelLayout != 0u) return texelFetch(inputTexels, int(quadIndex(d.inBase, d, local, q)));
   vec4 x;
   for (uint j = 0u; j < kQuad; ++j) x[j] = inputs[inIndex(d, local, q * kQuad + j)];
   return x;
 }
 
-// The quad q of the output (toEnvelope false) or of the envelope buffer.
+// The quad q of the output (fromEnvelope false) or of the envelope buffer.
 vec4 loadQuad(bool fromEnvelope, JobDesc d, uint local, uint q) {
   if (kChannelLayout != 0u) {
-    int at = int((d.outBase + local * d.chStride) / kQuad + q);
+    int at = int(quadIndex(d.outBase, d, local, q));
     return fromEnvelope ? texelFetch(envelopeTexels, at) : texelFetch(outputTexels, at);
   }
   vec4 y;
@@ -138,7 +141,7 @@ vec4 loadQuad(bool fromEnvelope, JobDesc d, uint local, uint q) {
 
 void storeQuad(bool toEnvelope, JobDesc d, uint local, uint q, vec4 y) {
   if (kChannelLayout != 0u) {
-    uint at = (d.outBase + local * d.chStride) / kQuad + q;
+    uint at = quadIndex(d.outBase, d, local, q);
     if (toEnvelope) {
       envelopeQuads[at] = y;
     } else {
@@ -187,7 +190,8 @@ float elementStrength(JobDesc d, uint k) {
 }
 
 // Channel c's slope and offset at element k's extreme: a primary's own row, or the blend of the
-// primaries' deviations from the identity for a secondary (step M, "secondary blending").
+// primaries' deviations from the identity for a secondary (step M, "secondary blending"), as
+// packModel computed them in double.
 void channelExtreme(uint c, uint k, out float slope, out float offset) {
   slope = model.slope[c * kElements + k];
   offset = model.offset[c * kElements + k];

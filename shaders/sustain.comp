@@ -1,14 +1,15 @@
 #version 450
 // Step T, Sustained: the window-4 box filter applied rho = e * K times, the last pass fractional.
 // Dispatch `step` runs box passes [step * F, step * F + F) (F = kSustainFuse) of every part that
-// has them, as a cascade of F stages in registers: each stage keeps its last four inputs and hands
-// each output straight to the next, so a channel is read once and written once per dispatch, a
-// quad of frames at a time. Every lane runs all F stages: a stage past the part's last pass has
+// has them, as a cascade of F stages in registers: each stage keeps its last taps and pair sums and
+// hands each output straight to the next, so a channel is read once and written once per dispatch,
+// a quad of frames at a time. Every lane runs all F stages: a stage past the part's last pass has
 // weight 0, which passes its input through exactly (with the stage's lag), so the cascade's lag
 // is the same for every part.
 // Dispatches go from one buffer into the other, so a step's frame windows are independent. A part
-// starts where JobDesc::sustainFrom says; one that starts in the output with an odd group count G
-// has its result in the envelope after step G - 1 and copies it back at step G.
+// starts where JobDesc::sustainFrom says (a channel modulatedBySustain starts in the input, a * x +
+// b applied on load); one that starts in the output with an odd group count G has its result in the
+// envelope after step G - 1 and copies it back at step G.
 //
 // Edges: a stage treats the first and last frame it streams as the clip's edges (taps clamped,
 // docs/algorithm.md). At the clip's own first and last frame that is the definition; inside a
@@ -27,7 +28,8 @@ const int kLagQuads = (kLag + int(kQuad) - 1) / int(kQuad);
 const int kDelay = kLagQuads * int(kQuad) - kLag;
 
 // Stage k's state after its input frame i: the taps x[i-2], x[i-1], x[i] and the pair sums
-// x[i-3] + x[i-2] and x[i-2] + x[i-1], so that the box sum of x[i-3..i] costs two adds a frame.
+// x[i-2] + x[i-1] and x[i-1] + x[i], so that the box sum of x[i-2..i+1] at the next frame costs
+// two adds.
 float w1[kSustainFuse], w2[kSustainFuse], w3[kSustainFuse];
 float pairs0[kSustainFuse], pairs1[kSustainFuse];
 float quarters[kSustainFuse];  // the weight / 4: 1/4 for a whole pass, less for the last, 0 past

@@ -25,9 +25,9 @@ inline constexpr double kAtolModulate = 24 * kU;  // a, b from float tables: ~12
 // by angle addition (s cos t + c sin t) for the other three frames: |cos t| + |sin t| <= sqrt 2
 // times that, plus 3 roundings.
 inline constexpr double kSinAbs = 1.5e-7 + 3 * 6e-8;
-inline constexpr double kPhaseCycles = 2e-7;      // the split phase's two roundings (<= 1.2e-7)
-inline constexpr double kPowRel = 1e-5;           // lavapipe's pow, relative, per unit exponent
-inline constexpr double kBoxPass = 2.25 * kU;     // one window-4 box pass: 3 float adds / 4
+inline constexpr double kPhaseCycles = 2e-7;   // the split phase's two roundings (<= 1.2e-7)
+inline constexpr double kPowRel = 1e-5;        // lavapipe's pow, relative, per unit exponent
+inline constexpr double kBoxPass = 2.25 * kU;  // one window-4 box pass: 3 float adds / 4
 
 // The stages a job runs and how far float may stray from the reference on one channel.
 struct ChannelTolerance {
