@@ -5,10 +5,7 @@
 set -u
 bin=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/counting.bash"
 
 "$bin" devices >"$tmp/devices.txt" 2>&1 || fail "devices exited $?"
 grep -Eq '^\[0\] ' "$tmp/devices.txt" || fail "no device [0] listed"
@@ -24,5 +21,4 @@ rc=$?
 grep -q -- '--device 99 is out of range' "$tmp/err.txt" || fail "message: $(cat "$tmp/err.txt")"
 [ ! -e "$tmp/out.fap" ] || fail "--device 99 wrote an output"
 
-[ "$failures" -eq 0 ] && echo "devices: all checks passed"
-exit "$failures"
+finish

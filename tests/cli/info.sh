@@ -5,10 +5,7 @@
 set -u
 bin=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/counting.bash"
 expect_line() {  # expect_line FILE PATTERN (grep -E)
   grep -Eq -- "$2" "$1" || fail "$(basename "$1"): no line matching '$2'"
 }
@@ -66,5 +63,4 @@ expect_line "$tmp/synth.txt" '^  dialect: 68-entry masks, integer values, no com
 expect_line "$tmp/synth.txt" '^ +3  open_jaw +MNS '
 expect_line "$tmp/synth.txt" '^ +48  head_pitch +AU '
 
-[ "$failures" -eq 0 ] && echo "info.sh: all checks passed"
-exit $((failures > 0))
+finish

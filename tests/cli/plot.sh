@@ -5,10 +5,7 @@
 set -u
 bin=$1
 xface=$2/xface
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/counting.bash"
 faps=open_jaw,raise_l_cornerlip,close_t_l_eyelid
 
 "$bin" plot "$xface/beg.fap" "$xface/joy.fap" --fap "$faps" -o "$tmp/p.png" ||
@@ -46,5 +43,4 @@ cmp -s "$tmp/p.png" "$tmp/before.png" || fail "a failed plot changed an existing
 leftover=$(ls -A "$tmp" | grep -Ev '^(p\.png|p\.svg|before\.png|synth\.png|synth|bad\.fap|err)$')
 [ -z "$leftover" ] || fail "unexpected files left: $leftover"
 
-[ "$failures" -eq 0 ] && echo "plot.sh: all checks passed"
-exit $((failures > 0))
+finish

@@ -4,10 +4,7 @@
 # Usage: bash synth.sh FACEMOTE_BINARY SHARED_DATA_DIR
 set -u
 bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/counting.bash"
 
 "$bin" synth -o "$tmp/a/nested" >"$tmp/out" || fail "synth with defaults exited $?"
 for i in 000 001 002 003 004 005 006 007; do
@@ -48,5 +45,4 @@ touch "$tmp/file"
 expect_exit2 "-o names a file" synth -o "$tmp/file/sub"
 grep -q "$tmp/file/sub" "$tmp/err" || fail "directory error does not name it: $(cat "$tmp/err")"
 
-[ "$failures" -eq 0 ] && echo "synth.sh: all checks passed"
-exit $((failures > 0))
+finish

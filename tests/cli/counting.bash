@@ -1,0 +1,11 @@
+# Sourced by the tests/cli scripts that check everything and then report (not a test itself:
+# only *.sh files are): a temporary directory removed on exit, fail (counts and goes on), and
+# finish (the verdict and exit status).
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+finish() {
+  [ "$failures" -eq 0 ] && echo "$(basename "$0"): all checks passed"
+  exit $((failures > 0))
+}
