@@ -48,13 +48,19 @@ std::vector<Clip> someClips() {
 const std::vector<Effort> kEfforts{{1, -1, 0, 1}, {0, 0, 0, -1}, {0, 0, 1, 0},
                                    {0, 0, -1, 0}, {1, 1, 1, -1}, {-1, -1, -1, -1}};
 
+// Every clip under every one of kEfforts, clip-major.
+std::vector<Job> everyEffort(const std::vector<Clip>& clips) {
+  std::vector<Job> jobs;
+  for (std::uint32_t c = 0; c < clips.size(); ++c)
+    for (const Effort& e : kEfforts) jobs.push_back({c, e});
+  return jobs;
+}
+
 class VulkanBatchingTest : public VkTest, public ::testing::WithParamInterface<DataLayout> {};
 
 TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
   const std::vector<Clip> clips = someClips();
-  std::vector<Job> many;
-  for (std::uint32_t c = 0; c < clips.size(); ++c)
-    for (const Effort& e : kEfforts) many.push_back({c, e});
+  const std::vector<Job> many = everyEffort(clips);
   VulkanOptions options;
   options.layout = GetParam();
   VulkanBackend whole(context(), options);
@@ -77,9 +83,7 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
 // halo and the envelope's 8-frame reach).
 TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
   const std::vector<Clip> clips = someClips();
-  std::vector<Job> jobs;
-  for (std::uint32_t c = 0; c < clips.size(); ++c)
-    for (const Effort& e : kEfforts) jobs.push_back({c, e});
+  const std::vector<Job> jobs = everyEffort(clips);
   VulkanOptions options;
   options.layout = GetParam();
   VulkanBackend whole(context(), options);
