@@ -5,7 +5,8 @@ file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.
 add_executable(facemote_core_tests ${core_tests} test_data.cpp)
 target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
 target_compile_definitions(facemote_core_tests PRIVATE
-  FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  FACEMOTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Under ASan, the core tests (which draw with cairo) suppress fontconfig's process-lifetime caches
 # (tests/lsan.supp). Matching a library needs full unwinding on malloc, which can deadlock
 # lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.
