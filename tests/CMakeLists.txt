@@ -1,12 +1,15 @@
 # One GoogleTest binary for core_cpu features, one for the Vulkan backend, and CLI tests that run
 # build/facemote as a user does.
 include(GoogleTest)
+# The interpreter the core tests check outputs with (its numpy reads the .npy files): Debian's,
+# which scripts/setup.sh gives python3-numpy, not whichever python3 comes first on PATH.
+set(FACEMOTE_PYTHON3 "/usr/bin/python3" CACHE FILEPATH "python3 with numpy, for the core tests")
 file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 add_executable(facemote_core_tests ${core_tests} test_data.cpp)
 target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
 target_compile_definitions(facemote_core_tests PRIVATE
   FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  FACEMOTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  FACEMOTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FACEMOTE_PYTHON3="${FACEMOTE_PYTHON3}")
 # Under ASan, the core tests (which draw with cairo) suppress fontconfig's process-lifetime caches
 # (tests/lsan.supp). Matching a library needs full unwinding on malloc, which can deadlock
 # lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.

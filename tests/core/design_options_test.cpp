@@ -4,27 +4,18 @@
 
 #include <bit>
 #include <cmath>
-#include <functional>
 #include <string>
 
 #include "design.h"
-#include "error.h"
+#include "error_support.h"
 
 namespace facemote {
 namespace {
 
-// The InputError message `parse` throws, or "" when it accepts its input.
-std::string errorOf(const std::function<void()>& parse) {
-  try {
-    parse();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::inputErrorOf;
 
 std::string rangeError(const std::string& text) {
-  return errorOf([&] { parseParameterRange(text, "--space"); });
+  return inputErrorOf([&] { parseParameterRange(text, "--space"); });
 }
 
 TEST(DesignOptions, RangesAndSingleValues) {
@@ -50,32 +41,33 @@ TEST(DesignOptions, BadRangesNameTheOptionAndTheText) {
   EXPECT_EQ(rangeError("nan"), "--space: 'nan' is not a number");
   EXPECT_EQ(rangeError("inf:1"), "--space: 'inf' is not a number");
   EXPECT_EQ(rangeError("0:1:2"), "--space: expected LO:HI or a single value, got '0:1:2'");
-  EXPECT_EQ(errorOf([] { parseParameterRange("2", "--flow"); }), "--flow: '2' is outside [-1, 1]");
+  EXPECT_EQ(inputErrorOf([] { parseParameterRange("2", "--flow"); }),
+            "--flow: '2' is outside [-1, 1]");
 }
 
 TEST(DesignOptions, RangesBuiltInCodeAreCheckedToo) {
-  EXPECT_EQ(errorOf([] {
+  EXPECT_EQ(inputErrorOf([] {
               validateRange({0.5f, -0.5f}, "--time");
             }),
             "--time: '0.5:-0.5' has LO greater than HI");
-  EXPECT_EQ(errorOf([] {
+  EXPECT_EQ(inputErrorOf([] {
               validateRange({-1.5f, 0}, "--time");
             }),
             "--time: '-1.5:0' is outside [-1, 1]");
-  EXPECT_EQ(errorOf([] {
+  EXPECT_EQ(inputErrorOf([] {
               validateRange({0, std::nanf("")}, "--time");
             }),
             "--time: '0:nan' is outside [-1, 1]");
-  EXPECT_EQ(errorOf([] { validateRange({-1, 1}, "--time"); }), "");
+  EXPECT_EQ(inputErrorOf([] { validateRange({-1, 1}, "--time"); }), "");
   Design design;
   design.ranges[3] = {0.5f, 0.25f};
-  EXPECT_EQ(errorOf([&] { drawDesign(design); }), "--flow: '0.5:0.25' has LO greater than HI");
+  EXPECT_EQ(inputErrorOf([&] { drawDesign(design); }), "--flow: '0.5:0.25' has LO greater than HI");
   design.ranges[3] = {};
   design.count = 0;
-  EXPECT_EQ(errorOf([&] { drawDesign(design); }),
+  EXPECT_EQ(inputErrorOf([&] { drawDesign(design); }),
             "--count: expected an integer from 1 to 16777216, got 0");
   design.count = kMaxDesignSets + 1;
-  EXPECT_EQ(errorOf([&] { drawClipDesign(design, "beg"); }),
+  EXPECT_EQ(inputErrorOf([&] { drawClipDesign(design, "beg"); }),
             "--count: expected an integer from 1 to 16777216, got 16777217");
 }
 
@@ -83,13 +75,13 @@ TEST(DesignOptions, CountsAndSeeds) {
   EXPECT_EQ(parseDesignCount("1", "--count"), 1u);
   EXPECT_EQ(parseDesignCount("16777216", "--count"), kMaxDesignSets);
   for (const char* bad : {"0", "16777217", "-1", "+5", "1e3", "10 ", "", "ten"}) {
-    EXPECT_EQ(errorOf([&] { parseDesignCount(bad, "--count"); }),
+    EXPECT_EQ(inputErrorOf([&] { parseDesignCount(bad, "--count"); }),
               std::string("--count: expected an integer from 1 to 16777216, got '") + bad + "'");
   }
   EXPECT_EQ(parseDesignSeed("0", "--seed"), 0u);
   EXPECT_EQ(parseDesignSeed("18446744073709551615", "--seed"), UINT64_MAX);
   for (const char* bad : {"18446744073709551616", "-1", "0x10", "1.5", ""}) {
-    EXPECT_EQ(errorOf([&] { parseDesignSeed(bad, "--seed"); }),
+    EXPECT_EQ(inputErrorOf([&] { parseDesignSeed(bad, "--seed"); }),
               std::string("--seed: expected an integer from 0 to 18446744073709551615, got '") +
                   bad + "'");
   }
@@ -100,9 +92,9 @@ TEST(DesignOptions, DesignNames) {
     EXPECT_EQ(parseDesignKind(designName(kind), "--design"), kind);
   }
   EXPECT_EQ(designName(DesignKind::kLatinHypercube), "lhs");
-  EXPECT_EQ(errorOf([] { parseDesignKind("Sobol", "--design"); }),
+  EXPECT_EQ(inputErrorOf([] { parseDesignKind("Sobol", "--design"); }),
             "--design: expected sobol, lhs or uniform, got 'Sobol'");
-  EXPECT_EQ(errorOf([] { parseDesignKind("", "--design"); }),
+  EXPECT_EQ(inputErrorOf([] { parseDesignKind("", "--design"); }),
             "--design: expected sobol, lhs or uniform, got ''");
 }
 

@@ -301,7 +301,7 @@ TEST(DesignFingerprint, FirstThousandSetsArePinned) {
 // arithmetic standing in for the double operations: it must print the same fingerprints, which
 // shows the document is enough to reproduce the sets.
 TEST(DesignFingerprint, AnIndependentImplementationOfTheDocsAgrees) {
-  std::string command = "python3 " + test::sourcePath("tests/core/design_reference.py");
+  std::string command = test::python3() + " " + test::sourcePath("tests/core/design_reference.py");
   std::string expected;
   for (const FingerprintCase& c : kFingerprints) {
     const ParameterRanges ranges = c.narrow ? kNarrowRanges : ParameterRanges{};

@@ -27,6 +27,11 @@ inline CommandResult runCommand(const std::string& command) {
   return result;
 }
 
+// The python3 to run, FACEMOTE_PYTHON3 in tests/CMakeLists.txt, quoted for the shell.
+inline std::string python3() {
+  return std::string("'") + FACEMOTE_PYTHON3 + "'";
+}
+
 // A source file of this project, by its path from the repository root.
 inline std::string sourcePath(const std::string& relative) {
   return std::string(FACEMOTE_SOURCE_DIR) + "/" + relative;
