@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "counter_hash.h"
@@ -86,6 +87,8 @@ std::vector<Effort> drawWithKey(const Design& design, std::uint64_t key) {
 
 std::vector<double> drawUnitAxis(DesignKind kind, std::size_t count, std::uint64_t key, int dim) {
   checkCount(count);
+  if (dim < 0 || dim >= kSobolDimensions)
+    throw std::invalid_argument("drawUnitAxis: no dimension " + std::to_string(dim));
   const CounterStream design(key);
   const auto d = static_cast<std::uint64_t>(dim);
   switch (kind) {

@@ -193,6 +193,7 @@ TEST(DesignRanges, FixedValuesAreExactAndBoundsHold) {
   }
   EXPECT_EQ(mapToRange(1 - 0x1p-32, {-1.0f, 1.0f}), 1.0f);  // the largest unit value rounds to hi
   EXPECT_EQ(mapToRange(0.0, {-0.25f, 1.0f}), -0.25f);
+  EXPECT_THROW(drawUnitAxis(DesignKind::kUniform, 10, 0, 4), std::invalid_argument);
 }
 
 // Each parameter draws from its own streams: fixing or narrowing one never moves another.
