@@ -133,6 +133,15 @@ void addModelOptions(CLI::App& cmd, ModelOptions& options) {
   cmd.add_option("--caricature", options.caricature, "Let movements exceed the ranges by K >= 1");
 }
 
+std::vector<std::string> modelFiles(const ModelOptions& options) {
+  std::vector<std::string> files;
+  if (!options.tablesDir.empty()) {
+    for (const std::string& file : tableFiles(options.tablesDir)) files.push_back(file);
+  }
+  if (!options.rangesFile.empty()) files.push_back(options.rangesFile);
+  return files;
+}
+
 Model modelFromOptions(const ModelOptions& options) {
   const auto& [tablesDir, rangesFile, caricature] = options;
   Model model{tablesDir.empty() ? defaultTables() : loadTables(tablesDir), std::nullopt};

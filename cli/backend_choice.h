@@ -44,6 +44,9 @@ struct ModelOptions {
 // Adds --tables, --ranges and --caricature to `cmd`, filling `options` (which must outlive the
 // parse); every command that runs jobs uses the same flags.
 void addModelOptions(CLI::App& cmd, ModelOptions& options);
+// The files the model options read (the tables and the ranges), for the commands' refusal to
+// write over their inputs.
+std::vector<std::string> modelFiles(const ModelOptions& options);
 // The model `options` name. Throws InputError for bad files, a caricature below 1, or a
 // caricature without ranges.
 Model modelFromOptions(const ModelOptions& options);

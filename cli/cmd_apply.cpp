@@ -1,14 +1,13 @@
 // `facemote apply IN.fap -o OUT.fap [--space S --weight W --time T --flow F | --preset NAME]
 //  [--tables DIR] [--ranges FILE] [--caricature K] [--backend auto|cpu|vulkan] [--device N]
 //  [--validate] [--layout auto|channel|interleaved]`: one clip, one parameter set.
-#include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "backend_choice.h"
 #include "commands.h"
-#include "error.h"
 #include "fap_io.h"
+#include "output_guard.h"
 
 namespace facemote::cli {
 namespace {
@@ -32,22 +31,17 @@ Effort effortFrom(const ApplyArgs& args) {
   return e;
 }
 
-// Refuses to overwrite the input, whichever name (link, relative path) reaches it.
-void refuseOverwritingInput(const std::string& input, const std::string& output) {
-  std::error_code ec;
-  if (std::filesystem::equivalent(input, output, ec) && !ec) {
-    throw InputError(output, 0, "is the input file; refusing to overwrite it");
-  }
-}
-
 void runApply(const ApplyArgs& args) {
   const Effort effort = effortFrom(args);
+  std::vector<std::string> inputs = modelFiles(args.model);
+  inputs.push_back(args.input);
+  checkOutputFile(args.output, inputs);
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
-  refuseOverwritingInput(args.input, args.output);
   const Model model = modelFromOptions(args.model);
   const std::vector<Clip> clips{readFap(args.input)};
   const std::vector<Job> jobs{{0, effort}};
-  backend->run(clips, jobs, model, [&](size_t, const Clip& out) { writeFap(out, args.output); });
+  backend->run(clips, jobs, model,
+               [&](size_t, const Clip& out) { writeOutput(args.output, formatFap(out)); });
 }
 
 }  // namespace
@@ -56,7 +50,9 @@ void addApplyCommand(CLI::App& app) {
   auto args = std::make_shared<ApplyArgs>();
   CLI::App* cmd = app.add_subcommand("apply", "Apply the Effort modifiers to one FAP clip");
   cmd->add_option("input", args->input, "Input FAP file")->required();
-  cmd->add_option("-o,--output", args->output, "Output FAP file (written atomically)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output FAP file (written atomically), or - for standard output")
+      ->required();
   CLI::Option* preset =
       cmd->add_option("--preset", args->preset,
                       "neutral, indirect-sustained, direct-strong or free (paper, Table 2)");

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "fap_io.h"
+#include "output_guard.h"
 #include "plot.h"
 
 namespace facemote::cli {
@@ -20,6 +21,7 @@ struct PlotArgs {
 
 void runPlot(const PlotArgs& args) {
   const std::vector<int> faps = parseFapList(args.faps);
+  checkOutputFile(args.output, args.files);
   std::vector<Clip> clips;
   clips.reserve(args.files.size());
   for (const std::string& path : args.files) clips.push_back(readFap(path));

@@ -1,11 +1,12 @@
 // `facemote ranges CLIPS... -o ranges.json`: each FAP's movement range over a corpus of clips
 // (files, or directories of .fap files, not recursive, as sweep takes them), for `--ranges`.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include "commands.h"
-#include "error.h"
 #include "fap_io.h"
+#include "output_guard.h"
 #include "ranges.h"
 #include "sweep_plan.h"
 
@@ -18,14 +19,18 @@ struct RangesArgs {
 };
 
 void runRanges(const RangesArgs& args) {
+  const std::vector<std::string> files = expandClipArguments(args.inputs);
+  checkOutputFile(args.output, files);
   std::vector<Clip> clips;
-  for (const std::string& file : expandClipArguments(args.inputs)) clips.push_back(readFap(file));
+  for (const std::string& file : files) clips.push_back(readFap(file));
   const Ranges ranges = deriveRanges(clips);
-  saveRanges(ranges, args.output);
+  writeOutput(args.output, formatRanges(ranges));
   const auto faps = std::count_if(ranges.range.begin(), ranges.range.end(),
                                   [](const auto& r) { return r.has_value(); });
-  std::printf("%s: ranges of %ld FAPs from %zu clips\n", args.output.c_str(),
-              static_cast<long>(faps), clips.size());
+  // The summary stays out of the way of the ranges when they go to standard output.
+  std::FILE* summary = args.output == kStandardOutput ? stderr : stdout;
+  std::fprintf(summary, "%s: ranges of %ld FAPs from %zu clips\n", args.output.c_str(),
+               static_cast<long>(faps), clips.size());
 }
 
 }  // namespace
@@ -36,7 +41,8 @@ void addRangesCommand(CLI::App& app) {
       "ranges", "Derive each FAP's movement range (min, max of masked-in values) from clips");
   cmd->add_option("clips", args->inputs, "FAP files, or directories of .fap files (not recursive)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "Ranges file to write (JSON, atomically)")
+  cmd->add_option("-o,--output", args->output,
+                  "Ranges file to write (JSON, atomically), or - for standard output")
       ->required();
   cmd->callback([args] { runRanges(*args); });
 }

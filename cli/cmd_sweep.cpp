@@ -18,8 +18,10 @@
 #include "atomic_batch.h"
 #include "backend_choice.h"
 #include "commands.h"
+#include "directory.h"
 #include "error.h"
 #include "fap_io.h"
+#include "output_guard.h"
 #include "sweep_manifest.h"
 #include "sweep_plan.h"
 
@@ -63,29 +65,17 @@ std::vector<Effort> parameterSets(const SweepArgs& args) {
   return sets;
 }
 
-bool isInside(const fs::path& file, const fs::path& dir) {
-  const auto [d, f] = std::mismatch(dir.begin(), dir.end(), file.begin(), file.end());
-  return d == dir.end();
-}
-
-// DIR is new, or a directory without a manifest (one sweep per directory) and without inputs
-// in it (so no output can replace an input).
-void checkOutputDirectory(const std::string& dir, const std::vector<std::string>& inputs) {
+// DIR is new, or a directory without a manifest (one sweep per directory), without inputs in it
+// (so no output can replace an input) and without links where the clip directories go.
+void checkOutputs(const SweepArgs& args, const SweepPlan& plan) {
+  std::vector<std::string> inputs = plan.paths;
+  for (std::string& file : modelFiles(args.model)) inputs.push_back(std::move(file));
+  checkOutputDirectory(args.output, inputs, plan.clipDirs);
   std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir, 0, "exists and is not a directory");
-  if (fs::exists(fs::path(dir) / "manifest.jsonl", ec)) {
-    throw InputError(dir, 0,
+  if (fs::exists(fs::symlink_status(fs::path(args.output) / "manifest.jsonl", ec))) {
+    throw InputError(args.output, 0,
                      "already holds a sweep (manifest.jsonl); give a new or manifest-free "
                      "directory");
-  }
-  const fs::path root = fs::canonical(dir, ec);
-  for (const std::string& input : inputs) {
-    std::error_code inputEc;
-    const fs::path file = fs::weakly_canonical(input, inputEc);
-    if (!ec && !inputEc && isInside(file, root)) {
-      throw InputError(input, 0, "is inside the output directory; refusing to sweep into it");
-    }
   }
 }
 
@@ -98,7 +88,7 @@ SweepPlan makePlan(const SweepArgs& args) {
     throw InputError("the sweep has more than " + std::to_string(kMaxSweepJobs) + " jobs");
   }
   plan.clipDirs = clipDirectoryNames(plan.paths);
-  checkOutputDirectory(args.output, plan.paths);
+  checkOutputs(args, plan);
   for (const std::string& path : plan.paths) plan.clips.push_back(readFap(path));
   plan.jobs.reserve(plan.paths.size() * plan.sets.size());
   for (uint32_t c = 0; c < plan.paths.size(); ++c)
@@ -106,13 +96,18 @@ SweepPlan makePlan(const SweepArgs& args) {
   return plan;
 }
 
-void createDirectories(const std::string& dir, const SweepPlan& plan) {
+// DIR (with its parents) and a directory per clip in it, made without following links below DIR.
+Directory createDirectories(const std::string& dir, const SweepPlan& plan) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  for (const std::string& sub : plan.clipDirs) {
-    if (!ec) fs::create_directories(fs::path(dir) / sub, ec);
-  }
   if (ec) throw InputError(dir, 0, "cannot create the output directories: " + ec.message());
+  Directory root = Directory::open(dir);
+  try {
+    for (const std::string& sub : plan.clipDirs) root.sub(sub, true);
+  } catch (const IoError& e) {
+    throw InputError(dir, 0, std::string("cannot create the output directories: ") + e.what());
+  }
+  return root;
 }
 
 int affectedFapCount() {
@@ -126,15 +121,19 @@ int affectedFapCount() {
 // batch instead of two a file; the demo's sweep 1.6x faster). flush() lands the rest.
 class OutputWriter {
  public:
+  // Creates DIR, its clip directories and the manifest; throws IoError or InputError.
   OutputWriter(const std::string& dir, const SweepPlan& plan)
-      : dir_(dir), plan_(plan), manifest_((fs::path(dir) / "manifest.jsonl").string()) {}
+      : plan_(plan),
+        root_(createDirectories(dir, plan)),
+        manifest_(root_.pathOf("manifest.jsonl")),
+        batch_(root_) {}
 
   void write(std::size_t job, const Clip& out) {
     const std::size_t c = job / plan_.sets.size();
     const Effort& effort = plan_.sets[job % plan_.sets.size()];
     const std::string relative = plan_.clipDirs[c] + "/" + plan_.namer->name(effort) + ".fap";
     const std::string text = formatFap(out);
-    batch_.add((fs::path(dir_) / relative).string(), text);
+    batch_.add(relative, text);
     waiting_.push_back({job, plan_.paths[c], effort, relative, contentHash(text), out.frames});
     if (waiting_.size() >= kBatch) flush();
   }
@@ -164,8 +163,8 @@ class OutputWriter {
 
   static constexpr std::size_t kBatch = 256;
   const int kAffected = affectedFapCount();
-  std::string dir_;
   const SweepPlan& plan_;
+  Directory root_;
   ManifestWriter manifest_;
   AtomicBatch batch_;
   std::vector<ManifestEntry> waiting_;  // written to temporaries, not yet landed
@@ -178,7 +177,6 @@ void runSweep(const SweepArgs& args) {
   const Model model = modelFromOptions(args.model);
   const SweepPlan plan = makePlan(args);
   validateJobs(plan.clips, plan.jobs, model);
-  createDirectories(args.output, plan);
   OutputWriter writer(args.output, plan);
   const auto start = std::chrono::steady_clock::now();
   try {

@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <memory>
 #include <system_error>
+#include <vector>
 
 #include "commands.h"
 #include "error.h"
 #include "fap_io.h"
+#include "output_guard.h"
 #include "synth.h"
 
 namespace facemote::cli {
@@ -19,17 +21,29 @@ struct SynthArgs {
   int frames = 250;
 };
 
+// DIR/synth_000.fap, DIR/synth_001.fap, ...
+std::vector<std::string> outputPaths(const SynthArgs& args) {
+  std::vector<std::string> paths;
+  for (int i = 0; i < args.count; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "synth_%03d.fap", i);
+    paths.push_back((std::filesystem::path(args.dir) / name).string());
+  }
+  return paths;
+}
+
 void runSynth(const SynthArgs& args) {
+  const std::vector<std::string> paths = outputPaths(args);
   std::error_code ec;
+  if (std::filesystem::is_directory(args.dir, ec)) {
+    for (const std::string& path : paths) checkOutputFile(path, {});
+  }
   std::filesystem::create_directories(args.dir, ec);
   if (ec) throw InputError(args.dir, 0, "cannot create directory: " + ec.message());
   const std::vector<Clip> clips = synthesizeCorpus(args.count, args.seed, args.frames);
   for (size_t i = 0; i < clips.size(); ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "synth_%03zu.fap", i);
-    const std::string path = (std::filesystem::path(args.dir) / name).string();
-    writeFap(clips[i], path);
-    std::printf("%s  %s\n", path.c_str(), clips[i].name.c_str());
+    writeFap(clips[i], paths[i]);
+    std::printf("%s  %s\n", paths[i].c_str(), clips[i].name.c_str());
   }
 }
 

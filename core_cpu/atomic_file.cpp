@@ -8,140 +8,151 @@
 #include <cerrno>
 #include <filesystem>
 #include <set>
-#include <stdexcept>
-#include <system_error>
 
 #include "atomic_batch.h"
+#include "error.h"
 #include "fap_io.h"
+#include "output_guard.h"
 
 namespace facemote {
 namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
-  throw std::runtime_error(path + ": " + what + ": " +
-                           std::error_code(err, std::generic_category()).message());
-}
-
-// Writes all of `content`, retrying short writes and EINTR; returns 0 or the errno.
-int writeAll(int fd, std::string_view content) {
-  while (!content.empty()) {
-    ssize_t n = ::write(fd, content.data(), content.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return errno;
-    content.remove_prefix(static_cast<size_t>(n));
-  }
-  return 0;
-}
-
 // ".NAME.tmp-PID-N" beside the target: same filesystem, so rename is atomic; unique per process
 // and call, so concurrent writers never share a temporary.
-fs::path temporaryPathFor(const fs::path& target) {
+std::string temporaryNameFor(const std::string& target) {
   static std::atomic<unsigned> counter{0};
-  std::string name = "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                     std::to_string(counter++);
-  return target.parent_path() / name;
+  return "." + target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
-// Makes the rename itself durable. Best effort: the new content is already in place.
-void syncDirectory(const fs::path& dir) {
-  int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
-// Writes `content` to a new temporary beside `path` (fsynced when `sync`) and returns its path;
-// on a failure removes it and throws naming `path` and the step.
-fs::path writeTemporary(const std::string& path, std::string_view content, bool sync) {
-  const fs::path target(path);
-  if (!target.has_filename()) fail(path, "expected a file name", EINVAL);
-  fs::path tmp = temporaryPathFor(target);
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) fail(path, "cannot create temporary file " + tmp.string(), errno);
+// Writes `content` to a new temporary beside `name` in `dir` (fsynced when `sync`) and returns
+// its name; on a failure removes it and throws IoError naming the target and the step.
+std::string writeTemporary(const Directory& dir, const std::string& name, std::string_view content,
+                           bool sync) {
+  const std::string tmp = temporaryNameFor(name);
+  // O_EXCL: a new file, never an existing one or the target of a link.
+  UniqueFd fd(::openat(dir.fd(), tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666));
+  if (fd.get() < 0) {
+    const int err = errno;
+    throw IoError(dir.pathOf(name), "cannot create temporary file " + dir.pathOf(tmp), err);
+  }
   std::string step = "cannot write temporary file";
-  int err = writeAll(fd, content);
-  if (err == 0 && sync && ::fsync(fd) != 0) {
+  int err = writeAll(fd.get(), content);
+  if (err == 0 && sync && ::fsync(fd.get()) != 0) {
     err = errno;
     step = "cannot fsync temporary file";
   }
-  if (::close(fd) != 0 && err == 0) {
-    err = errno;
+  if (const int closeErr = fd.close(); closeErr != 0 && err == 0) {
+    err = closeErr;
     step = "cannot close temporary file";
   }
   if (err != 0) {
-    ::unlink(tmp.c_str());
-    fail(path, step, err);
+    ::unlinkat(dir.fd(), tmp.c_str(), 0);
+    throw IoError(dir.pathOf(name), step, err);
   }
   return tmp;
 }
 
 // Writes back every dirty page of each filesystem the `dirs` are on (syncfs: one flush each);
 // returns 0 or the errno.
-int syncFilesystems(const std::set<fs::path>& dirs) {
+int syncFilesystems(const std::set<const Directory*>& dirs) {
   std::set<dev_t> done;
-  for (const fs::path& dir : dirs) {
-    int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd < 0) return errno;
+  for (const Directory* dir : dirs) {
     struct stat st {};
-    int err = ::fstat(fd, &st) != 0 ? errno : 0;
-    if (err == 0 && done.insert(st.st_dev).second && ::syncfs(fd) != 0) err = errno;
-    ::close(fd);
-    if (err != 0) return err;
+    if (::fstat(dir->fd(), &st) != 0) return errno;
+    if (done.insert(st.st_dev).second && ::syncfs(dir->fd()) != 0) return errno;
   }
   return 0;
+}
+
+// The directory `parent` that `path` goes in; throws IoError naming `path`.
+Directory openDirectoryOf(const std::string& path, const std::string& parent) {
+  try {
+    return Directory::open(parent);
+  } catch (const IoError& e) {
+    throw IoError(path, "cannot open its directory " + (parent.empty() ? "." : parent), e.err());
+  }
 }
 
 }  // namespace
 
 void writeFileAtomic(const std::string& path, std::string_view content) {
   const fs::path target(path);
-  const fs::path tmp = writeTemporary(path, content, true);
-  if (::rename(tmp.c_str(), target.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    fail(path, "cannot rename temporary file over it", err);
+  const std::string name = target.filename().string();
+  if (name.empty() || name == "." || name == "..") {
+    throw InputError(path, 0, "expected a file name");
   }
-  syncDirectory(target.parent_path());
+  const std::string parent = target.parent_path().string();
+  const Directory dir = openDirectoryOf(path, parent);
+  struct stat st {};
+  if (::fstatat(dir.fd(), name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0) {
+    if (const std::string why = unreplaceableReason(st.st_mode); !why.empty()) {
+      throw InputError(path, 0, why);
+    }
+  }
+  const std::string tmp = writeTemporary(dir, name, content, true);
+  if (::renameat(dir.fd(), tmp.c_str(), dir.fd(), name.c_str()) != 0) {
+    const int err = errno;
+    ::unlinkat(dir.fd(), tmp.c_str(), 0);
+    throw IoError(path, "cannot rename temporary file over it", err);
+  }
+  dir.sync();  // makes the rename durable; best effort: the new content is already in place
 }
 
 AtomicBatch::~AtomicBatch() {
   discard();
 }
 
-void AtomicBatch::add(const std::string& path, std::string_view content) {
-  fs::path tmp = writeTemporary(path, content, false);  // the commit syncs the whole batch
-  pending_.push_back({std::move(tmp), fs::path(path)});
+const Directory& AtomicBatch::directoryOf(const std::string& relative) {
+  auto found = dirs_.find(relative);
+  if (found == dirs_.end()) found = dirs_.emplace(relative, root_.sub(relative, false)).first;
+  return found->second;
+}
+
+void AtomicBatch::add(const std::string& relative, std::string_view content) {
+  if (pending_.empty()) {  // a new batch: the last one's directories are done with
+    landed_.clear();
+    dirs_.clear();
+  }
+  const fs::path path(relative);
+  const std::string name = path.filename().string();
+  if (name.empty() || name == "." || name == "..") {
+    throw InputError(root_.pathOf(relative), 0, "expected a file name");
+  }
+  const Directory& dir = directoryOf(path.parent_path().string());
+  std::string tmp = writeTemporary(dir, name, content, false);  // the commit syncs the batch
+  pending_.push_back({&dir, std::move(tmp), name});
 }
 
 void AtomicBatch::commit() {
-  landed_ = 0;
+  landed_.clear();
   if (pending_.empty()) return;
-  std::set<fs::path> dirs;
-  for (const Pending& p : pending_) dirs.insert(p.target.parent_path());
+  std::set<const Directory*> dirs;
+  for (const Pending& p : pending_) dirs.insert(p.dir);
   if (const int err = syncFilesystems(dirs); err != 0) {
-    const std::string first = pending_.front().target.string();
+    const std::string first = pending_.front().dir->pathOf(pending_.front().target);
     discard();
-    fail(first, "cannot sync the batch of " + std::to_string(dirs.size()) + " directories", err);
+    throw IoError(first, "cannot sync the batch of " + std::to_string(dirs.size()) + " directories",
+                  err);
   }
-  for (const Pending& p : pending_) {
-    if (::rename(p.temporary.c_str(), p.target.c_str()) != 0) {
+  for (Pending& p : pending_) {
+    if (::renameat(p.dir->fd(), p.temporary.c_str(), p.dir->fd(), p.target.c_str()) != 0) {
       const int err = errno;
-      const std::string target = p.target.string();
-      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(landed_));
+      const std::string target = p.dir->pathOf(p.target);
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(landed()));
       discard();
-      for (const fs::path& dir : dirs) syncDirectory(dir);  // the renames that were made
-      fail(target, "cannot rename temporary file over it", err);
+      for (const Directory* dir : dirs) dir->sync();  // the renames that were made
+      throw IoError(target, "cannot rename temporary file over it", err);
     }
-    ++landed_;
+    landed_.push_back(std::move(p));
   }
   pending_.clear();
-  for (const fs::path& dir : dirs) syncDirectory(dir);  // makes the renames durable
+  for (const Directory* dir : dirs) dir->sync();  // makes the renames durable
 }
 
 void AtomicBatch::discard() noexcept {
-  for (const Pending& p : pending_) ::unlink(p.temporary.c_str());
+  for (const Pending& p : pending_) ::unlinkat(p.dir->fd(), p.temporary.c_str(), 0);
   pending_.clear();
 }
 

@@ -176,10 +176,13 @@ Tables defaultTables() {
 
 Tables loadTables(const std::string& dir) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir, 0, "not a directory of tables");
-  const auto file = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
-  const std::string p = file("primary.json"), s = file("secondary.json"),
-                    c = file("constants.json");
+  const auto [p, s, c] = tableFiles(dir);
   return tablesFromJson(readJsonFile(p), p, readJsonFile(s), s, readJsonFile(c), c);
+}
+
+std::array<std::string, 3> tableFiles(const std::string& dir) {
+  const auto file = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
+  return {file("primary.json"), file("secondary.json"), file("constants.json")};
 }
 
 int functionFap(int fap) {

@@ -42,6 +42,8 @@ Tables defaultTables();
 // DIR/primary.json, DIR/secondary.json and DIR/constants.json; all three are required (a partial
 // directory would silently mix with defaults). Throws InputError naming the file and JSON path.
 Tables loadTables(const std::string& dir);
+// The three files loadTables(dir) reads: DIR/primary.json, DIR/secondary.json, DIR/constants.json.
+std::array<std::string, 3> tableFiles(const std::string& dir);
 // Parses the three documents; `*Source` name them in errors.
 Tables parseTables(const std::string& primaryText, const std::string& primarySource,
                    const std::string& secondaryText, const std::string& secondarySource,

@@ -1,4 +1,5 @@
-// AtomicBatch: files land together, complete, and a failure leaves only what it says landed.
+// AtomicBatch: files land together, complete, below their root and never through a link, and a
+// failure leaves only what it says landed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "atomic_batch.h"
+#include "error.h"
 
 namespace facemote {
 namespace {
@@ -25,6 +27,9 @@ class AtomicBatchTest : public ::testing::Test {
     fs::create_directories(dir_ / "sub");
   }
   void TearDown() override { fs::remove_all(dir_); }
+
+  // The directory the batches write below.
+  Directory root() const { return Directory::open(dir_.string()); }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
@@ -49,9 +54,10 @@ class AtomicBatchTest : public ::testing::Test {
 };
 
 TEST_F(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
-  AtomicBatch batch;
-  batch.add(path("a.fap"), "alpha");
-  batch.add(path("sub/b.fap"), "beta");
+  const Directory top = root();
+  AtomicBatch batch(top);
+  batch.add("a.fap", "alpha");
+  batch.add("sub/b.fap", "beta");
   EXPECT_EQ(batch.pending(), 2u);
   EXPECT_FALSE(fs::exists(path("a.fap")));  // only its temporary so far
   batch.commit();
@@ -65,9 +71,10 @@ TEST_F(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
 TEST_F(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
   std::ofstream(path("a.fap")) << "old";
   {
-    AtomicBatch batch;
-    batch.add(path("a.fap"), "new");
-    batch.add(path("c.fap"), "gamma");
+    const Directory top = root();
+    AtomicBatch batch(top);
+    batch.add("a.fap", "new");
+    batch.add("c.fap", "gamma");
   }  // destroyed without a commit
   EXPECT_EQ(contents(path("a.fap")), "old");
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
@@ -75,10 +82,11 @@ TEST_F(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
 
 TEST_F(AtomicBatchTest, AFailedRenameKeepsTheFilesBeforeItAndRemovesTheRest) {
   fs::create_directories(path("b.fap"));  // a directory where the second file should go
-  AtomicBatch batch;
-  batch.add(path("a.fap"), "alpha");
-  batch.add(path("b.fap"), "beta");
-  batch.add(path("c.fap"), "gamma");
+  const Directory top = root();
+  AtomicBatch batch(top);
+  batch.add("a.fap", "alpha");
+  batch.add("b.fap", "beta");
+  batch.add("c.fap", "gamma");
   try {
     batch.commit();
     FAIL() << "renaming over a directory succeeded";
@@ -93,12 +101,44 @@ TEST_F(AtomicBatchTest, AFailedRenameKeepsTheFilesBeforeItAndRemovesTheRest) {
 }
 
 TEST_F(AtomicBatchTest, AFileThatCannotBeCreatedFailsAtOnceNamingIt) {
-  AtomicBatch batch;
-  batch.add(path("a.fap"), "alpha");
-  EXPECT_THROW(batch.add(path("missing/x.fap"), "x"), std::runtime_error);
+  const Directory top = root();
+  AtomicBatch batch(top);
+  batch.add("a.fap", "alpha");
+  EXPECT_THROW(batch.add("missing/x.fap", "x"), std::runtime_error);
   EXPECT_EQ(batch.pending(), 1u);  // the earlier file is still there to commit
   batch.commit();
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
+}
+
+TEST_F(AtomicBatchTest, ALinkOnTheWayIsRefusedAndNothingLandsWhereItLeads) {
+  const fs::path outside = dir_.string() + "-outside";
+  fs::remove_all(outside);
+  fs::create_directories(outside);
+  fs::create_directory_symlink(outside, dir_ / "link");
+  const Directory top = root();
+  AtomicBatch batch(top);
+  try {
+    batch.add("link/x.fap", "x");
+    FAIL() << "wrote through a link";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("link: is a symbolic link"), std::string::npos)
+        << e.what();
+  }
+  batch.commit();
+  EXPECT_TRUE(fs::is_empty(outside));
+  fs::remove_all(outside);
+}
+
+TEST_F(AtomicBatchTest, AnExistingLinkAtATargetNameIsReplacedNotWrittenThrough) {
+  std::ofstream(path("elsewhere.txt")) << "keep";
+  fs::create_symlink(dir_ / "elsewhere.txt", dir_ / "a.fap");
+  const Directory top = root();
+  AtomicBatch batch(top);
+  batch.add("a.fap", "alpha");
+  batch.commit();
+  EXPECT_FALSE(fs::is_symlink(dir_ / "a.fap"));
+  EXPECT_EQ(contents(path("a.fap")), "alpha");
+  EXPECT_EQ(contents(path("elsewhere.txt")), "keep");
 }
 
 }  // namespace
