@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "append_file.h"
 #include "atomic_batch.h"
 #include "backend_choice.h"
 #include "commands.h"
@@ -105,6 +106,7 @@ Directory createDirectories(const std::string& dir, const SweepPlan& plan) {
   try {
     for (const std::string& sub : plan.clipDirs) root.sub(sub, true);
   } catch (const IoError& e) {
+    if (e.diskFull()) throw;
     throw InputError(dir, 0, std::string("cannot create the output directories: ") + e.what());
   }
   return root;
@@ -118,14 +120,17 @@ int affectedFapCount() {
 
 // The sink: writes each output to a temporary as it comes, and every kBatch outputs makes them
 // durable together, puts them in place and lists them in the manifest (AtomicBatch: one flush a
-// batch instead of two a file; the demo's sweep 1.6x faster). flush() lands the rest.
+// batch instead of two a file; the demo's sweep 1.6x faster). flush() lands the rest. The
+// manifest lists exactly the outputs in place: its lines for a batch go in with one write, into
+// space reserved as each output was written, and if that write fails anyway the batch's outputs
+// are removed (docs/sweep.md, "Faults").
 class OutputWriter {
  public:
   // Creates DIR, its clip directories and the manifest; throws IoError or InputError.
   OutputWriter(const std::string& dir, const SweepPlan& plan)
       : plan_(plan),
         root_(createDirectories(dir, plan)),
-        manifest_(root_.pathOf("manifest.jsonl")),
+        manifest_(AppendFile::create(root_, "manifest.jsonl")),
         batch_(root_) {}
 
   void write(std::size_t job, const Clip& out) {
@@ -133,18 +138,25 @@ class OutputWriter {
     const Effort& effort = plan_.sets[job % plan_.sets.size()];
     const std::string relative = plan_.clipDirs[c] + "/" + plan_.namer->name(effort) + ".fap";
     const std::string text = formatFap(out);
+    std::string line =
+        manifestLine({job, plan_.paths[c], effort, relative, contentHash(text), out.frames});
+    manifest_.reserve(line.size());  // the line will fit, however full the disk gets
     batch_.add(relative, text);
-    waiting_.push_back({job, plan_.paths[c], effort, relative, contentHash(text), out.frames});
+    waiting_.push_back({std::move(line), out.frames});
     if (waiting_.size() >= kBatch) flush();
   }
   // Lands the outputs written since the last flush: durable, in place, listed. If the commit
   // fails, those it put in place are listed and the others removed.
   void flush() {
-    const std::vector<ManifestEntry> landing = std::exchange(waiting_, {});
+    const std::vector<Waiting> landing = std::exchange(waiting_, {});
     try {
       batch_.commit();
-    } catch (const std::exception&) {
-      list(std::span(landing).first(batch_.landed()));
+    } catch (const std::exception& e) {
+      try {
+        list(std::span(landing).first(batch_.landed()));
+      } catch (const IoError& listing) {
+        throw listing.after(e);
+      }
       throw;
     }
     list(landing);
@@ -153,52 +165,81 @@ class OutputWriter {
   double samples() const { return samples_; }
 
  private:
-  void list(std::span<const ManifestEntry> entries) {
-    for (const ManifestEntry& entry : entries) {
-      manifest_.append(entry);
-      ++finished_;
-      samples_ += static_cast<double>(entry.frames) * kAffected;
+  struct Waiting {
+    std::string line;  // its manifest line
+    int frames;
+  };
+
+  // Appends the lines of the outputs the batch just put in place, in one write; if that fails,
+  // the manifest is as before and those outputs are removed.
+  void list(std::span<const Waiting> entries) {
+    std::string lines;
+    for (const Waiting& entry : entries) lines += entry.line;
+    try {
+      manifest_.append(lines);
+    } catch (const IoError&) {
+      batch_.removeLanded();
+      throw;
     }
+    for (const Waiting& entry : entries) samples_ += static_cast<double>(entry.frames) * kAffected;
+    finished_ += entries.size();
   }
 
   static constexpr std::size_t kBatch = 256;
   const int kAffected = affectedFapCount();
   const SweepPlan& plan_;
   Directory root_;
-  ManifestWriter manifest_;
+  AppendFile manifest_;
   AtomicBatch batch_;
-  std::vector<ManifestEntry> waiting_;  // written to temporaries, not yet landed
+  std::vector<Waiting> waiting_;  // written to temporaries, not yet landed
   std::size_t finished_ = 0;
   double samples_ = 0;
 };
+
+// The error of a sweep that stopped: whether the disk is full, how many jobs are listed where,
+// and what stopped it.
+[[noreturn]] void reportStop(const std::string& reason, bool diskFull, const SweepArgs& args,
+                             std::size_t finished, std::size_t jobs) {
+  throw std::runtime_error(
+      "sweep stopped" + (diskFull ? ", the disk holding " + args.output + " is full" : "") + ": " +
+      std::to_string(finished) + " of " + std::to_string(jobs) + " jobs finished, listed in " +
+      (fs::path(args.output) / "manifest.jsonl").string() + ": " + reason);
+}
 
 void runSweep(const SweepArgs& args) {
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
   const Model model = modelFromOptions(args.model);
   const SweepPlan plan = makePlan(args);
   validateJobs(plan.clips, plan.jobs, model);
-  OutputWriter writer(args.output, plan);
+  std::optional<OutputWriter> writer;
+  try {
+    writer.emplace(args.output, plan);
+  } catch (const IoError& e) {
+    if (!e.diskFull()) throw;
+    throw std::runtime_error("the disk holding " + args.output + " is full: " + e.what());
+  }
   const auto start = std::chrono::steady_clock::now();
   try {
     backend->run(plan.clips, plan.jobs, model,
-                 [&](std::size_t job, const Clip& out) { writer.write(job, out); });
-    writer.flush();
+                 [&](std::size_t job, const Clip& out) { writer->write(job, out); });
+    writer->flush();
   } catch (const std::exception& e) {
     // The outputs already written land (and are counted) before the failure is reported.
+    std::string reason = e.what();
+    bool diskFull = isDiskFull(e);
     try {
-      writer.flush();
-    } catch (const std::exception&) {
-      // They stay unlisted and their temporaries are removed; the first error is the one told.
+      writer->flush();
+    } catch (const std::exception& landing) {
+      reason += "; then " + std::string(landing.what());
+      diskFull = diskFull || isDiskFull(landing);
     }
-    throw std::runtime_error("sweep stopped: " + std::to_string(writer.finished()) + " of " +
-                             std::to_string(plan.jobs.size()) + " jobs finished, listed in " +
-                             (fs::path(args.output) / "manifest.jsonl").string() + ": " + e.what());
+    reportStop(reason, diskFull, args, writer->finished(), plan.jobs.size());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "sweep: %zu jobs, %.0f samples, %.3f s, %.3g samples/s, backend %s\n",
-               plan.jobs.size(), writer.samples(), seconds,
-               seconds > 0 ? writer.samples() / seconds : 0.0, backend->name().c_str());
+               plan.jobs.size(), writer->samples(), seconds,
+               seconds > 0 ? writer->samples() / seconds : 0.0, backend->name().c_str());
 }
 
 }  // namespace

@@ -2,19 +2,12 @@
 
 #include <xxhash.h>
 
-#include <cerrno>
 #include <charconv>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
-#include <system_error>
 
 namespace facemote::cli {
 namespace {
-
-std::string errnoText(int err) {
-  return std::error_code(err, std::generic_category()).message();
-}
 
 // The shortest decimal that reads back as `value` as a float ("0.1", not 0.10000000149...).
 double shortestDecimal(float value) {
@@ -38,12 +31,7 @@ std::string contentHash(std::string_view bytes) {
   return hash;
 }
 
-ManifestWriter::ManifestWriter(const std::string& path)
-    : path_(path), file_(std::fopen(path.c_str(), "wx")) {
-  if (!file_) throw std::runtime_error(path + ": cannot create the manifest: " + errnoText(errno));
-}
-
-void ManifestWriter::append(const ManifestEntry& entry) {
+std::string manifestLine(const ManifestEntry& entry) {
   const nlohmann::ordered_json line{{"job", entry.job},
                                     {"clip", entry.clip},
                                     {"space", shortestDecimal(entry.effort.space)},
@@ -54,12 +42,7 @@ void ManifestWriter::append(const ManifestEntry& entry) {
                                     {"hash", entry.hash},
                                     {"frames", entry.frames}};
   // Invalid UTF-8 in a path is replaced rather than refused: the line must still be written.
-  const std::string text =
-      line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  if (std::fwrite(text.data(), 1, text.size(), file_.get()) != text.size() ||
-      std::fflush(file_.get()) != 0) {
-    throw std::runtime_error(path_ + ": cannot append to the manifest: " + errnoText(errno));
-  }
+  return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace facemote::cli

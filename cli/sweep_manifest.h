@@ -1,8 +1,7 @@
 #pragma once
-// DIR/manifest.jsonl of `facemote sweep`: one JSON line per output that is complete on disk,
-// appended and flushed as each lands (docs/sweep.md has the schema).
-#include <cstdio>
-#include <memory>
+// DIR/manifest.jsonl of `facemote sweep`: one JSON line per output that is complete on disk
+// (docs/sweep.md has the schema; cmd_sweep.cpp appends the lines a batch at a time).
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -23,20 +22,7 @@ struct ManifestEntry {
   int frames = 0;
 };
 
-// Appends entries to a manifest it creates; refuses one that already exists.
-class ManifestWriter {
- public:
-  // Creates `path` exclusively; throws std::runtime_error if it exists or cannot be created.
-  explicit ManifestWriter(const std::string& path);
-  // Writes one line and flushes it; throws std::runtime_error on an I/O error.
-  void append(const ManifestEntry& entry);
-
- private:
-  struct Close {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::string path_;
-  std::unique_ptr<std::FILE, Close> file_;
-};
+// The entry's line: one JSON object and "\n".
+std::string manifestLine(const ManifestEntry& entry);
 
 }  // namespace facemote::cli

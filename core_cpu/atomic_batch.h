@@ -40,6 +40,9 @@ class AtomicBatch {
   void commit();
   // How many files the last commit put in place.
   std::size_t landed() const { return landed_.size(); }
+  // Removes the files the last commit put in place, for a caller that could not record them
+  // (a file of the same name they replaced is gone too). Best effort; never throws.
+  void removeLanded() noexcept;
   // Removes the pending temporaries.
   void discard() noexcept;
 

@@ -151,6 +151,16 @@ void AtomicBatch::commit() {
   for (const Directory* dir : dirs) dir->sync();  // makes the renames durable
 }
 
+void AtomicBatch::removeLanded() noexcept {
+  std::set<const Directory*> dirs;
+  for (const Pending& p : landed_) {
+    ::unlinkat(p.dir->fd(), p.target.c_str(), 0);
+    dirs.insert(p.dir);
+  }
+  for (const Directory* dir : dirs) dir->sync();
+  landed_.clear();
+}
+
 void AtomicBatch::discard() noexcept {
   for (const Pending& p : pending_) ::unlinkat(p.dir->fd(), p.temporary.c_str(), 0);
   pending_.clear();

@@ -45,6 +45,19 @@ IoError::IoError(const std::string& path, const std::string& what, int err)
     : IoError(path + ": " + what + ": " + std::error_code(err, std::generic_category()).message(),
               err) {}
 
+IoError IoError::after(const std::exception& before) const {
+  return IoError(std::string(before.what()) + "; then " + what(), err_);
+}
+
+bool IoError::diskFull() const {
+  return err_ == ENOSPC || err_ == EDQUOT;
+}
+
+bool isDiskFull(const std::exception& e) {
+  const auto* io = dynamic_cast<const IoError*>(&e);
+  return io != nullptr && io->diskFull();
+}
+
 int writeAll(int fd, std::string_view content, long long offset) {
   while (!content.empty()) {
     const ssize_t n = offset < 0 ? ::write(fd, content.data(), content.size())

@@ -28,16 +28,24 @@ class UniqueFd {
   int fd_ = -1;
 };
 
-// A failed system call on a file: "PATH: WHAT: <the system's reason>", and the errno.
+// A failed system call on a file: "PATH: WHAT: <the system's reason>", and the errno, so a
+// caller can tell a full disk from other failures.
 class IoError : public std::runtime_error {
  public:
   IoError(const std::string& path, const std::string& what, int err);
+  // A new error saying `before` happened first, then this one; this one's errno.
+  IoError after(const std::exception& before) const;
   int err() const { return err_; }
+  // No space left on the file system, or the user's quota on it is spent.
+  bool diskFull() const;
 
  private:
   IoError(const std::string& text, int err) : std::runtime_error(text), err_(err) {}
   int err_;
 };
+
+// Whether `e` is an IoError for a full disk.
+bool isDiskFull(const std::exception& e);
 
 // Writes all of `content` to `fd` (at `offset`, or at its file position when offset < 0),
 // retrying short writes and EINTR; returns 0 or the errno.

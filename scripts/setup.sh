@@ -6,7 +6,7 @@ packages=(
   cmake g++ ninja-build pkg-config
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev libvulkan-volk-dev libglm-dev googletest libgtest-dev
-  libcli11-dev nlohmann-json3-dev libcairo2-dev libxxhash-dev xxhash libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libcairo2-dev libxxhash-dev xxhash libbenchmark-dev jq
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -110,6 +110,19 @@ TEST_F(AtomicBatchTest, AFileThatCannotBeCreatedFailsAtOnceNamingIt) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
 }
 
+TEST_F(AtomicBatchTest, RemoveLandedTakesBackWhatTheLastCommitPutInPlace) {
+  const Directory top = root();
+  AtomicBatch batch(top);
+  batch.add("a.fap", "alpha");
+  batch.commit();
+  batch.add("sub/b.fap", "beta");
+  batch.add("c.fap", "gamma");
+  batch.commit();
+  batch.removeLanded();
+  EXPECT_EQ(batch.landed(), 0u);
+  EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));  // the earlier commit's file stays
+}
+
 TEST_F(AtomicBatchTest, ALinkOnTheWayIsRefusedAndNothingLandsWhereItLeads) {
   const fs::path outside = dir_.string() + "-outside";
   fs::remove_all(outside);

@@ -1,9 +1,13 @@
-// Directory opens below itself one name at a time without following links.
+// Directory opens below itself one name at a time without following links; IoError carries the
+// errno, so a full disk can be told from other failures.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "../test_data.h"  // tests/ is not on the include path
 #include "directory.h"
@@ -32,6 +36,20 @@ TEST(DirectoryTest, SubCreatesEachComponentAndRefusesALinkNamingIt) {
   EXPECT_THROW(top.sub("..", false), InputError);
   EXPECT_THROW(Directory::open(dir + "/missing"), IoError);
   fs::remove_all(dir);
+}
+
+TEST(IoErrorTest, SaysWhenTheDiskIsFullAndKeepsBothOfTwoErrors) {
+  const IoError full("out/x.fap", "cannot write temporary file", ENOSPC);
+  EXPECT_EQ(std::string(full.what()),
+            "out/x.fap: cannot write temporary file: " +
+                std::error_code(ENOSPC, std::generic_category()).message());
+  EXPECT_TRUE(isDiskFull(full));
+  EXPECT_TRUE(isDiskFull(IoError("q", "cannot write", EDQUOT)));
+  EXPECT_FALSE(isDiskFull(IoError("x", "cannot write", EIO)));
+  EXPECT_FALSE(isDiskFull(std::runtime_error("device lost")));
+  const IoError both = full.after(std::runtime_error("first"));
+  EXPECT_EQ(both.err(), ENOSPC);
+  EXPECT_EQ(std::string(both.what()).rfind("first; then out/x.fap: cannot write", 0), 0u);
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+#include "append_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+
+namespace facemote {
+
+AppendFile AppendFile::create(const Directory& dir, const std::string& name) {
+  UniqueFd fd(
+      ::openat(dir.fd(), name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
+  if (fd.get() < 0) {
+    const int err = errno;
+    throw IoError(dir.pathOf(name), "cannot create", err);
+  }
+  return AppendFile(std::move(fd), dir.pathOf(name));
+}
+
+AppendFile::~AppendFile() {
+  if (fd_.get() >= 0 && reserved_ > 0) {
+    ::ftruncate(fd_.get(), static_cast<off_t>(size_));  // frees the blocks past the end
+  }
+}
+
+void AppendFile::reserve(std::size_t bytes) {
+  if (!canReserve_ || bytes == 0) return;
+  const auto offset = static_cast<off_t>(size_ + reserved_);
+  int result;
+  do {
+    result = ::fallocate(fd_.get(), FALLOC_FL_KEEP_SIZE, offset, static_cast<off_t>(bytes));
+  } while (result != 0 && errno == EINTR);
+  if (result != 0) {
+    const int err = errno;
+    if (err == EOPNOTSUPP || err == ENOSYS) {
+      canReserve_ = false;
+      return;
+    }
+    throw IoError(path_, "cannot reserve space for " + std::to_string(bytes) + " bytes", err);
+  }
+  reserved_ += bytes;
+}
+
+void AppendFile::append(std::string_view text) {
+  const int err = writeAll(fd_.get(), text, static_cast<long long>(size_));
+  if (err == 0) {
+    size_ += text.size();
+    reserved_ -= std::min<std::uint64_t>(reserved_, text.size());
+    return;
+  }
+  // Whatever part of `text` reached the file goes; so does the reservation past the end.
+  const bool cut = ::ftruncate(fd_.get(), static_cast<off_t>(size_)) == 0;
+  reserved_ = 0;
+  throw IoError(path_,
+                "cannot append " + std::to_string(text.size()) + " bytes" +
+                    (cut ? "" : " (and cannot cut the file back to its last whole append)"),
+                err);
+}
+
+}  // namespace facemote

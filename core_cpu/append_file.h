@@ -1,0 +1,45 @@
+#pragma once
+// A file that grows by whole appends, for records that must never be half-written (the sweep's
+// manifest): each append lands entirely or, on any failure, not at all.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "directory.h"
+
+namespace facemote {
+
+// Move-only.
+class AppendFile {
+ public:
+  // Creates `name` in `dir`, exclusively: never an existing file, never through a link. Throws
+  // IoError (EEXIST when the name exists).
+  static AppendFile create(const Directory& dir, const std::string& name);
+  // Releases what was reserved and not written.
+  ~AppendFile();
+  AppendFile(AppendFile&&) noexcept = default;
+  AppendFile& operator=(AppendFile&&) = delete;
+
+  // Sets aside space for `bytes` more beyond what is written and reserved, so that appends of
+  // that much later find it even when the disk has filled meanwhile (fallocate, keeping the
+  // size; where the file system cannot, it does nothing and appends may fail for want of
+  // space). Throws IoError (ENOSPC when the disk is full); nothing changes then.
+  void reserve(std::size_t bytes);
+  // Writes `text` at the end, in one write. On a failure (a full disk, an I/O error, a short
+  // write) the file is cut back to its size before, and IoError is thrown.
+  void append(std::string_view text);
+  // Bytes written.
+  std::uint64_t size() const { return size_; }
+  // The path it was created as, for messages.
+  const std::string& path() const { return path_; }
+
+ private:
+  AppendFile(UniqueFd fd, std::string path) : fd_(std::move(fd)), path_(std::move(path)) {}
+  UniqueFd fd_;
+  std::string path_;
+  std::uint64_t size_ = 0;
+  std::uint64_t reserved_ = 0;  // beyond size_
+  bool canReserve_ = true;
+};
+
+}  // namespace facemote
