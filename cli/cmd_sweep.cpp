@@ -97,19 +97,20 @@ SweepPlan makePlan(const SweepArgs& args) {
   return plan;
 }
 
-// DIR (with its parents) and a directory per clip in it, made without following links below DIR.
+// DIR (with its parents) and a directory per clip in it, made without following links below
+// DIR. A full disk is an IoError (exit 1, said so); any other failure is the user's (exit 2).
 Directory createDirectories(const std::string& dir, const SweepPlan& plan) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir, 0, "cannot create the output directories: " + ec.message());
-  Directory root = Directory::open(dir);
   try {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw IoError(dir, "cannot create the directory", ec.value());
+    Directory root = Directory::open(dir);
     for (const std::string& sub : plan.clipDirs) root.sub(sub, true);
+    return root;
   } catch (const IoError& e) {
     if (e.diskFull()) throw;
-    throw InputError(dir, 0, std::string("cannot create the output directories: ") + e.what());
+    throw InputError(std::string("cannot create the output directories: ") + e.what());
   }
-  return root;
 }
 
 int affectedFapCount() {

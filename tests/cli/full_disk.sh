@@ -32,8 +32,9 @@ check_stopped() {
   jq -r -R 'fromjson | "\(.hash | ltrimstr("xxh3-128:"))  \(.output)"' \
     <"$dir/manifest.jsonl" >"$tmp/listed" || fail "$dir/manifest.jsonl: not valid JSON lines"
   if [ -s "$tmp/listed" ]; then
-    (cd "$dir" && cut -d' ' -f3 "$tmp/listed" | xargs xxhsum -H2 --) >"$tmp/hashed" \
-      || fail "$dir: a listed output is missing"
+    # (xxhsum draws progress on stderr: kept for a failure's message only)
+    (cd "$dir" && cut -d' ' -f3 "$tmp/listed" | xargs xxhsum -H2 --) >"$tmp/hashed" 2>"$tmp/xxh" \
+      || fail "$dir: a listed output is missing: $(tr '\r' '\n' <"$tmp/xxh" | grep -v '^ *$')"
     cmp -s "$tmp/listed" "$tmp/hashed" || fail "$dir: hashes differ from the manifest's"
   fi
   local listed present
@@ -43,17 +44,19 @@ check_stopped() {
     || fail "$dir holds files the manifest does not list: $(comm -13 <(echo "$listed") <(echo "$present") | head -3)"
 }
 
+# Mounts a tmpfs with options $1 ("size=64k", "nr_inodes=5,size=1m") on $mnt.
 mount_tmpfs() {
-  mount -t tmpfs -o "size=$1" tmpfs "$mnt" 2>"$tmp/err" \
-    || fail "cannot mount a tmpfs of $1 on $mnt, which this test needs (as root); failing, not skipping: $(cat "$tmp/err")"
+  mount -t tmpfs -o "$1" tmpfs "$mnt" 2>"$tmp/err" \
+    || fail "cannot mount a tmpfs ($1) on $mnt, which this test needs (as root); failing, not skipping: $(cat "$tmp/err")"
 }
 
-# Sweeps into a tmpfs of size $1 on backend $2 (the rest: clips and lists, $3 the job count):
-# exit 1, full disk, checked; sets $listed and $step (what failed: "temporary" or "manifest").
+# Sweeps into a tmpfs mounted with options $1 on backend $2 (the rest: clips and lists, $3 the
+# job count): exit 1, full disk, checked; sets $listed and $step (what failed: "temporary" or
+# "manifest").
 sweep_full() {
-  local size=$1 backend=$2 jobs=$3
+  local options=$1 backend=$2 jobs=$3
   shift 3
-  mount_tmpfs "$size"
+  mount_tmpfs "$options"
   expect_exit 1 "sweep stopped, the disk holding $mnt/out is full: [0-9]* of $jobs jobs finished" \
     "$bin" sweep "$@" -o "$mnt/out" --backend "$backend"
   check_stopped "$mnt/out"
@@ -68,10 +71,10 @@ sweep_full() {
 
 for backend in cpu vulkan; do
   # Full in the first batch: some outputs listed, fewer than a batch.
-  sweep_full 1m "$backend" 324 "${large[@]}"
+  sweep_full size=1m "$backend" 324 "${large[@]}"
   ((listed > 0 && listed < 256)) || fail "$backend, first batch: $listed listed"
   # Full in a later batch: the first batches stay listed.
-  sweep_full 2m "$backend" 1620 "${small[@]}"
+  sweep_full size=2m "$backend" 1620 "${small[@]}"
   ((listed > 256 && listed < 1620)) || fail "$backend, later batch: $listed listed"
 done
 
@@ -80,7 +83,7 @@ done
 # holds about 20 lines, so one size near 21 pages is the manifest's).
 declare -A steps=()
 for pages in $(seq 2 30); do
-  sweep_full "$((pages * 4))k" cpu 1620 "${small[@]}"
+  sweep_full "size=$((pages * 4))k" cpu 1620 "${small[@]}"
   steps[$step]=$pages
 done
 [ -n "${steps[temporary]:-}" ] || fail "no size filled the disk at an output"
@@ -88,8 +91,21 @@ done
 [ -z "${steps[other]:-}" ] || fail "at ${steps[other]} pages the sweep stopped at another step"
 pages=${steps[manifest]}
 for size in $(((pages - 1) * 4))k $((pages * 4))k $(((pages + 1) * 4))k; do
-  sweep_full "$size" vulkan 1620 "${small[@]}"
+  sweep_full "size=$size" vulkan 1620 "${small[@]}"
 done
+
+# Out of inodes (the root, DIR and 4 clip directories take 6): a clip's directory, then the
+# manifest, cannot be created (exit 1, the disk full, no job run, nothing left but directories);
+# then the first output's temporary cannot (an empty manifest: nothing finished).
+for inodes in 5 6; do
+  mount_tmpfs "nr_inodes=$inodes,size=1m"
+  expect_exit 1 "error: the disk holding $mnt/out is full: $mnt/out/.*: cannot create.*: No space left on device" \
+    "$bin" sweep "${large[@]}" -o "$mnt/out" --backend cpu
+  [ -z "$(find "$mnt" -type f)" ] || fail "$inodes inodes: files left: $(find "$mnt" -type f)"
+  umount "$mnt"
+done
+sweep_full "nr_inodes=7,size=1m" cpu 324 "${large[@]}"
+((listed == 0)) || fail "7 inodes: $listed listed"
 
 # The manifest's write itself fails (past a 64 KiB file size limit, where no reservation helps):
 # the first batch stays listed, the second batch's outputs are removed with their lines.
