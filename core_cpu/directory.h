@@ -1,7 +1,7 @@
 #pragma once
 // Directories that outputs are created in by name, never through a link: the directory's
 // descriptor is held, and every name below it is resolved from that descriptor, one component at
-// a time, without following symbolic links (docs/sweep.md, "Links").
+// a time, without following symbolic links (docs/sweep.md, "Links and special files").
 #include <stdexcept>
 #include <string>
 #include <string_view>

@@ -83,6 +83,12 @@ ln -s "$tmp/in.fap" "out2/soft/$name.fap"
 "$bin" sweep soft.fap -o out2 --backend cpu 2>/dev/null || fail "sweep over a link at an output's name"
 [ -f "out2/soft/$name.fap" ] && [ ! -L "out2/soft/$name.fap" ] || fail "the link at the output's name stayed"
 unchanged "a sweep over a link at an output's name"
+# A hard link to the input where an output goes: the output replaces the link, not the input.
+mkdir -p out3/in
+ln in.fap "out3/in/$name.fap"
+"$bin" sweep in.fap -o out3 --backend cpu 2>/dev/null || fail "sweep over a hard link to its input"
+cmp -s in.fap "out3/in/$name.fap" && fail "the output at a hard link's name is still the input"
+unchanged "a sweep over a hard link to its input"
 # DIR itself may be a link: the user named it.
 mkdir real
 ln -s real linked
