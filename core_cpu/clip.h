@@ -1,8 +1,11 @@
 #pragma once
-// The in-memory FAP clip: frames x 68 float values plus masks, laid out to batch well.
+// The in-memory FAP clip: frames x 68 float values, one mask bit per value, and the FAP 1/2
+// fields of the frames that have them. About 281 bytes a frame (docs/fap-format.md, Memory).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fap_table.h"
@@ -21,11 +24,77 @@ struct Dialect {
 inline constexpr int kVisemeFields = 4;      // FAP 1: select1, select2, blend, def
 inline constexpr int kExpressionFields = 6;  // FAP 2: select1, intensity1, select2, intensity2,
                                              //        init_face, def
+using VisemeFields = std::array<float, kVisemeFields>;
+using ExpressionFields = std::array<float, kExpressionFields>;
 
 // Fields a masked-in FAP has on a value line: 4 for FAP 1, 6 for FAP 2, 1 for every other.
 inline int fapFieldCount(int fap) {
   return fap == 1 ? kVisemeFields : fap == 2 ? kExpressionFields : 1;
 }
+
+// A growable array of bits: a mask takes 68 bits a frame instead of 68 bytes.
+class BitArray {
+ public:
+  std::size_t size() const { return size_; }
+  bool test(std::size_t i) const { return (words_[i / 64] >> (i % 64)) & 1u; }
+  void set(std::size_t i, bool on) {
+    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
+    words_[i / 64] = on ? words_[i / 64] | bit : words_[i / 64] & ~bit;
+  }
+  // Keeps the first `n` bits (new ones 0).
+  void resize(std::size_t n);
+  void reserve(std::size_t n) { words_.reserve((n + 63) / 64); }
+  // Bits past size() are always 0, so comparing the words compares the bits.
+  bool operator==(const BitArray&) const = default;
+
+ private:
+  std::vector<std::uint64_t> words_;
+  std::size_t size_ = 0;
+};
+
+// Per-frame fields of FAP 1 or 2, stored only for the frames where they are not all 0: a clip
+// has them on a few frames or none (they are only read where FAP 1/2 are masked in).
+template <std::size_t N>
+class SparseFields {
+ public:
+  using Fields = std::array<float, N>;
+  // The frame's fields; all 0 for a frame never set.
+  Fields at(int frame) const {
+    const auto it = lowerBound(entries_, frame);
+    return it != entries_.end() && it->first == frame ? it->second : Fields{};
+  }
+  // Appending in frame order costs O(1); an earlier frame O(entries).
+  void set(int frame, const Fields& fields) {
+    const bool zero = fields == Fields{};
+    auto it = lowerBound(entries_, frame);
+    if (it != entries_.end() && it->first == frame) {
+      if (zero) {
+        entries_.erase(it);
+      } else {
+        it->second = fields;
+      }
+    } else if (!zero) {
+      entries_.insert(it, {frame, fields});
+    }
+  }
+  // Drops the frames from `frames` on.
+  void truncate(int frames) { entries_.erase(lowerBound(entries_, frames), entries_.end()); }
+  // The last frame set + 1, 0 when none is (for checking a clip's consistency).
+  int endFrame() const { return entries_.empty() ? 0 : entries_.back().first + 1; }
+  // Equal when at() is equal on every frame (an all-0 set is never stored).
+  bool operator==(const SparseFields&) const = default;
+
+ private:
+  using Entries = std::vector<std::pair<int, Fields>>;
+  // The first entry at or after `frame`; appending in frame order skips the search.
+  template <typename E>
+  static auto lowerBound(E& entries, int frame) {
+    if (entries.empty() || entries.back().first < frame) return entries.end();
+    return std::lower_bound(entries.begin(), entries.end(), frame,
+                            [](const auto& entry, int f) { return entry.first < f; });
+  }
+  Entries entries_;  // by frame, ascending
+};
 
 struct Clip {
   std::string version = "2.1";
@@ -33,28 +102,29 @@ struct Clip {
   double fps = 25.0;
   int frames = 0;
   // values[f * kFapCount + (fap - 1)]. Index 0 and 1 (FAPs 1 and 2) are unused (0): their fields
-  // live in viseme/expression. A masked-out value holds the last masked-in value of its FAP (0
+  // live in visemes/expressions. A masked-out value holds the last masked-in value of its FAP (0
   // before the first one), as an MPEG-4 decoder shows it; see docs/algorithm.md.
   std::vector<float> values;
-  std::vector<uint8_t> mask;  // mask[f * kFapCount + (fap - 1)] is 0 or 1
-  std::vector<std::array<float, kVisemeFields>> viseme;          // per frame; meaningful if masked
-  std::vector<std::array<float, kExpressionFields>> expression;  // per frame; meaningful if masked
+  BitArray mask;  // bit f * kFapCount + (fap - 1): FAP `fap` masked in on frame f
+  SparseFields<kVisemeFields> visemes;          // FAP 1's fields; meaningful where masked in
+  SparseFields<kExpressionFields> expressions;  // FAP 2's fields; meaningful where masked in
   Dialect dialect;
 
   float value(int frame, int fap) const { return values[index(frame, fap)]; }
   float& value(int frame, int fap) { return values[index(frame, fap)]; }
-  bool masked(int frame, int fap) const { return mask[index(frame, fap)] != 0; }
+  bool masked(int frame, int fap) const { return mask.test(index(frame, fap)); }
+  void setMasked(int frame, int fap, bool in) { mask.set(index(frame, fap), in); }
+  VisemeFields viseme(int frame) const { return visemes.at(frame); }
+  void setViseme(int frame, const VisemeFields& fields) { visemes.set(frame, fields); }
+  ExpressionFields expression(int frame) const { return expressions.at(frame); }
+  void setExpression(int frame, const ExpressionFields& fields) { expressions.set(frame, fields); }
   static size_t index(int frame, int fap) {
     return static_cast<size_t>(frame) * kFapCount + static_cast<size_t>(fap - 1);
   }
-  // Sizes every per-frame array for `n` frames, zero-filled.
-  void resize(int n) {
-    frames = n;
-    values.assign(static_cast<size_t>(n) * kFapCount, 0.0f);
-    mask.assign(static_cast<size_t>(n) * kFapCount, 0);
-    viseme.assign(n, {});
-    expression.assign(n, {});
-  }
+  // Sizes the clip for `n` frames: existing frames kept, new ones 0 and masked out.
+  void resize(int n);
+  // Room for `n` frames without reallocating (a parser's frame-by-frame growth stays exact).
+  void reserve(int n);
 };
 
 // Fills masked-out values with the last masked-in value of the same FAP (0 before the first).

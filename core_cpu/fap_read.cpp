@@ -225,7 +225,7 @@ class FapParser {
     clip_.name = header.name;
     clip_.fps = header.fps;
     // The text, not the header, bounds what is reserved: a header may claim 10^12 frames.
-    reserveFrames(std::min(header.frames, maxFramesIn(text_)));
+    clip_.reserve(static_cast<int>(std::min(header.frames, maxFramesIn(text_))));
     while (std::optional<Line> maskLine = cursor_.nextContent()) {
       if (clip_.frames >= header.frames) {
         throw InputError(source_, maskLine->number,
@@ -245,29 +245,13 @@ class FapParser {
   }
 
  private:
-  void reserveFrames(int64_t n) {
-    auto frames = static_cast<size_t>(n);
-    clip_.values.reserve(frames * kFapCount);
-    clip_.mask.reserve(frames * kFapCount);
-    clip_.viseme.reserve(frames);
-    clip_.expression.reserve(frames);
-  }
-
-  void appendFrame() {
-    ++clip_.frames;
-    clip_.values.resize(clip_.values.size() + kFapCount, 0.0f);
-    clip_.mask.resize(clip_.mask.size() + kFapCount, 0);
-    clip_.viseme.emplace_back();
-    clip_.expression.emplace_back();
-  }
-
   void noteTrailingSpace(const Line& line) {
     if (!line.text.empty() && isSpace(line.text.back())) clip_.dialect.trailingSpaces = true;
   }
 
   void readFrame(const Line& maskLine, int64_t headerFrames) {
     int frame = clip_.frames;
-    appendFrame();
+    clip_.resize(frame + 1);
     readMask(maskLine, frame);
     std::optional<Line> valueLine = cursor_.nextContent();
     if (!valueLine) {
@@ -301,7 +285,7 @@ class FapParser {
                          "expected mask entry 0 or 1 for FAP " + std::to_string(fap) + ", found " +
                              quoted(entry));
       }
-      clip_.mask[Clip::index(frame, fap)] = entry == "1" ? 1 : 0;
+      clip_.setMasked(frame, fap, entry == "1");
     }
   }
 
@@ -323,15 +307,19 @@ class FapParser {
     readFrameNumber(line, frame, headerFrames);
     requireValueCount(line, frame);
     size_t next = 1;
+    VisemeFields viseme{};
+    ExpressionFields expression{};
     for (int fap = 1; fap <= kFapCount; ++fap) {
       if (!clip_.masked(frame, fap)) continue;
-      float* fields = fap == 1   ? clip_.viseme[frame].data()
-                      : fap == 2 ? clip_.expression[frame].data()
+      float* fields = fap == 1   ? viseme.data()
+                      : fap == 2 ? expression.data()
                                  : &clip_.value(frame, fap);
       for (int field = 0; field < fapFieldCount(fap); ++field) {
         fields[field] = readNumber(line, tokens_[next++], fap, field);
       }
     }
+    clip_.setViseme(frame, viseme);
+    clip_.setExpression(frame, expression);
   }
 
   void requireValueCount(const Line& line, int frame) {

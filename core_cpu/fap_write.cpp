@@ -43,8 +43,8 @@ void appendRounded(std::string& out, float value, int frame, int fap) {
 void requireWritable(const Clip& clip) {
   auto frames = static_cast<size_t>(clip.frames);
   if (clip.frames < 0 || clip.values.size() != frames * kFapCount ||
-      clip.mask.size() != frames * kFapCount || clip.viseme.size() != frames ||
-      clip.expression.size() != frames) {
+      clip.mask.size() != frames * kFapCount || clip.visemes.endFrame() > clip.frames ||
+      clip.expressions.endFrame() > clip.frames) {
     throw std::invalid_argument("formatFap: clip arrays do not match its frame count");
   }
   if (!std::isfinite(clip.fps) || clip.fps <= 0) {
@@ -58,10 +58,12 @@ void appendFrame(std::string& out, const Clip& clip, int f) {
     out += fap < kFapCount ? ' ' : '\n';
   }
   out += std::to_string(f);
+  const VisemeFields viseme = clip.viseme(f);
+  const ExpressionFields expression = clip.expression(f);
   for (int fap = 1; fap <= kFapCount; ++fap) {
     if (!clip.masked(f, fap)) continue;
-    const float* fields = fap == 1   ? clip.viseme[f].data()
-                          : fap == 2 ? clip.expression[f].data()
+    const float* fields = fap == 1   ? viseme.data()
+                          : fap == 2 ? expression.data()
                                      : &clip.values[Clip::index(f, fap)];
     for (int field = 0; field < fapFieldCount(fap); ++field) {
       out += ' ';

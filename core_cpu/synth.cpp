@@ -252,9 +252,9 @@ void storeFap(Curves& c, Clip& clip, int fap, const Limit& limit,
   for (int f = 0; f < c.frames(); ++f) {
     const double v = std::round(std::clamp(c.at(f, fap), limit.lo, limit.hi)) + 0.0;
     clip.value(f, fap) = static_cast<float>(v);
-    clip.mask[Clip::index(f, fap)] = maskedFrames.empty() ? 1 : 0;
+    clip.setMasked(f, fap, maskedFrames.empty());
   }
-  for (int f : maskedFrames) clip.mask[Clip::index(f, fap)] = 1;
+  for (int f : maskedFrames) clip.setMasked(f, fap, true);
 }
 
 // Stores every animated FAP and its partner; eyelids are masked in only on blink frames when

@@ -47,10 +47,10 @@ void expectSameClip(const Clip& original, const Clip& reread) {
       }
     }
     for (int i = 0; i < kVisemeFields && original.masked(f, 1); ++i) {
-      EXPECT_EQ(reread.viseme[f][i], std::round(original.viseme[f][i])) << "frame " << f;
+      EXPECT_EQ(reread.viseme(f)[i], std::round(original.viseme(f)[i])) << "frame " << f;
     }
     for (int i = 0; i < kExpressionFields && original.masked(f, 2); ++i) {
-      EXPECT_EQ(reread.expression[f][i], std::round(original.expression[f][i])) << "frame " << f;
+      EXPECT_EQ(reread.expression(f)[i], std::round(original.expression(f)[i])) << "frame " << f;
     }
   }
 }
@@ -138,9 +138,9 @@ TEST(FapDialect, CommentsAndCrlfAndHighLevelFapFieldsAreRead) {
   EXPECT_TRUE(clip.dialect.crlf);
   EXPECT_EQ(clip.frames, 50);
   ASSERT_TRUE(clip.masked(10, 1));
-  EXPECT_EQ(clip.viseme[10], (std::array<float, kVisemeFields>{3, 7, 40, 0}));
+  EXPECT_EQ(clip.viseme(10), (VisemeFields{3, 7, 40, 0}));
   ASSERT_TRUE(clip.masked(30, 2));
-  EXPECT_EQ(clip.expression[30], (std::array<float, kExpressionFields>{2, 40, 5, 10, 0, 0}));
+  EXPECT_EQ(clip.expression(30), (ExpressionFields{2, 40, 5, 10, 0, 0}));
   EXPECT_FALSE(clip.masked(0, 1));
   EXPECT_FALSE(clip.masked(0, 2));
 }
@@ -198,12 +198,9 @@ TEST(FapContent, HoldingUsesTheLastMaskedInValueNotZero) {
 Clip smallClip() {
   Clip clip;
   clip.resize(2);
-  clip.mask[Clip::index(0, 1)] = 1;
-  clip.mask[Clip::index(0, 2)] = 1;
-  clip.mask[Clip::index(0, 3)] = 1;
-  clip.mask[Clip::index(0, 4)] = 1;
-  clip.viseme[0] = {2.5f, -2.5f, 0.5f, -0.4f};
-  clip.expression[0] = {1, 2, 3, 4, 5, 6};
+  for (int fap = 1; fap <= 4; ++fap) clip.setMasked(0, fap, true);
+  clip.setViseme(0, {2.5f, -2.5f, 0.5f, -0.4f});
+  clip.setExpression(0, {1, 2, 3, 4, 5, 6});
   clip.value(0, 3) = 2.5f;
   clip.value(0, 4) = 0.0f;  // a masked-in zero must stay masked in
   return clip;

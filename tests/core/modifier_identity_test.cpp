@@ -27,8 +27,8 @@ void expectSameExceptAffectedValues(const Clip& in, const Clip& out, const std::
   EXPECT_EQ(out.name, in.name) << what;
   EXPECT_EQ(out.version, in.version) << what;
   EXPECT_EQ(out.mask, in.mask) << what;
-  EXPECT_EQ(out.viseme, in.viseme) << what;
-  EXPECT_EQ(out.expression, in.expression) << what;
+  EXPECT_EQ(out.visemes, in.visemes) << what;
+  EXPECT_EQ(out.expressions, in.expressions) << what;
   for (const FapInfo& info : fapTable()) {
     if (info.affected) continue;
     for (int f = 0; f < in.frames; ++f) {

@@ -91,7 +91,7 @@ inline Clip mirroredLeftToRight(Clip clip) {
     if (info.side != Side::kLeft) continue;
     for (int f = 0; f < clip.frames; ++f) {
       clip.value(f, info.mirror) = clip.value(f, info.number);
-      clip.mask[Clip::index(f, info.mirror)] = clip.mask[Clip::index(f, info.number)];
+      clip.setMasked(f, info.mirror, clip.masked(f, info.number));
     }
   }
   return clip;

@@ -118,7 +118,7 @@ TEST_F(PlotTest, DrawsOnlyWhereMaskedIn) {
   clip.resize(100);
   for (int f = 0; f < 100; ++f) {
     clip.value(f, 3) = static_cast<float>(f % 10 * 20);
-    clip.mask[Clip::index(f, 3)] = f < 50 ? 1 : 0;
+    clip.setMasked(f, 3, f < 50);
   }
   holdMaskedOut(clip);
   const std::string path = dir_ + "/gap.png";

@@ -20,7 +20,7 @@ TEST(Ranges, DeriveUsesMaskedInValuesOnly) {
   const float jaw[] = {5, -3, 100, 7};
   for (int f = 0; f < 4; ++f) {
     clip.value(f, kOpenJaw) = jaw[f];
-    clip.mask[Clip::index(f, kOpenJaw)] = f != 2;  // the 100 is masked out
+    clip.setMasked(f, kOpenJaw, f != 2);  // the 100 is masked out
   }
   const Ranges r = deriveRanges({clip});
   ASSERT_TRUE(r.range[kOpenJaw - 1].has_value());

@@ -28,7 +28,9 @@ uint64_t fingerprint(const std::vector<Clip>& clips) {
   auto mix = [&h](uint64_t byte) { h = (h ^ byte) * 0x100000001b3ull; };
   for (const Clip& clip : clips) {
     for (unsigned char ch : clip.name) mix(ch);
-    for (uint8_t m : clip.mask) mix(m);
+    for (int f = 0; f < clip.frames; ++f) {
+      for (int fap = 1; fap <= kFapCount; ++fap) mix(clip.masked(f, fap) ? 1 : 0);
+    }
     for (float v : clip.values) {
       const auto bits = static_cast<uint32_t>(static_cast<int32_t>(v));
       for (int shift = 0; shift < 32; shift += 8) mix((bits >> shift) & 0xff);

@@ -114,8 +114,8 @@ TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
     const Clip& in = clips[jobs[j].clip];
     const Clip& o = out.at(j);
     EXPECT_EQ(o.mask, in.mask);
-    EXPECT_EQ(o.viseme, in.viseme);
-    EXPECT_EQ(o.expression, in.expression);
+    EXPECT_EQ(o.visemes, in.visemes);
+    EXPECT_EQ(o.expressions, in.expressions);
     EXPECT_EQ(o.frames, in.frames);
     EXPECT_EQ(o.fps, in.fps);
     if (jobs[j].effort.neutral()) {
