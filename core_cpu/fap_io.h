@@ -1,6 +1,7 @@
 #pragma once
 // Reading every FAP text dialect seen in the wild, and writing the one every reader accepts.
 // docs/fap-format.md describes both.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -9,15 +10,24 @@
 
 namespace facemote {
 
-// readFap refuses larger files: the real clips are ~40 KB, and a parsed clip takes about twice
-// its text in memory.
+// readFap refuses larger files (parseFap larger texts): the real clips are ~40 KB.
 inline constexpr std::int64_t kMaxFapFileBytes = std::int64_t{1} << 30;
+// The longest line read, '\n' not counted: far beyond the longest useful one (a value line of 77
+// numbers is under 10 KB even with every number at kMaxFapTokenBytes), and what the reader
+// buffers at most, so a file of one endless line is refused having read 128 KiB.
+inline constexpr std::size_t kMaxFapLineBytes = 64 * 1024;
+// The longest number (value, fps, count, frame number) and version read. The writer's longest
+// is 40 (-FLT_MAX as an integer).
+inline constexpr std::size_t kMaxFapTokenBytes = 128;
+// The longest header name read (a path: PATH_MAX).
+inline constexpr std::size_t kMaxFapNameBytes = 4096;
 
 // Parses FAP text. `source` names the input in errors ("beg.fap:14: ..."). Throws InputError on
 // any malformed input; never allocates more than the text can justify. Masked-out values are
 // filled by holdMaskedOut().
 Clip parseFap(std::string_view text, const std::string& source);
-// Reads and parses a file (size-limited; see docs/fap-format.md). Throws InputError.
+// Reads and parses a file line by line through a bounded buffer, with parseFap's parser: memory
+// is the clip's, not the file's (limits: docs/fap-format.md). Throws InputError.
 Clip readFap(const std::string& path);
 
 // The portable dialect: one-token name, 68-entry masks, integer values rounded half away from

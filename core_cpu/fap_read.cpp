@@ -1,44 +1,25 @@
-// Reading every FAP text dialect seen in the wild (docs/fap-format.md).
-#include "fap_io.h"
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
+// Reading every FAP text dialect seen in the wild (docs/fap-format.md), line by line.
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <optional>
-#include <stdexcept>
-#include <system_error>
 #include <vector>
 
 #include "error.h"
+#include "fap_io.h"
+#include "fap_lines.h"
 
 namespace facemote {
 namespace {
 
+using fap_text::hexByte;
+using fap_text::isSpace;
+using fap_text::Line;
+using fap_text::trim;
+
 constexpr int kGretaMaskWidth = kFapCount + 1;
-
-// One line of the text without its terminator, with its 1-based number.
-struct Line {
-  std::string_view text;
-  int number = 0;
-};
-
-bool isSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
-  return s;
-}
 
 // Splits on whitespace into `out` (reused across lines so parsing a frame does not allocate).
 void splitTokens(std::string_view s, std::vector<std::string_view>& out) {
@@ -50,12 +31,6 @@ void splitTokens(std::string_view s, std::vector<std::string_view>& out) {
     while (i < s.size() && !isSpace(s[i])) ++i;
     if (i > start) out.push_back(s.substr(start, i - start));
   }
-}
-
-std::string hexByte(unsigned char c) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "0x%02x", c);
-  return buf;
 }
 
 // A token as an error message shows it: quoted, shortened, non-ASCII bytes escaped.
@@ -77,9 +52,11 @@ std::string_view withoutPlus(std::string_view token) {
   return token;
 }
 
-// The whole token as a T (double or int64_t); nullopt unless all of it is a T in range.
+// The whole token as a T (double or int64_t); nullopt unless all of it is a T in range, in at
+// most kMaxFapTokenBytes.
 template <typename T>
 std::optional<T> parseWhole(std::string_view token) {
+  if (token.size() > kMaxFapTokenBytes) return std::nullopt;
   token = withoutPlus(token);
   T value{};
   auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
@@ -109,64 +86,11 @@ bool looksDecimal(std::string_view token) {
   return token.find_first_of(".eE") != std::string_view::npos;
 }
 
-// Rejects NUL and other control bytes up front, so later messages only ever show text. Bytes
-// >= 0x80 pass: a name may be UTF-8 or a Windows code page.
-void requireText(std::string_view text, const std::string& source) {
-  int line = 1;
-  for (char ch : text) {
-    auto c = static_cast<unsigned char>(ch);
-    if (c == '\n') {
-      ++line;
-    } else if ((c < 0x20 && !isSpace(ch)) || c == 0x7f) {
-      throw InputError(source, line, "expected text, found byte " + hexByte(c) + " (binary data?)");
-    }
-  }
+// The most frames a text of `bytes` can hold: a frame is a 68-entry mask line ("0 0 ... 0\n", 136
+// bytes) plus a value line of at least two bytes.
+int64_t maxFramesIn(int64_t bytes) {
+  return bytes / (2 * kFapCount);
 }
-
-// The most frames `text` can hold: a frame is a 68-entry mask line ("0 0 ... 0\n", 136 bytes)
-// plus a value line of at least two bytes.
-int64_t maxFramesIn(std::string_view text) {
-  return static_cast<int64_t>(text.size() / (2 * kFapCount));
-}
-
-// Walks the text line by line, skipping blank and '#' lines and noting line endings and comments.
-class LineCursor {
- public:
-  LineCursor(std::string_view text, Dialect& dialect) : rest_(text), dialect_(dialect) {}
-
-  // The next line that is neither blank nor a comment; nullopt at the end of the text.
-  std::optional<Line> nextContent() {
-    while (!rest_.empty()) {
-      Line line = take();
-      std::string_view content = trim(line.text);
-      if (content.empty()) continue;
-      if (content.front() == '#') {
-        dialect_.comments = true;
-        continue;
-      }
-      return line;
-    }
-    return std::nullopt;
-  }
-  // Number of the last line taken (the last line of the file once nextContent() ran out).
-  int lastLine() const { return number_; }
-
- private:
-  Line take() {
-    size_t end = rest_.find('\n');
-    std::string_view raw = rest_.substr(0, end);
-    rest_ = end == std::string_view::npos ? std::string_view() : rest_.substr(end + 1);
-    if (!raw.empty() && raw.back() == '\r') {
-      dialect_.crlf = dialect_.crlf || end != std::string_view::npos;
-      raw.remove_suffix(1);
-    }
-    return {raw, ++number_};
-  }
-
-  std::string_view rest_;
-  Dialect& dialect_;
-  int number_ = 0;
-};
 
 struct Header {
   std::string version;
@@ -207,25 +131,46 @@ Header parseHeader(const Line& line, const std::string& source) {
   return header;
 }
 
+// The version and the name are bounded, so everything read can be written back within the
+// reader's limits (the writer's header line is at most ~4.3 KB).
+void requireBoundedHeader(const Header& header, const Line& line, const std::string& source) {
+  if (header.version.size() > kMaxFapTokenBytes) {
+    throw InputError(source, line.number,
+                     "expected a version of at most " + std::to_string(kMaxFapTokenBytes) +
+                         " bytes, found " + std::to_string(header.version.size()));
+  }
+  if (header.name.size() > kMaxFapNameBytes) {
+    throw InputError(source, line.number,
+                     "expected a name of at most " + std::to_string(kMaxFapNameBytes) +
+                         " bytes, found " + std::to_string(header.name.size()));
+  }
+}
+
 // Parses the frames after the header into a Clip. One instance per parse.
 class FapParser {
  public:
   FapParser(std::string_view text, const std::string& source)
-      : text_(text), source_(source), cursor_(text, clip_.dialect) {}
+      : source_(source),
+        bytes_(static_cast<int64_t>(text.size())),
+        cursor_(text, source, clip_.dialect) {}
+  FapParser(fap_text::FapFile& file, const std::string& source)
+      : source_(source), bytes_(file.size()), cursor_(file, source, clip_.dialect) {}
 
   Clip parse() {
     std::optional<Line> headerLine = cursor_.nextContent();
     if (!headerLine) {
-      throw InputError(source_, 0,
-                       std::string("expected a header \"version name fps nframes\", found ") +
-                           (text_.empty() ? "an empty file" : "only blank or comment lines"));
+      throw InputError(
+          source_, 0,
+          std::string("expected a header \"version name fps nframes\", found ") +
+              (cursor_.lastLine() == 0 ? "an empty file" : "only blank or comment lines"));
     }
     Header header = parseHeader(*headerLine, source_);
+    requireBoundedHeader(header, *headerLine, source_);
     clip_.version = header.version;
     clip_.name = header.name;
     clip_.fps = header.fps;
     // The text, not the header, bounds what is reserved: a header may claim 10^12 frames.
-    clip_.reserve(static_cast<int>(std::min(header.frames, maxFramesIn(text_))));
+    clip_.reserve(static_cast<int>(std::min(header.frames, maxFramesIn(bytes_))));
     while (std::optional<Line> maskLine = cursor_.nextContent()) {
       if (clip_.frames >= header.frames) {
         throw InputError(source_, maskLine->number,
@@ -346,76 +291,39 @@ class FapParser {
     if (!value) {
       std::string what = "FAP " + std::to_string(fap) + " (" + std::string(fapInfo(fap).name) + ")";
       if (fap <= 2) what += " field " + std::to_string(field + 1);
+      const bool tooLong = token.size() > kMaxFapTokenBytes;
       throw InputError(source_, line.number,
-                       "expected a finite number for " + what + ", found " + quoted(token));
+                       "expected a finite number" +
+                           (tooLong ? " of at most " + std::to_string(kMaxFapTokenBytes) + " bytes"
+                                    : std::string()) +
+                           " for " + what + ", found " +
+                           (tooLong ? std::to_string(token.size()) + " bytes" : quoted(token)));
     }
     if (looksDecimal(token)) clip_.dialect.decimals = true;
     return *value;
   }
 
-  std::string_view text_;
   const std::string& source_;
+  int64_t bytes_;  // the text's size, which bounds what is reserved
   Clip clip_;
-  LineCursor cursor_;
+  fap_text::LineCursor cursor_;
   std::vector<std::string_view> tokens_;
 };
-
-std::string errnoText(int err) {
-  return std::error_code(err, std::generic_category()).message();
-}
-
-// Closes a descriptor on every path out of readTextFile.
-struct FdCloser {
-  int fd;
-  ~FdCloser() { ::close(fd); }
-};
-
-// The whole file, refusing non-regular files (a FIFO would hang) and files over the limit.
-std::string readTextFile(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw InputError(path, 0, "cannot open: " + errnoText(errno));
-  FdCloser closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) throw InputError(path, 0, "cannot stat: " + errnoText(errno));
-  if (!S_ISREG(st.st_mode)) {
-    throw InputError(path, 0,
-                     S_ISDIR(st.st_mode) ? "expected a regular file, found a directory"
-                                         : "expected a regular file, found a device, "
-                                           "FIFO or socket");
-  }
-  auto tooLarge = [&](const std::string& found) {
-    return InputError(path, 0,
-                      "expected a FAP file of at most " + std::to_string(kMaxFapFileBytes) +
-                          " bytes, found " + found);
-  };
-  if (st.st_size > kMaxFapFileBytes) throw tooLarge(std::to_string(st.st_size) + " bytes");
-  std::string text;
-  text.reserve(static_cast<size_t>(st.st_size));
-  char buf[1 << 16];
-  for (;;) {
-    ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(path, 0, "cannot read: " + errnoText(errno));
-    if (n == 0) break;
-    // The file may grow while it is read; the limit holds for what is actually read.
-    if (static_cast<int64_t>(text.size()) + n > kMaxFapFileBytes)
-      throw tooLarge("more (it grew while read)");
-    text.append(buf, static_cast<size_t>(n));
-  }
-  return text;
-}
 
 }  // namespace
 
 Clip parseFap(std::string_view text, const std::string& source) {
-  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
-  if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
-  requireText(text, source);
+  if (text.size() > static_cast<size_t>(kMaxFapFileBytes)) {
+    throw InputError(source, 0,
+                     "expected a FAP text of at most " + std::to_string(kMaxFapFileBytes) +
+                         " bytes, found " + std::to_string(text.size()) + " bytes");
+  }
   return FapParser(text, source).parse();
 }
 
 Clip readFap(const std::string& path) {
-  return parseFap(readTextFile(path), path);
+  fap_text::FapFile file(path);
+  return FapParser(file, path).parse();
 }
 
 }  // namespace facemote

@@ -13,13 +13,22 @@ bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
-// Replaces whitespace and control bytes so the token reads back as one token.
+// `s` as one token the reader reads back unchanged: each whitespace or control byte, and each
+// UTF-8 byte-order mark (which the reader refuses past the file's first bytes), becomes '_'.
 std::string oneToken(std::string_view s, std::string_view fallback) {
-  std::string out(s.empty() ? fallback : s);
-  for (char& c : out) {
-    if (isSpace(c) || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '_';
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (s.substr(i, kUtf8Bom.size()) == kUtf8Bom) {
+      out += '_';
+      i += kUtf8Bom.size() - 1;
+    } else {
+      out += isSpace(s[i]) || c < 0x20 || c == 0x7f ? '_' : s[i];
+    }
   }
-  return out;
+  return out.empty() ? std::string(fallback) : out;
 }
 
 void appendShortest(std::string& out, double value) {
@@ -50,6 +59,9 @@ void requireWritable(const Clip& clip) {
   if (!std::isfinite(clip.fps) || clip.fps <= 0) {
     throw std::invalid_argument("formatFap: fps must be finite and > 0");
   }
+  if (clip.version.size() > kMaxFapTokenBytes || clip.name.size() > kMaxFapNameBytes) {
+    throw std::invalid_argument("formatFap: version or name longer than the reader reads");
+  }
 }
 
 void appendFrame(std::string& out, const Clip& clip, int f) {
@@ -77,7 +89,9 @@ void appendFrame(std::string& out, const Clip& clip, int f) {
 
 std::string formatFap(const Clip& clip) {
   requireWritable(clip);
-  std::string out = oneToken(clip.version, "2.1") + ' ' + oneToken(clip.name, "facemote") + ' ';
+  std::string out = oneToken(clip.version, "2.1");
+  if (out.front() == '#') out.front() = '_';  // a header line starting with '#' is a comment
+  out += ' ' + oneToken(clip.name, "facemote") + ' ';
   appendShortest(out, clip.fps);
   out += ' ' + std::to_string(clip.frames) + '\n';
   out.reserve(out.size() + static_cast<size_t>(clip.frames) * (2 * kFapCount + 256));

@@ -103,6 +103,39 @@ TEST(FapBadInput, BinaryBytes) {
   EXPECT_TRUE(rejects(withLine(validText(), 5, "1 11 \x1b[0m"), "bad.fap:5: ", "byte 0x1b"));
 }
 
+// A byte-order mark is skipped only as the file's first bytes. After a comment line it became the
+// version token, and the writer's file then began with it and failed to read back (issue 8).
+TEST(FapBadInput, AByteOrderMarkAnywhereButTheVeryStart) {
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string phrase = "expected text, found a UTF-8 byte-order mark (EF BB BF)";
+  EXPECT_TRUE(rejects("# exported\n" + bom + validText(), "bad.fap:2: ", phrase));
+  EXPECT_TRUE(rejects("# exported\n" + bom + " " + validText(), "bad.fap:2: ", phrase));
+  EXPECT_TRUE(rejects(bom + bom + validText(), "bad.fap:1: ", phrase));
+  EXPECT_TRUE(rejects(withLine(validText(), 1, "2.1 a" + bom + "b 25 3"), "bad.fap:1: ", phrase));
+  EXPECT_TRUE(rejects(withLine(validText(), 5, "1 11 " + bom + "21"), "bad.fap:5: ", phrase));
+  EXPECT_EQ(parseFap(bom + validText(), "good.fap").frames, 3);
+}
+
+// Numbers and the version are at most kMaxFapTokenBytes, the name kMaxFapNameBytes: what is read
+// can always be written back within the reader's limits.
+TEST(FapBadInput, NumbersVersionsAndNamesOverTheirBounds) {
+  const std::string value128 = std::string(127, '0') + "7";
+  EXPECT_EQ(parseFap(withLine(validText(), 3, "0 " + value128 + " 20"), "good.fap").value(0, 3),
+            7.0f);
+  EXPECT_TRUE(rejects(withLine(validText(), 3, "0 0" + value128 + " 20"), "bad.fap:3: ",
+                      "expected a finite number of at most 128 bytes for FAP 3 (open_jaw), found "
+                      "129 bytes"));
+  EXPECT_TRUE(rejects(withLine(validText(), 1, "2.1 test 0" + value128 + " 3"),
+                      "bad.fap:1: ", "expected fps as a finite number > 0"));
+  EXPECT_TRUE(rejects(withLine(validText(), 1, std::string(129, 'v') + " test 25 3"),
+                      "bad.fap:1: ", "expected a version of at most 128 bytes, found 129"));
+  const std::string name4096 = "n" + std::string(4094, ' ') + "e";
+  EXPECT_EQ(parseFap(withLine(validText(), 1, "2.1 " + name4096 + " 25 3"), "good.fap").name,
+            name4096);
+  EXPECT_TRUE(rejects(withLine(validText(), 1, "2.1 " + name4096 + "e 25 3"),
+                      "bad.fap:1: ", "expected a name of at most 4096 bytes, found 4097"));
+}
+
 TEST(FapBadInput, HeaderWithMissingFields) {
   EXPECT_TRUE(rejects(
       withLine(validText(), 1, "2.1 25 3"),

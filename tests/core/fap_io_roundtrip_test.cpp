@@ -234,6 +234,36 @@ TEST(FapWrite, HeaderNameIsOneTokenAndFpsReadsBackExactly) {
   EXPECT_EQ(parseFap(formatFap(clip), "written").name, "facemote");
 }
 
+// UTF-8, a Windows code page byte and whitespace other than spaces in the header: the version
+// and every byte of the name but whitespace come back as read, and writing again changes nothing.
+TEST(FapRoundTrip, OddBytesInNamesAndVersionsSurvive) {
+  const std::string text =
+      "\xC3\xA9t\xE9 caf\xC3\xA9\tn\x0bo\x0c\xFF\xFE 25 1\n" + maskWithFap3(true) + "0 5\n";
+  const Clip clip = parseFap(text, "odd.fap");
+  EXPECT_EQ(clip.version, "\xC3\xA9t\xE9");
+  EXPECT_EQ(clip.name, "caf\xC3\xA9\tn\x0bo\x0c\xFF\xFE");
+  const std::string written = formatFap(clip);
+  const Clip reread = parseFap(written, "written");
+  EXPECT_EQ(reread.version, clip.version);
+  EXPECT_EQ(reread.name, "caf\xC3\xA9_n_o_\xFF\xFE");
+  EXPECT_EQ(formatFap(reread), written);
+}
+
+// A clip made in memory may hold what the reader refuses (a byte-order mark, a version starting
+// with '#', which would make the header a comment): the writer still writes a readable file.
+TEST(FapWrite, NamesAndVersionsTheReaderWouldRefuseAreWrittenReadably) {
+  Clip clip = smallClip();
+  clip.version = "#2";
+  clip.name =
+      "a\xEF\xBB\xBF"
+      "b\xEF\xBB";
+  const Clip reread = parseFap(formatFap(clip), "written");
+  EXPECT_EQ(reread.version, "_2");
+  EXPECT_EQ(reread.name, "a_b\xEF\xBB");
+  clip.name = std::string(kMaxFapNameBytes + 1, 'n');
+  EXPECT_THROW(formatFap(clip), std::invalid_argument);
+}
+
 TEST(FapWrite, RefusesAClipItCannotWriteFaithfully) {
   Clip clip = smallClip();
   clip.value(0, 3) = std::nanf("");
