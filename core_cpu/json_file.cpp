@@ -66,7 +66,8 @@ void JsonPath::requireObject(const nlohmann::json& value) const {
 void JsonPath::onlyKeys(const nlohmann::json& object,
                         std::initializer_list<const char*> allowed) const {
   requireObject(object);
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();  // clang 14 cannot capture a structured binding
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
       (*this / key).fail("unknown key");
     }
