@@ -75,11 +75,14 @@ std::optional<int64_t> parseCount(std::string_view token) {
   return value && *value >= 0 ? value : std::nullopt;
 }
 
-// A value as a float: finite and within float range, else nullopt.
+// A value as a float: one that rounds to a finite float, else nullopt. Below FLT_MAX + half an
+// ulp (2^103) a double rounds to FLT_MAX, so "3.4028235e38", FLT_MAX printed to 8 digits as
+// float writers do, reads as FLT_MAX; from there on it rounds to infinity.
 std::optional<float> parseValue(std::string_view token) {
+  constexpr double kMax = std::numeric_limits<float>::max();
   std::optional<double> value = parseFinite(token);
-  if (!value || std::fabs(*value) > std::numeric_limits<float>::max()) return std::nullopt;
-  return static_cast<float>(*value);
+  if (!value || std::fabs(*value) >= kMax + 0x1p103) return std::nullopt;
+  return static_cast<float>(std::clamp(*value, -kMax, kMax));  // the rounding, done explicitly
 }
 
 bool looksDecimal(std::string_view token) {

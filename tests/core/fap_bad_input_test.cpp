@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -207,6 +209,19 @@ TEST(FapBadInput, NanInfinityAndOverflowValues) {
     EXPECT_TRUE(
         rejects(withLine(validText(), 3, "0 10 " + v), "bad.fap:3: ",
                 "expected a finite number for FAP 19 (close_t_l_eyelid), found \"" + v + "\""));
+  }
+}
+
+// A value is refused only when it rounds to an infinite float: FLT_MAX as float writers print it
+// (8 digits, slightly above FLT_MAX as a double) reads as FLT_MAX.
+TEST(FapBadInput, ValuesRoundingToAFiniteFloatAreReadAndOthersRefused) {
+  for (std::string v : {"3.4028235e38", "-3.4028235e38", "3.40282356e38"}) {
+    const Clip clip = parseFap(withLine(validText(), 3, "0 " + v + " 20"), "good.fap");
+    EXPECT_EQ(std::fabs(clip.value(0, 3)), std::numeric_limits<float>::max()) << v;
+  }
+  for (std::string v : {"3.4028236e38", "-3.4028236e38", "3.402823567797337e38"}) {
+    EXPECT_TRUE(rejects(withLine(validText(), 3, "0 " + v + " 20"), "bad.fap:3: ",
+                        "expected a finite number for FAP 3 (open_jaw), found \"" + v + "\""));
   }
 }
 
