@@ -15,3 +15,11 @@ target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA=
 add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)
 # No skip code: CI has lavapipe, so a missing Vulkan device fails the smoke run like any test.
 set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
+
+# build/bench/facemote_bench_memory: bytes per frame of reading a clip and of applying to it (CPU
+# and Vulkan), as peak RSS growth over frames, each measurement in a fresh process. It reports,
+# never asserts; bench.memory_smoke runs it tiny to check that it works.
+add_executable(facemote_bench_memory memory_bench.cpp "${PROJECT_SOURCE_DIR}/cli/backend_choice.cpp")
+target_include_directories(facemote_bench_memory PRIVATE "${PROJECT_SOURCE_DIR}/cli")
+target_link_libraries(facemote_bench_memory PRIVATE facemote_vulkan facemote_core)
+add_test(NAME bench.memory_smoke COMMAND facemote_bench_memory --frames 1000,2000)
