@@ -15,6 +15,16 @@ if(FACEMOTE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets in tests/fuzz, everything instrumented for them (the fuzz preset).
+option(FACEMOTE_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
+if(FACEMOTE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FACEMOTE_FUZZ needs clang's libFuzzer: configure with --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Shared test data lives beside the checkout (../shared); tests read it there, never a copy.
 set(FACEMOTE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data/fap" CACHE PATH "Shared FAP test data")

@@ -24,6 +24,10 @@ if(vulkan_tests)
   gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
 endif()
 
+if(FACEMOTE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # CLI tests: each tests/cli/*.sh runs build/facemote and checks outputs and exit codes.
 file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
 foreach(script ${cli_tests})

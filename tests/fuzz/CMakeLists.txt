@@ -1,0 +1,7 @@
+# libFuzzer targets (FACEMOTE_FUZZ, clang only: the fuzz preset, build-fuzz/). scripts/fuzz.sh
+# builds and runs them on their seed corpora; docs/fuzzing.md says what each checks.
+foreach(target fap_roundtrip json)
+  add_executable(facemote_fuzz_${target} ${target}_fuzz.cpp)
+  target_link_libraries(facemote_fuzz_${target} PRIVATE facemote_core)
+  target_link_options(facemote_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
