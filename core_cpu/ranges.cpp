@@ -14,7 +14,7 @@ using nlohmann::json;
 namespace {
 
 std::pair<double, double> parseRange(const json& value, const JsonPath& at) {
-  if (!value.is_array() || value.size() != 2) at.fail("expected [lo, hi], found " + value.dump());
+  if (!value.is_array() || value.size() != 2) at.fail("expected [lo, hi], found " + excerpt(value));
   const double lo = (at / "0").number(value[0]);
   const double hi = (at / "1").number(value[1]);
   if (lo > hi) at.fail("lo " + std::to_string(lo) + " is above hi " + std::to_string(hi));
