@@ -20,13 +20,14 @@ constexpr std::array<const char*, kElementCount> kElementNames{
     "indirect", "direct", "light", "strong", "sustained", "quick", "free", "bound"};
 constexpr double kWeightSumTolerance = 1e-6;
 
-ElementRow parseRow(const json& value, const JsonPath& at) {
+ElementRow parseRow(const json& value, const JsonPath& at, double lo, double hi) {
   if (!value.is_array()) at.fail("expected 8 numbers, found " + std::string(value.type_name()));
   if (value.size() != kElementCount) {
     at.fail("expected 8 numbers, found " + std::to_string(value.size()));
   }
   ElementRow row{};
-  for (int k = 0; k < kElementCount; ++k) row[k] = (at / std::to_string(k)).number(value[k]);
+  for (int k = 0; k < kElementCount; ++k)
+    row[k] = (at / std::to_string(k)).numberIn(value[k], lo, hi);
   return row;
 }
 
@@ -60,8 +61,8 @@ void parsePrimary(const json& doc, const JsonPath& root, Tables& tables) {
     const std::string name(fapInfo(primaryFap(i)).name);
     const json& row = at.member(primaries, name);
     (at / name).onlyKeys(row, {"a", "b"});
-    tables.a[i] = parseRow((at / name).member(row, "a"), at / name / "a");
-    tables.b[i] = parseRow((at / name).member(row, "b"), at / name / "b");
+    tables.a[i] = parseRow((at / name).member(row, "a"), at / name / "a", 0, kMaxSlope);
+    tables.b[i] = parseRow((at / name).member(row, "b"), at / name / "b", -kMaxOffset, kMaxOffset);
   }
 }
 
@@ -114,33 +115,27 @@ void parseSecondary(const json& doc, const JsonPath& root, Tables& tables) {
 
 double boundedConstant(const json& doc, const JsonPath& root, const char* key, double lo,
                        double hi) {
-  const double v = (root / key).number(root.member(doc, key));
-  if (v < lo || v > hi) {
-    (root / key)
-        .fail("expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-              "], found " + std::to_string(v));
-  }
-  return v;
+  return (root / key).numberIn(root.member(doc, key), lo, hi);
 }
 
 double phase(const json& phases, const JsonPath& at, const char* key) {
-  return std::numbers::pi * (at / key).number(at.member(phases, key));
+  return std::numbers::pi * (at / key).numberIn(at.member(phases, key), -2, 2);
 }
 
 void parseConstants(const json& doc, const JsonPath& root, Tables& tables) {
   root.onlyKeys(doc, {"version", "eps_i0", "tau0_s", "k_alpha", "k_beta", "sustained_k25",
                       "quick_n_max", "free_amplitude", "free_frequency_hz", "free_phase_pi"});
   root.requireVersion1(doc);
-  constexpr double kBig = 1e6;  // no constant has a meaning this large; keeps work bounded
+  // The ranges of docs/tables.md: each keeps its meaning and the work it sets bounded.
   Constants& c = tables.constants;
   c.epsI0 = boundedConstant(doc, root, "eps_i0", 0, 1);
-  c.tau0S = boundedConstant(doc, root, "tau0_s", 0, 10);
+  c.tau0S = boundedConstant(doc, root, "tau0_s", 0, kMaxTau0S);
   c.kAlpha = boundedConstant(doc, root, "k_alpha", 0, 1);  // keeps alpha >= 0
   c.kBeta = boundedConstant(doc, root, "k_beta", 0, 1);    // keeps beta >= 0
-  c.sustainedK25 = boundedConstant(doc, root, "sustained_k25", 0, 1000);
-  c.quickNMax = boundedConstant(doc, root, "quick_n_max", 1, 100);
-  c.freeAmplitude = boundedConstant(doc, root, "free_amplitude", 0, kBig);
-  c.freeFrequencyHz = boundedConstant(doc, root, "free_frequency_hz", 0, kBig);
+  c.sustainedK25 = boundedConstant(doc, root, "sustained_k25", 0, kMaxSustainedK25);
+  c.quickNMax = boundedConstant(doc, root, "quick_n_max", 1, kMaxQuickNMax);
+  c.freeAmplitude = boundedConstant(doc, root, "free_amplitude", 0, kMaxFreeAmplitude);
+  c.freeFrequencyHz = boundedConstant(doc, root, "free_frequency_hz", 0, kMaxFreeFrequencyHz);
   const JsonPath ph = root / "free_phase_pi";
   const json& phases = root.member(doc, "free_phase_pi");
   ph.onlyKeys(phases, {"brows", "corner_lips", "cheeks"});

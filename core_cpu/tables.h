@@ -11,6 +11,17 @@
 namespace facemote {
 
 using ElementRow = std::array<double, kElementCount>;  // one value per Effort element k
+
+// What a tables file may hold (docs/tables.md): each bound keeps a value meaningful and the work
+// and the values it sets bounded. Slopes A in [0, kMaxSlope], offsets B in [-kMaxOffset,
+// kMaxOffset] FAP units, Free phases in [-2, 2] (multiples of pi).
+inline constexpr double kMaxSlope = 10;
+inline constexpr double kMaxOffset = 1e5;
+inline constexpr double kMaxTau0S = 1;
+inline constexpr double kMaxSustainedK25 = 1000;
+inline constexpr double kMaxQuickNMax = 100;
+inline constexpr double kMaxFreeAmplitude = 4;
+inline constexpr double kMaxFreeFrequencyHz = 25;
 using PrimaryWeights = std::array<double, kPrimaryCount>;
 
 // constants.json. Names as in the file.

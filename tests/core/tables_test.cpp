@@ -179,6 +179,48 @@ TEST(Tables, ConstantsRulesNameFileAndPath) {
   expectRejected("constants.json", [](json& d) { d["version"] = "1"; }, {"version: expected 1"});
 }
 
+// Every constant and function value is bounded (docs/tables.md): the issue-8 values that used to
+// fail mid-run (a slope or a Free phase of 1e308) are refused at load, naming file and path.
+TEST(Tables, EveryValueHasADocumentedRange) {
+  expectRejected("primary.json", [](json& d) { d["primaries"]["open_jaw"]["a"][3] = 1e308; },
+                 {"primaries.open_jaw.a.3: expected a value in [0, 10], found 1e+308"});
+  expectRejected("primary.json", [](json& d) { d["primaries"]["open_jaw"]["a"][3] = -0.5; },
+                 {"primaries.open_jaw.a.3: expected a value in [0, 10]"});
+  expectRejected("primary.json", [](json& d) { d["primaries"]["close_t_l_eyelid"]["b"][0] = 2e5; },
+                 {"primaries.close_t_l_eyelid.b.0: expected a value in [-100000, 100000]"});
+  expectRejected("constants.json", [](json& d) { d["free_phase_pi"]["brows"] = 1e308; },
+                 {"free_phase_pi.brows: expected a value in [-2, 2], found 1e+308"});
+  const std::pair<const char*, double> tooLarge[] = {
+      {"tau0_s", 1.5},       {"sustained_k25", 1001},   {"quick_n_max", 101},
+      {"free_amplitude", 5}, {"free_frequency_hz", 26}, {"eps_i0", 1.5}};
+  for (auto [key, value] : tooLarge) {
+    expectRejected("constants.json", [&](json& d) { d[key] = value; },
+                   {std::string(key) + ": expected a value in ["});
+  }
+  // The bounds themselves are accepted.
+  EXPECT_NO_THROW(loadTables(tablesDirWith("constants.json", [](json& d) {
+    d["tau0_s"] = kMaxTau0S;
+    d["sustained_k25"] = kMaxSustainedK25;
+    d["free_amplitude"] = kMaxFreeAmplitude;
+    d["free_frequency_hz"] = kMaxFreeFrequencyHz;
+    d["free_phase_pi"]["cheeks"] = -2;
+  })));
+}
+
+TEST(Tables, DuplicateKeysAreRefused) {
+  const std::string dir = tablesDirWith("", [](json&) {});
+  const std::string path = (std::filesystem::path(dir) / "constants.json").string();
+  std::string text = json::parse(kDefault_constants_json).dump();
+  text.insert(1, "\"eps_i0\": 0.5, ");
+  std::ofstream(path) << text;
+  try {
+    loadTables(dir);
+    ADD_FAILURE() << "accepted a duplicate key";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": duplicate key \"eps_i0\"");
+  }
+}
+
 TEST(Tables, NotJsonIsNamed) {
   const std::string dir = tablesDirWith("", [](json&) {});
   std::ofstream(std::filesystem::path(dir) / "constants.json") << "{\"version\": 1,";
