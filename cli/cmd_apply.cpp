@@ -16,18 +16,24 @@ namespace {
 struct ApplyArgs {
   std::string input;
   std::string output;
-  std::optional<float> space, weight, time, flow;
+  // As given: parsed by parseEffortValue, as sweep parses its lists, so both say the same.
+  std::optional<std::string> space, weight, time, flow;
   std::string preset;
   ModelOptions model;
   BackendOptions backend;
 };
 
+// `text` parsed as the value of `option`, or `preset`'s value when the option is not given.
+float valueOr(const std::optional<std::string>& text, const char* option, float preset) {
+  return text ? static_cast<float>(parseEffortValue(*text, option)) : preset;
+}
+
 Effort effortFrom(const ApplyArgs& args) {
   Effort e = args.preset.empty() ? Effort{} : presetByName(args.preset);
-  e.space = args.space.value_or(e.space);
-  e.weight = args.weight.value_or(e.weight);
-  e.time = args.time.value_or(e.time);
-  e.flow = args.flow.value_or(e.flow);
+  e.space = valueOr(args.space, "--space", e.space);
+  e.weight = valueOr(args.weight, "--weight", e.weight);
+  e.time = valueOr(args.time, "--time", e.time);
+  e.flow = valueOr(args.flow, "--flow", e.flow);
   validate(e, "parameters");
   return e;
 }

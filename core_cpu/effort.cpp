@@ -1,6 +1,9 @@
 #include "effort.h"
 
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 #include "error.h"
 
@@ -33,6 +36,45 @@ void validate(const Effort& e, const std::string& what) {
       throw InputError(what + ": " + name + " = " + std::to_string(v) + " is outside [-1, 1]");
     }
   }
+}
+
+namespace {
+
+std::string_view trimBlanks(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+// from_chars reports overflow and underflow alike; strtod's result tells them apart (HUGE_VAL,
+// or 0 or a subnormal). `digits` is a whole number that from_chars found out of range.
+bool underflows(std::string_view digits) {
+  const std::string text(digits);
+  errno = 0;
+  const double v = std::strtod(text.c_str(), nullptr);
+  return errno == ERANGE && std::fabs(v) < 1;
+}
+
+}  // namespace
+
+double parseEffortValue(std::string_view item, std::string_view option) {
+  const std::string_view text = trimBlanks(item);
+  const auto fail = [&](const char* why) {
+    return InputError(std::string(option) + ": '" + std::string(text) + "' " + why);
+  };
+  const bool plus = !text.empty() && text.front() == '+';
+  const std::string_view digits = plus ? text.substr(1) : text;  // from_chars takes no '+'
+  if (digits.empty() || (plus && digits.front() == '-')) throw fail("is not a number");  // "+-5"
+  double value = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  const bool whole = end == digits.data() + digits.size();
+  if (ec == std::errc::result_out_of_range && whole) {
+    throw fail(underflows(digits) ? "underflows: no double is that close to 0 (write 0)"
+                                  : "is outside [-1, 1]");
+  }
+  if (ec != std::errc() || !whole || !std::isfinite(value)) throw fail("is not a number");
+  if (value < -1 || value > 1) throw fail("is outside [-1, 1]");
+  return value;
 }
 
 }  // namespace facemote

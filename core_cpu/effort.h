@@ -41,5 +41,10 @@ const std::array<Preset, 4>& presets();
 Effort presetByName(std::string_view name);
 // Throws InputError when a value is outside [-1, 1] or not a number; `what` names the source.
 void validate(const Effort& effort, const std::string& what);
+// One parameter value as given on the command line: a finite number in [-1, 1], surrounding
+// blanks and one leading '+' allowed. Throws InputError naming `option` and the text: "is not a
+// number" (also for "+-5", "nan", "inf"), "underflows" (1e-400: no double is that close to 0),
+// "is outside [-1, 1]" (also 1e400).
+double parseEffortValue(std::string_view text, std::string_view option);
 
 }  // namespace facemote

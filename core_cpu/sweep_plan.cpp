@@ -25,23 +25,6 @@ std::string quoted(std::string_view s) {
   return "'" + std::string(s) + "'";
 }
 
-// A finite number in [-1, 1]; a leading '+' is allowed.
-double parseValue(std::string_view item, std::string_view option) {
-  const std::string_view text = trim(item);
-  std::string_view digits = text;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() ||
-      !std::isfinite(value)) {
-    throw InputError(std::string(option) + ": " + quoted(text) + " is not a number");
-  }
-  if (value < -1 || value > 1) {
-    throw InputError(std::string(option) + ": " + quoted(text) + " is outside [-1, 1]");
-  }
-  return value;
-}
-
 std::vector<std::string_view> split(std::string_view text, char separator) {
   std::vector<std::string_view> parts;
   for (std::size_t start = 0;;) {
@@ -71,8 +54,8 @@ std::vector<float> parseRange(std::string_view text, std::string_view option) {
     throw InputError(std::string(option) + ": expected a,b,c or start:stop:count, got " +
                      quoted(text));
   }
-  const double start = parseValue(parts[0], option);
-  const double stop = parseValue(parts[1], option);
+  const double start = parseEffortValue(parts[0], option);
+  const double stop = parseEffortValue(parts[1], option);
   const std::size_t count = parseCount(parts[2], text, option);
   std::vector<float> values;
   for (std::size_t i = 0; i < count; ++i) {
@@ -102,7 +85,7 @@ std::vector<float> parseValueList(std::string_view text, std::string_view option
     values = parseRange(text, option);
   } else {
     for (std::string_view item : split(text, ','))
-      values.push_back(static_cast<float>(parseValue(item, option)));
+      values.push_back(static_cast<float>(parseEffortValue(item, option)));
   }
   if (values.size() > kMaxListValues) {
     throw InputError(std::string(option) + ": more than " + std::to_string(kMaxListValues) +

@@ -29,7 +29,12 @@ expect_exit 2 "refusing to overwrite" "$bin" apply "$tmp/in.fap" -o "$tmp/link.f
 [ "$(cksum <"$tmp/in.fap")" = "$before" ] || fail "input changed"
 
 expect_exit 2 "outside \[-1, 1\]" "$bin" apply "$clip" -o "$tmp/x.fap" --weight 1.5
-expect_exit 2 "outside \[-1, 1\]" "$bin" apply "$clip" -o "$tmp/x.fap" --flow nan
+expect_exit 2 "--flow: 'nan' is not a number" "$bin" apply "$clip" -o "$tmp/x.fap" --flow nan
+# Parameters are read as sweep reads its lists: the same messages (issue 8).
+expect_exit 2 "--space: '1e-400' underflows" "$bin" apply "$clip" -o "$tmp/x.fap" --space 1e-400
+expect_exit 2 "--time: '+-5' is not a number" "$bin" apply "$clip" -o "$tmp/x.fap" --time +-5
+expect_exit 2 "--time: '+-0.5' is not a number" "$bin" apply "$clip" -o "$tmp/x.fap" --time=+-0.5
+expect_exit 2 "--weight: '1e400' is outside" "$bin" apply "$clip" -o "$tmp/x.fap" --weight 1e400
 expect_exit 2 "unknown preset" "$bin" apply "$clip" -o "$tmp/x.fap" --preset angry
 expect_exit 2 "excludes" "$bin" apply "$clip" -o "$tmp/x.fap" --preset free --time 1
 expect_exit 2 "unknown backend" "$bin" apply "$clip" -o "$tmp/x.fap" --backend abacus

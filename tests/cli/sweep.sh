@@ -111,6 +111,10 @@ expect_exit 2 "contains no .fap files" "$bin" sweep "$tmp/empty" -o "$tmp/none"
 expect_exit 2 "--weight: '2' is outside \[-1, 1\]" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" --weight 2
 expect_exit 2 "--flow: the count in '0:1:0'" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" --flow 0:1:0
 expect_exit 2 "--space: 'x' is not a number" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" --space 0,x
+expect_exit 2 "--space: '1e-400' underflows" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" \
+  --space 0,1e-400
+expect_exit 2 "--flow: '+-0.5' is not a number" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" \
+  --flow=+-0.5:1:3
 expect_exit 2 "--time: expected a,b,c or start:stop:count" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" --time 0:1
 expect_exit 2 "appears twice" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" --time 0.5,0.5
 expect_exit 2 "--preset neutral repeats" "$bin" sweep "$xface/beg.fap" -o "$tmp/none" --preset neutral --space 0,1

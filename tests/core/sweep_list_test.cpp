@@ -44,6 +44,15 @@ TEST(SweepList, BadListsNameTheOptionAndTheText) {
   EXPECT_EQ(errorOf("0.5,"), "--time: '' is not a number");
   EXPECT_EQ(errorOf(""), "--time: '' is not a number");
   EXPECT_EQ(errorOf("0.5x"), "--time: '0.5x' is not a number");
+  EXPECT_EQ(errorOf("+-5"), "--time: '+-5' is not a number");
+  EXPECT_EQ(errorOf("+-0.5"), "--time: '+-0.5' is not a number");  // not read as -0.5
+  EXPECT_EQ(errorOf("++0.5"), "--time: '++0.5' is not a number");
+  EXPECT_EQ(errorOf("1e-400"),
+            "--time: '1e-400' underflows: no double is that close to 0 (write 0)");
+  EXPECT_EQ(errorOf("-1e-999:1:3"),
+            "--time: '-1e-999' underflows: no double is that close to 0 (write 0)");
+  EXPECT_EQ(errorOf("1e400"), "--time: '1e400' is outside [-1, 1]");
+  EXPECT_EQ(parseValueList("1e-300", "--time"), (std::vector<float>{0.0f}));  // a double, tiny
   EXPECT_EQ(errorOf("0:1"), "--time: expected a,b,c or start:stop:count, got '0:1'");
   EXPECT_EQ(errorOf("0:1:2:3"), "--time: expected a,b,c or start:stop:count, got '0:1:2:3'");
   EXPECT_EQ(errorOf("0:2:3"), "--time: '2' is outside [-1, 1]");
