@@ -6,6 +6,8 @@ namespace facemote {
 
 void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model) {
   if (model.ranges) validateCaricature(model.ranges->caricature);
+  for (size_t c = 0; c < clips.size(); ++c)
+    validateClip(clips[c], model, "clip " + std::to_string(c));
   for (size_t j = 0; j < jobs.size(); ++j) {
     const std::string what = "job " + std::to_string(j);
     if (jobs[j].clip >= clips.size()) {

@@ -1,6 +1,20 @@
 #include "clip.h"
 
+#include <cstdio>
+
 namespace facemote {
+
+std::string acceptedFpsText() {
+  char text[48];
+  std::snprintf(text, sizeof text, "from %g to %g", kMinFps, kMaxFps);
+  return text;
+}
+
+std::string refusedFpsText(double fps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "fps %g", fps);
+  return text + (" is not " + acceptedFpsText() + " (docs/fap-format.md)");
+}
 
 void holdMaskedOut(Clip& clip) {
   for (int fap = 3; fap <= kFapCount; ++fap) {

@@ -18,6 +18,20 @@ struct Dialect {
   bool trailingSpaces = false;  // mask/value lines end in a space
 };
 
+// The frame rates facemote accepts (docs/fap-format.md): the standard's rates and real capture
+// lie far inside, and the bounds keep what every stage derives from fps bounded (Sustained's
+// passes, the analysis window, the Free sine's phase step).
+inline constexpr double kMinFps = 1;
+inline constexpr double kMaxFps = 1000;
+// Whether `fps` is in [kMinFps, kMaxFps] (false for NaN).
+inline bool acceptedFps(double fps) {
+  return fps >= kMinFps && fps <= kMaxFps;
+}
+// "from 1 to 1000", for messages.
+std::string acceptedFpsText();
+// "fps 1e+09 is not from 1 to 1000 (docs/fap-format.md)", for a rate acceptedFps refuses.
+std::string refusedFpsText(double fps);
+
 inline constexpr int kVisemeFields = 4;      // FAP 1: select1, select2, blend, def
 inline constexpr int kExpressionFields = 6;  // FAP 2: select1, intensity1, select2, intensity2,
                                              //        init_face, def

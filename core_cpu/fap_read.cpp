@@ -192,9 +192,10 @@ Header parseHeader(const Line& line, const std::string& source) {
   header.version = tokens.front();
   header.name = trim(std::string_view(nameBegin, static_cast<size_t>(fpsToken.data() - nameBegin)));
   std::optional<double> fps = parseFinite(fpsToken);
-  if (!fps || *fps <= 0) {
-    throw InputError(source, line.number,
-                     "expected fps as a finite number > 0, found " + quoted(fpsToken));
+  if (!fps || !acceptedFps(*fps)) {
+    throw InputError(
+        source, line.number,
+        "expected fps as a number " + acceptedFpsText() + ", found " + quoted(fpsToken));
   }
   std::optional<int64_t> frames = parseCount(countToken);
   if (!frames) {

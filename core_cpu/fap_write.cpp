@@ -47,8 +47,8 @@ void requireWritable(const Clip& clip) {
       clip.expression.size() != frames) {
     throw std::invalid_argument("formatFap: clip arrays do not match its frame count");
   }
-  if (!std::isfinite(clip.fps) || clip.fps <= 0) {
-    throw std::invalid_argument("formatFap: fps must be finite and > 0");
+  if (!acceptedFps(clip.fps)) {  // the reader would refuse the file
+    throw std::invalid_argument("formatFap: " + refusedFpsText(clip.fps));
   }
 }
 

@@ -196,9 +196,14 @@ void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const 
   }
 }
 
+void validateClip(const Clip& clip, const Model&, const std::string& source) {
+  if (!acceptedFps(clip.fps)) throw InputError(source, 0, refusedFpsText(clip.fps));
+}
+
 Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
   validate(effort, "effort");
   if (model.ranges) validateCaricature(model.ranges->caricature);
+  validateClip(clip, model, "clip '" + clip.name + "'");
   Clip out = clip;
   if (effort.neutral()) return out;  // every stage is the identity (docs/algorithm.md)
   std::vector<double> y(static_cast<size_t>(clip.frames));

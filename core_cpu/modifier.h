@@ -80,10 +80,13 @@ void clampToRange(std::span<double> y, double lo, double hi);
 // on return. A stage whose strength is 0 is skipped, so neutral leaves `y` untouched.
 void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const Model& model,
                    double fps);
+// Throws InputError, naming `source` ("clips/beg.fap", "clip 3"), unless every job on `clip`
+// can run: its fps is in [kMinFps, kMaxFps]. Backends check it for every clip before a run.
+void validateClip(const Clip& clip, const Model& model, const std::string& source);
 // The modified clip: same frames, fps, masks, FAP 1/2 fields and unaffected FAPs; each affected
 // channel runs modifyChannel over every frame, is rounded to float once, and masked-out frames
-// then hold the last masked-in output (as any Clip). Throws InputError for bad parameters or a
-// caricature below 1, or when a result does not fit a float.
+// then hold the last masked-in output (as any Clip). Throws InputError for bad parameters, a
+// caricature below 1 or a clip validateClip refuses, or when a result does not fit a float.
 Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model);
 
 }  // namespace facemote

@@ -277,7 +277,7 @@ void fillClip(Curves& c, Clip& clip, bool eyes, bool blinkOnlyEyelids,
 
 Clip synthesizeClip(const SynthOptions& options) {
   if (options.frames < 1) throw InputError("synth: frames must be at least 1");
-  if (!(options.fps > 0.0)) throw InputError("synth: fps must be positive");
+  if (!acceptedFps(options.fps)) throw InputError("synth", 0, refusedFpsText(options.fps));
   Rng rng(options.seed);
   Curves curves(options.frames, options.fps);
   const bool eyes = rng.chance(0.75);

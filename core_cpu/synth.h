@@ -19,7 +19,7 @@ struct SynthOptions {
 
 // One clip. Values are integers (a written file reads back exactly); masks are set for the animated
 // FAPs, and eyelids are masked in only during blinks in about half the clips, as in the real files.
-// Throws InputError for frames < 1 or fps <= 0.
+// Throws InputError for frames < 1 or fps outside [kMinFps, kMaxFps].
 Clip synthesizeClip(const SynthOptions& options);
 
 // `count` clips at 25 fps, named synth_000_sym_s<seed> ...: clip i uses a seed derived from (seed,

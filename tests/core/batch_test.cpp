@@ -53,5 +53,25 @@ TEST(Batch, BadJobIsRejectedBeforeAnyRuns) {
   EXPECT_EQ(calls, 0);
 }
 
+// A clip made in memory at a rate the reader refuses is refused by every entry point, before any
+// job runs (issue 8: fps 1e9 made Sustained run 10^16 box passes).
+TEST(Batch, ClipAtARefusedRateIsRejectedBeforeAnyRuns) {
+  for (double fps : {0.5, 1000.5, 1e9}) {
+    std::vector<Clip> clips{test::realClipData()[0], test::realClipData()[1]};
+    clips[1].fps = fps;
+    const std::vector<Job> jobs{{0, {0, 0, -1, 0}}, {1, {0, 0, -1, 0}}};
+    int calls = 0;
+    try {
+      CpuBackend().run(clips, jobs, test::defaultModel(), [&](size_t, const Clip&) { ++calls; });
+      ADD_FAILURE() << "accepted fps " << fps;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("clip 1: fps "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not from 1 to 1000"), std::string::npos);
+    }
+    EXPECT_EQ(calls, 0);
+    EXPECT_THROW(modifyClip(clips[1], {0, 0, -1, 0}, test::defaultModel()), InputError);
+  }
+}
+
 }  // namespace
 }  // namespace facemote

@@ -110,10 +110,16 @@ TEST(FapBadInput, HeaderWithMissingFields) {
   EXPECT_TRUE(rejects("2.1\n", "bad.fap:1: ", "found 1"));
 }
 
-TEST(FapBadInput, HeaderFpsNotAFiniteNumberAboveZero) {
-  for (std::string fps : {"abc", "0", "-25", "nan", "inf", "1e999", "25fps"}) {
+// fps is bounded (docs/fap-format.md): 1e9 made Sustained run 10^16 box passes (issue 8).
+TEST(FapBadInput, HeaderFpsNotANumberFrom1To1000) {
+  for (std::string fps :
+       {"abc", "0", "-25", "nan", "inf", "1e999", "25fps", "0.999", "1000.001", "1e9", "1e20"}) {
     EXPECT_TRUE(rejects(withLine(validText(), 1, "2.1 test " + fps + " 3"), "bad.fap:1: ",
-                        "expected fps as a finite number > 0, found \"" + fps + "\""));
+                        "expected fps as a number from 1 to 1000, found \"" + fps + "\""));
+  }
+  for (std::string fps : {"1", "1000", "29.97", "+60"}) {
+    EXPECT_EQ(parseFap(withLine(validText(), 1, "2.1 test " + fps + " 3"), "ok.fap").fps,
+              std::stod(fps));
   }
 }
 

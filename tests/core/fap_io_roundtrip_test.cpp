@@ -229,7 +229,7 @@ TEST(FapWrite, KeepsEveryMaskBitIncludingMaskedInZeros) {
 TEST(FapWrite, HeaderNameIsOneTokenAndFpsReadsBackExactly) {
   Clip clip = smallClip();
   clip.name = "a b\tc";
-  clip.fps = 1.0 / 3.0;
+  clip.fps = 1000.0 / 3.0;  // no short decimal form
   Clip reread = parseFap(formatFap(clip), "written");
   EXPECT_EQ(reread.name, "a_b_c");
   EXPECT_EQ(reread.fps, clip.fps);
@@ -241,9 +241,11 @@ TEST(FapWrite, RefusesAClipItCannotWriteFaithfully) {
   Clip clip = smallClip();
   clip.value(0, 3) = std::nanf("");
   EXPECT_THROW(formatFap(clip), std::invalid_argument);
-  clip = smallClip();
-  clip.fps = 0;
-  EXPECT_THROW(formatFap(clip), std::invalid_argument);
+  for (double fps : {0.0, 0.5, 1001.0}) {  // rates the reader refuses
+    clip = smallClip();
+    clip.fps = fps;
+    EXPECT_THROW(formatFap(clip), std::invalid_argument) << fps;
+  }
   clip = smallClip();
   clip.values.pop_back();
   EXPECT_THROW(formatFap(clip), std::invalid_argument);

@@ -77,8 +77,12 @@ TEST(Synth, RejectsEmptyClips) {
   options.frames = 0;
   EXPECT_THROW(synthesizeClip(options), InputError);
   options.frames = 10;
-  options.fps = 0.0;
-  EXPECT_THROW(synthesizeClip(options), InputError);
+  for (double fps : {0.0, 0.5, 1001.0, 1e9}) {
+    options.fps = fps;
+    EXPECT_THROW(synthesizeClip(options), InputError) << fps;
+  }
+  options.fps = kMaxFps;
+  EXPECT_EQ(synthesizeClip(options).fps, kMaxFps);
 }
 
 // Values are integers, so the written text reads back exactly: EXPECT_EQ on the float vectors is
