@@ -144,17 +144,62 @@ void boxPass(std::span<const double> in, std::span<double> out, int pass) {
   }
 }
 
-void sustain(std::span<double> y, double repeats) {
+SustainLevels sustainLevels(double repeats) {
+  SustainLevels levels{};
+  double rest = repeats;  // in window-4 passes
+  double worth = 1;       // window-4 passes one pass of this level is worth: 16^level
+  for (int level = 0; level < kSustainLevels && rest > 0; ++level) {
+    levels[level] = std::min(rest / worth, static_cast<double>(kSustainLevelPasses));
+    rest -= levels[level] * worth;
+    worth *= 16;
+  }
+  return levels;
+}
+
+int sustainStride(int level) {
+  return 1 << (2 * level);
+}
+
+void spreadBoxPass(std::span<const double> in, std::span<double> out, int stride) {
+  const long last = static_cast<long>(in.size()) - 1;
+  const long h = stride / 2;
+  for (long f = 0; f <= last; ++f) {
+    double sum = 0;
+    for (long t : {-3 * h, -h, h, 3 * h}) sum += in[std::clamp(f + t, 0L, last)];
+    out[f] = sum / kBoxWindow;
+  }
+}
+
+namespace {
+
+// floor(repeats) passes of `pass` (called with the pass's 0-based number), then the fractional
+// one blended in.
+template <typename Pass>
+void repeatPasses(std::span<double> y, double repeats, std::vector<double>& scratch, Pass pass) {
   const int whole = static_cast<int>(std::floor(repeats));
   const double phi = repeats - whole;
-  std::vector<double> scratch(y.size());
-  for (int pass = 0; pass < whole; ++pass) {
-    boxPass(y, scratch, pass);
+  for (int k = 0; k < whole; ++k) {
+    pass(y, scratch, k);
     std::copy(scratch.begin(), scratch.end(), y.begin());
   }
   if (phi > 0) {
-    boxPass(y, scratch, whole);
+    pass(y, scratch, whole);
     for (size_t f = 0; f < y.size(); ++f) y[f] = (1.0 - phi) * y[f] + phi * scratch[f];
+  }
+}
+
+}  // namespace
+
+void sustain(std::span<double> y, double repeats) {
+  const SustainLevels levels = sustainLevels(repeats);
+  std::vector<double> scratch(y.size());
+  repeatPasses(y, levels[0], scratch, boxPass);
+  for (int level = 1; level < kSustainLevels && levels[level] > 0; ++level) {
+    const int stride = sustainStride(level);
+    repeatPasses(y, levels[level], scratch,
+                 [stride](std::span<const double> in, std::span<double> out, int) {
+                   spreadBoxPass(in, out, stride);
+                 });
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The scalar reference of the FacEMOTE modifier: docs/algorithm.md, implemented literally, in
 // double, one function per step and channel so a shader can mirror each one.
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -61,13 +62,30 @@ double freePhase(const Constants& constants, FreeRegion region);
 void addFree(std::span<double> y, const Envelope& envelope, double strength,
              const Constants& constants, double phase, double fps);
 
-// Step T, Sustained: rho = ((strength * K25) * s) * s with s = fps / 25.
+// Step T, Sustained: rho = ((strength * K25) * s) * s with s = fps / 25, in window-4 passes.
 double sustainedRepeats(const Constants& constants, double strength, double fps);
+// Sustained's passes per level (docs/algorithm.md, Step T): level 0 runs up to
+// kSustainLevelPasses window-4 box passes; level j >= 1 spreads the 4 taps 4^j frames apart, so
+// that one of its passes smooths as much as 16^j window-4 passes (it widens the box to 4^(j+1)
+// frames), and runs up to as many passes once the levels below it are full. At most
+// kSustainLevels * kSustainLevelPasses passes of 4 taps, at any rate and table.
+inline constexpr int kSustainLevelPasses = 72;  // every rate up to 61 fps at the default K25
+inline constexpr int kSustainLevels = 5;        // covers rho = 1000 * (1000 / 25)^2 and more
+using SustainLevels = std::array<double, kSustainLevels>;
+// The passes of each level for `repeats` window-4 passes' worth of smoothing: level 0 takes
+// min(rho, kSustainLevelPasses), level j min(rest / 16^j, kSustainLevelPasses) of what the
+// levels below left. Continuous and monotone in rho; {rho, 0, ...} for rho <= kSustainLevelPasses.
+SustainLevels sustainLevels(double repeats);
+// The frames between the taps of a level-`level` pass: 4^level.
+int sustainStride(int level);
 // One box pass from `in` to `out` (same size): 0.25 * (((t0 + t1) + t2) + t3) over taps f-2..f+1
 // when `pass` is even, f-1..f+2 when odd, indices clamped to the clip.
 void boxPass(std::span<const double> in, std::span<double> out, int pass);
-// floor(rho) whole passes, then (1 - phi) * z + phi * box(z) with phi = rho - floor(rho) if phi >
-// 0.
+// One pass of a level >= 1 (`stride` = 4^level): 0.25 * (((t0 + t1) + t2) + t3) over taps f - 3h,
+// f - h, f + h, f + 3h with h = stride / 2 (symmetric: no shift to undo), clamped to the clip.
+void spreadBoxPass(std::span<const double> in, std::span<double> out, int stride);
+// Each level in turn: floor(rho_j) whole passes, then (1 - phi) * z + phi * pass(z) with phi =
+// rho_j - floor(rho_j) if phi > 0 (rho_j = sustainLevels(repeats)[j]).
 void sustain(std::span<double> y, double repeats);
 // Step T, Quick (eq. 3): y * min(|y| / E, 1)^X with X = (strength * (n_max - 1)) * G (= n - 1);
 // unchanged where E = 0 or X = 0.

@@ -98,10 +98,7 @@ ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<c
       const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, frames);
       work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
     }
-    // A part that starts in the output with an odd group count copies back at the end.
-    const std::uint32_t groups = sustainGroups(d);
-    const std::uint32_t copyBack = d.sustainFrom == 0 && groups % 2 == 1 ? 1 : 0;
-    work.sustainSteps = std::max(work.sustainSteps, groups + copyBack);
+    work.sustainSteps = std::max(work.sustainSteps, sustainSteps(d));
   }
   mask.analyze = mask.free || mask.quick;
   return work;

@@ -29,7 +29,7 @@ struct ChunkWork {
   PassMask mask;
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
-  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups of box passes + copy back
+  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches (sustainSteps, modifier_model.h)
 };
 
 // Loop iterations one invocation may run in one dispatch: lavapipe ends an invocation silently

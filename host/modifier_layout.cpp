@@ -4,6 +4,8 @@
 
 #include <cstddef>
 
+#include "modifier.h"
+
 namespace facemote::gpu {
 
 static_assert(sizeof(JobDesc) == 24 * 4);
@@ -11,7 +13,9 @@ static_assert(sizeof(JobDesc) == 24 * 4);
 static_assert(offsetof(JobDesc, firstChannel) == 4 * 4 && offsetof(JobDesc, space) == 8 * 4);
 static_assert(offsetof(JobDesc, radius) == 12 * 4 && offsetof(JobDesc, cyclesHi) == 14 * 4);
 static_assert(offsetof(JobDesc, cyclesLo) == 17 * 4 && offsetof(JobDesc, fused) == 20 * 4);
-static_assert(offsetof(JobDesc, sustainFrom) == 21 * 4);
+static_assert(offsetof(JobDesc, sustainFrom) == 21 * 4 && offsetof(JobDesc, spreadWhole) == 22 * 4);
+static_assert(kSustainLevelPasses == facemote::kSustainLevelPasses &&
+              kSustainLevelPasses % kSustainFuse == 0);
 static_assert(sizeof(ChannelStats) == 4 * 4);
 static_assert(sizeof(PassConstants) == 4 * 4);
 static_assert(sizeof(ModelTables) == 4 * (2 * kChannels * kElements + 4 * kChannels + 7));

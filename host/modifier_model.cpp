@@ -83,8 +83,13 @@ gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& cons
   d.time = effort.time;
   d.flow = effort.flow;
   d.radius = static_cast<float>(timeRadius(constants, fps, effort.time));
-  d.repeats =
-      static_cast<float>(sustainedRepeats(constants, elementStrength(effort, kSustained), fps));
+  const SustainLevels levels =
+      sustainLevels(sustainedRepeats(constants, elementStrength(effort, kSustained), fps));
+  d.repeats = static_cast<float>(levels[0]);
+  double spread = 0;  // levels 1, 2, ...: all but the last are whole
+  for (int level = 1; level < kSustainLevels; ++level) spread += levels[level];
+  d.spreadWhole = static_cast<gpu::uint>(std::floor(spread));
+  d.spreadFraction = static_cast<float>(spread - std::floor(spread));
   for (int j = 0; j < 3; ++j) {
     // fract(nu * 2^(10j) / fps): fmod is exact, so only the division rounds.
     const double perStep = std::fmod(std::ldexp(constants.freeFrequencyHz, 10 * j), fps) / fps;
@@ -105,6 +110,13 @@ std::uint32_t sustainGroups(const gpu::JobDesc& d) {
   const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
   const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
   return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
+}
+
+std::uint32_t sustainSteps(const gpu::JobDesc& d) {
+  const std::uint32_t groups = sustainGroups(d);
+  const std::uint32_t copyBack = d.sustainFrom == 0 && groups % 2 == 1 ? 1 : 0;
+  const std::uint32_t spread = d.spreadWhole + (d.spreadFraction > 0 ? 1 : 0);
+  return groups + copyBack + spread + spread % 2;
 }
 
 }  // namespace facemote::vk

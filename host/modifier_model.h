@@ -18,13 +18,17 @@ const std::array<int, gpu::kChannels>& channelFaps();
 gpu::ModelTables packModel(const Model& model);
 
 // The job-level fields of a JobDesc for `effort` on a clip at `fps`: the parameters, Step A's
-// radius and Step T's Sustained repeats (computed in double as the reference does), the Free
-// sine's split phase constants, the path (`fused`) and where Sustained starts (`sustainFrom`).
+// radius and Step T's Sustained passes per level (computed in double as the reference does), the
+// Free sine's split phase constants, the path (`fused`) and where Sustained starts (`sustainFrom`).
 // Buffer bases, strides and channels are left 0.
 gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& constants);
 
 // The sustain.comp groups (dispatches of kSustainFuse box passes) that filter a part, from its
 // float `repeats` as the shader reads it.
 std::uint32_t sustainGroups(const gpu::JobDesc& d);
+// All sustain.comp dispatches a part takes: its groups, the copy back of an odd count that
+// starts in the output, and one a pass past level 0, rounded up to even (modifier_common.glsl's
+// spreadSteps).
+std::uint32_t sustainSteps(const gpu::JobDesc& d);
 
 }  // namespace facemote::vk

@@ -79,8 +79,8 @@ JobDesc loadJob(uint i) {
   d.cyclesLo = float[3](f4.y, f4.z, f4.w);
   d.fused = w5.x;
   d.sustainFrom = w5.y;
-  d.pad0 = 0u;
-  d.pad1 = 0u;
+  d.spreadWhole = w5.z;
+  d.spreadFraction = uintBitsToFloat(w5.w);
   return d;
 }
 
@@ -166,6 +166,13 @@ void sustainPasses(JobDesc d, out uint whole, out float fraction, out uint group
   fraction = d.repeats - float(whole);
   uint passes = whole + (fraction > 0.0 ? 1u : 0u);
   groups = (passes + kSustainFuse - 1u) / kSustainFuse;
+}
+
+// sustain.comp's dispatches for the passes past level 0: one a pass, rounded up to even so that
+// they end where they start, in the output.
+uint spreadSteps(JobDesc d) {
+  uint passes = d.spreadWhole + (d.spreadFraction > 0.0 ? 1u : 0u);
+  return passes + (passes & 1u);
 }
 
 // Whether channel ch of a part gets Free movements (step F).

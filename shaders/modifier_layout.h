@@ -47,7 +47,7 @@ struct JobDesc {
   float time;
   float flow;
   float radius;   // Step A's time threshold r in frames, from double on the host
-  float repeats;  // Step T's Sustained rho (0 unless time < 0), from double on the host
+  float repeats;  // Step T's Sustained passes at level 0 (0 unless time < 0), from double
   // The Free sine's phase in cycles at frame f = f2 * 2^20 + f1 * 2^10 + f0 is the fractional part
   // of sum_j fj * (cyclesHi[j] + cyclesLo[j]), where cyclesHi[j] + cyclesLo[j] = fract(nu * 2^(10j)
   // / fps) and cyclesHi[j] is a multiple of 2^-12: fj * cyclesHi[j] is exact in float, so the
@@ -59,8 +59,11 @@ struct JobDesc {
   // Where y is when Sustained starts: 0 the output, 1 the envelope. Fused parts with an odd
   // number of sustain.comp groups start in the envelope, so that the last group ends in the output.
   uint sustainFrom;
-  uint pad0;
-  uint pad1;
+  // Step T's Sustained passes past level 0 (docs/algorithm.md), levels 1, 2, ... in turn, each
+  // full (kSustainLevelPasses) but the last: spreadWhole whole passes, then one of weight
+  // spreadFraction (0: none). From double on the host, the fraction rounded once.
+  uint spreadWhole;
+  float spreadFraction;
 };
 
 // The widest half-windows fused.comp's envelope reaches, in frames (multiples of kQuad): it keeps
@@ -76,6 +79,10 @@ FM_CONST uint kFusedReachWide = 24;
 // narrows what is exact by at most 2 frames per side.
 FM_CONST uint kSustainFuse = 12;
 FM_CONST uint kSustainHalo = 2 * kSustainFuse;
+// Sustained's passes per level (core_cpu/modifier.h, kSustainLevelPasses; the host asserts they
+// agree): `repeats` is at most this, a whole number of kSustainFuse groups when it is reached.
+// Pass s past level 0 is a pass of level 1 + s / kSustainLevelPasses, its taps 4^level apart.
+FM_CONST uint kSustainLevelPasses = 72;
 
 // Per (job, channel) statistics: the input's range, which the host writes before the passes
 // (modulate.comp rewrites the same values), and max |y| from modulate.comp (unfused parts only).

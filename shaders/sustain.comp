@@ -1,5 +1,6 @@
 #version 450
-// Step T, Sustained: the window-4 box filter applied rho = e * K times, the last pass fractional.
+// Step T, Sustained: the window-4 box filter applied rho_0 times (level 0, at most
+// kSustainLevelPasses), the last pass fractional, then the spread passes of the levels above.
 // Dispatch `step` runs box passes [step * F, step * F + F) (F = kSustainFuse) of every part that
 // has them, as a cascade of F stages in registers: each stage keeps its last taps and pair sums and
 // hands each output straight to the next, so a channel is read once and written once per dispatch,
@@ -10,6 +11,9 @@
 // starts where JobDesc::sustainFrom says (a channel modulatedBySustain starts in the input, a * x +
 // b applied on load); one that starts in the output with an odd group count G has its result in the
 // envelope after step G - 1 and copies it back at step G.
+//
+// The passes past level 0 (high rates, docs/algorithm.md) follow, one a dispatch, each from one
+// buffer into the other, reading its 4 taps 4^level frames apart from the whole channel.
 //
 // Edges: a stage treats the first and last frame it streams as the clip's edges (taps clamped,
 // docs/algorithm.md). At the clip's own first and last frame that is the definition; inside a
@@ -142,6 +146,39 @@ void cascade(JobDesc d, uint local, Source src, uint first, uint whole, float fr
   }
 }
 
+// Frame f of a channel's output (fromEnvelope false) or envelope, f clamped to the clip.
+float frameAt(bool fromEnvelope, JobDesc d, uint local, int f) {
+  uint c = uint(clamp(f, 0, int(d.frames) - 1));
+  if (kChannelLayout != 0u) return loadQuad(fromEnvelope, d, local, c / kQuad)[c % kQuad];
+  uint at = outIndex(d, local, c);
+  return fromEnvelope ? envelope[at] : outputs[at];
+}
+
+// Pass s past level 0 over quads [qBegin, qEnd): taps f - 3h, f - h, f + h, f + 3h (h = half
+// the level's stride), blended with the tap at f by the pass's weight; weight 0 copies, so
+// that every part's passes end in the output.
+void spreadPass(JobDesc d, uint local, uint s, uint qBegin, uint qEnd) {
+  bool fromEnvelope = (s & 1u) == 1u;
+  uint level = 1u + s / kSustainLevelPasses;
+  int h = int(1u << (2u * level - 1u));
+  float weight = s < d.spreadWhole ? 1.0 : s == d.spreadWhole ? d.spreadFraction : 0.0;
+  float quarter = 0.25 * weight;
+  float keep = 1.0 - weight;
+  for (uint q = qBegin; q < qEnd; ++q) {
+    vec4 out4 = loadQuad(fromEnvelope, d, local, q);
+    if (weight > 0.0) {
+      [[unroll]] for (int j = 0; j < int(kQuad); ++j) {
+        int f = int(q * kQuad) + j;
+        float sum =
+            (frameAt(fromEnvelope, d, local, f - 3 * h) + frameAt(fromEnvelope, d, local, f - h)) +
+            (frameAt(fromEnvelope, d, local, f + h) + frameAt(fromEnvelope, d, local, f + 3 * h));
+        out4[j] = keep * out4[j] + quarter * sum;
+      }
+    }
+    storeQuad(!fromEnvelope, d, local, q, out4);
+  }
+}
+
 void main() {
   Lane l;
   JobDesc d;
@@ -167,8 +204,14 @@ void main() {
     src.b = 0.0;
     if (src.fromInput) channelFunction(l.ch, d, src.a, src.b);
     cascade(d, l.local, src, g * kSustainFuse, whole, fraction, int(s), int(e) - 1, qBegin, qEnd);
-  } else if (g == groups && (groups & 1u) == 1u && d.sustainFrom == 0u) {
+    return;
+  }
+  bool copyBack = (groups & 1u) == 1u && d.sustainFrom == 0u;
+  if (g == groups && copyBack) {
     for (uint q = qBegin; q < qEnd; ++q)
       storeQuad(false, d, l.local, q, loadQuad(true, d, l.local, q));
+    return;
   }
+  uint s = g - groups - (copyBack ? 1u : 0u);  // y is in the output from here on
+  if (s < spreadSteps(d)) spreadPass(d, l.local, s, qBegin, qEnd);
 }

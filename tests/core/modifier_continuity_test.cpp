@@ -46,7 +46,9 @@ double lipschitz(const Tables& t, const Clip& clip, int fap, int p) {
   if (p == kSpace || p == kWeight) return m1;        // y = a x + b only
   if (p == kTime) {
     // Sustained: out = a T_rho(x) + b, |T| <= P, and d/d rho of a (fractional) box pass is
-    // box(z) - z, at most D (taps at distance 2, 1, 0, 1 from f average steps of at most D).
+    // box(z) - z, at most D (taps at distance 2, 1, 0, 1 from f average steps of at most D). A
+    // level-j pass (taps 1.5 s, 0.5 s, 0.5 s, 1.5 s away, s = 4^j) moves at most s D, and its
+    // count grows by 1 / 16^j per unit of rho: at most D / 4^j.
     const double k = c.sustainedK25 * (clip.fps / 25) * (clip.fps / 25);
     const double sustained = m1 + s.aMax * k * s.step;
     // Quick (A_Quick = 1, checked by the caller): the exponent term |y ratio^X ln ratio| <= E/e,
@@ -118,6 +120,18 @@ TEST(ModifierContinuity, NoJumpAtSustainedIntegerRepeatCounts) {
   const double k = defaultTables().constants.sustainedK25 * (clip.fps / 25) * (clip.fps / 25);
   for (int j = 1; j < static_cast<int>(k); ++j) {  // j = K is e = 1, the end of the range
     const double e = j / k;
+    expectNoJumps(
+        clip, kTime,
+        {static_cast<float>(-(e - 1e-4)), static_cast<float>(-e), static_cast<float>(-(e + 1e-4))});
+  }
+}
+
+TEST(ModifierContinuity, NoJumpWhereSustainedSpreadsItsTaps) {
+  // At 1000 fps K = 19200 window-4 passes: level 1 starts at rho = 72, level 2 at 72 * 17.
+  const Clip clip = synthesizeClip(SynthOptions{.seed = 3, .frames = 1500, .fps = 1000});
+  const double k = defaultTables().constants.sustainedK25 * (clip.fps / 25) * (clip.fps / 25);
+  for (double rho : {72.0, 72.0 * 17}) {
+    const double e = rho / k;
     expectNoJumps(
         clip, kTime,
         {static_cast<float>(-(e - 1e-4)), static_cast<float>(-e), static_cast<float>(-(e + 1e-4))});

@@ -65,7 +65,13 @@ inline ChannelTolerance channelTolerance(const Clip& clip, int fap, const Effort
   }
   const double sustained = elementStrength(effort, kSustained);
   if (sustained > 0) {
-    err += kBoxPass * (std::ceil(sustainedRepeats(k, sustained, clip.fps)) + 2);
+    const SustainLevels levels = sustainLevels(sustainedRepeats(k, sustained, clip.fps));
+    double spread = 0;
+    for (int level = 1; level < kSustainLevels; ++level) spread += levels[level];
+    err += kBoxPass * (std::ceil(levels[0]) + 2);
+    // A spread pass's sum is the same 3 float adds; its fractional blend and that weight's
+    // rounding (|dw| <= u w, times |box(z) - z| <= 2S) add 6u, under 3 passes' worth.
+    if (spread > 0) err += kBoxPass * (std::ceil(spread) + 3);
   }
   return {err * scale, rtol};
 }

@@ -200,6 +200,31 @@ TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedWindow) {
   check("beyond the fused window", clips, grid, plainModel());
 }
 
+// Above 61 fps Sustained's passes past level 0 spread their taps (docs/algorithm.md, Step T):
+// at 120 fps full Sustained reaches level 1, at 1000 fps level 2; the small strengths end in
+// level 1's first passes, the fractional one included. Clips at 1000 fps longer than level 2's
+// reach (taps 24 frames either side, 72 passes: about 2,300 frames) and shorter.
+TEST_P(VulkanConformanceTest, SustainedAtHighRates) {
+  const std::vector<Clip> clips{
+      synthesizeClip(SynthOptions{.seed = 31, .frames = 400, .fps = 120}),
+      synthesizeClip(SynthOptions{.seed = 32, .frames = 700, .fps = 240}),
+      synthesizeClip(SynthOptions{.seed = 33, .frames = 3000, .fps = 1000}),
+      synthesizeClip(SynthOptions{.seed = 34, .frames = 97, .fps = 1000})};
+  const std::vector<Effort> grid{{0, 0, -1, 0},
+                                 {0, 0, -0.37f, 0},
+                                 {0, 0, -0.004f, 0},
+                                 {0, 0, -0.0039f, 0},
+                                 {1, -1, -1, -1},
+                                 {-1, 1, -0.2f, 1},
+                                 presetByName("indirect-sustained")};
+  const Constants& k = plainModel().tables.constants;
+  EXPECT_GT(describeJob(grid[0], 120, k).spreadWhole, 0u);  // level 1 at 120 fps
+  EXPECT_GT(describeJob(grid[0], 1000, k).spreadWhole, 1u * kSustainLevelPasses);  // level 2
+  EXPECT_EQ(describeJob(grid[2], 1000, k).spreadWhole, 0u);  // 76.8 passes: level 1's fraction
+  EXPECT_GT(describeJob(grid[2], 1000, k).spreadFraction, 0.0f);
+  check("sustained at high rates", clips, grid, plainModel());
+}
+
 INSTANTIATE_TEST_SUITE_P(Layouts, VulkanConformanceTest,
                          ::testing::Values(Variant{DataLayout::kChannel, false},
                                            Variant{DataLayout::kInterleaved, true}),

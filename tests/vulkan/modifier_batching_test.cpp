@@ -99,6 +99,26 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
   }
 }
 
+// The same for Sustained's spread passes at high rates (each reads taps up to 3 * 8 frames away
+// at level 2, across windows).
+TEST_P(VulkanBatchingTest, SpreadPassesDoNotDependOnFrameWindows) {
+  const std::vector<Clip> clips{synthesizeClip({.seed = 9, .frames = 401, .fps = 1000})};
+  const std::vector<Job> jobs{{0, Effort{0, 0, -1, 0}}, {0, Effort{0, 0, -0.004f, -1}}};
+  VulkanOptions options;
+  options.layout = GetParam();
+  VulkanBackend whole(context(), options);
+  const Outputs reference = runAll(whole, clips, jobs);
+  for (const std::uint32_t window : {64u, 100u}) {
+    options.maxWindowFrames = window;
+    VulkanBackend windowed(context(), options);
+    const Outputs out = runAll(windowed, clips, jobs);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      EXPECT_TRUE(sameBits(reference.at(j).values, out.at(j).values))
+          << "job " << j << ", windows of " << window << " frames";
+    }
+  }
+}
+
 TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
   const std::vector<Clip> clips = someClips();
   std::vector<Job> jobs;
