@@ -52,6 +52,7 @@ void runApply(const ApplyArgs& args) {
   refuseOverwritingInput(args.input, args.output);
   const Model model = modelFromOptions(args.model);
   const std::vector<Clip> clips{readFap(args.input)};
+  validateClip(clips[0], model, args.input);  // validateJobs would name it "clip 0"
   const std::vector<Job> jobs{{0, effort}};
   backend->run(clips, jobs, model, [&](size_t, const Clip& out) { writeFap(out, args.output); });
 }

@@ -177,6 +177,9 @@ void runSweep(const SweepArgs& args) {
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
   const Model model = modelFromOptions(args.model);
   const SweepPlan plan = makePlan(args);
+  // validateJobs checks the clips too, but names them by index.
+  for (std::size_t c = 0; c < plan.clips.size(); ++c)
+    validateClip(plan.clips[c], model, plan.paths[c]);
   validateJobs(plan.clips, plan.jobs, model);
   createDirectories(args.output, plan);
   OutputWriter writer(args.output, plan);

@@ -1,5 +1,7 @@
 #include "batch.h"
 
+#include <optional>
+
 #include "error.h"
 
 namespace facemote {
@@ -21,8 +23,16 @@ void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const 
 void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
                      const JobSink& sink) {
   validateJobs(clips, jobs, model);
-  for (size_t j = 0; j < jobs.size(); ++j)
-    sink(j, modifyClip(clips[jobs[j].clip], jobs[j].effort, model));
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    std::optional<Clip> out;
+    try {
+      out = modifyClip(clips[jobs[j].clip], jobs[j].effort, model);
+    } catch (const InputError& e) {  // what validateJobs cannot see: name the job
+      throw InputError("job " + std::to_string(j) + " (clip " + std::to_string(jobs[j].clip) +
+                       "): " + e.what());
+    }
+    sink(j, *out);
+  }
 }
 
 }  // namespace facemote

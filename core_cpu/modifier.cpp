@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "error.h"
 
@@ -241,8 +243,54 @@ void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const 
   }
 }
 
-void validateClip(const Clip& clip, const Model&, const std::string& source) {
+double modifiedBound(const Tables& tables, double x) {
+  // A secondary's slopes and offsets blend the primaries' with weights summing to 1 (or none),
+  // and a and b of any parameters lie between the identity and those (docs/algorithm.md).
+  double slope = 1, offset = 0;
+  for (int i = 0; i < kPrimaryCount; ++i) {
+    for (int k = 0; k < kElementCount; ++k) {
+      slope = std::max(slope, std::abs(tables.a[i][k]));
+      offset = std::max(offset, std::abs(tables.b[i][k]));
+    }
+  }
+  return (1 + tables.constants.freeAmplitude) * (slope * x + offset);
+}
+
+namespace {
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
+void validateClip(const Clip& clip, const Model& model, const std::string& source) {
   if (!acceptedFps(clip.fps)) throw InputError(source, 0, refusedFpsText(clip.fps));
+  double largest = 0;
+  int largestFrame = 0, largestFap = 0;
+  for (int f = 0; f < clip.frames; ++f) {
+    for (const FapInfo& info : fapTable()) {
+      if (!info.affected) continue;
+      const double x = std::abs(clip.value(f, info.number));
+      if (!std::isfinite(x)) {
+        throw InputError(source, 0,
+                         "frame " + std::to_string(f) + ", " + std::string(info.name) +
+                             ": the value is not a finite number");
+      }
+      if (x > largest) std::tie(largest, largestFrame, largestFap) = std::tuple{x, f, info.number};
+    }
+  }
+  const double bound = modifiedBound(model.tables, largest);
+  if (bound > kMaxModifiedMagnitude) {
+    throw InputError(
+        source, 0,
+        "frame " + std::to_string(largestFrame) + ", " + std::string(fapInfo(largestFap).name) +
+            ": the value " + shortNumber(largest) + " could become " + shortNumber(bound) +
+            " under " + model.tables.source + ", beyond the " + shortNumber(kMaxModifiedMagnitude) +
+            " facemote computes in float (docs/algorithm.md, \"Bounds\")");
+  }
 }
 
 Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
@@ -261,7 +309,7 @@ Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
       const auto v = static_cast<float>(y[f]);
       if (!std::isfinite(v)) {
         throw InputError("frame " + std::to_string(f) + ", " + std::string(info.name) +
-                         ": modified value does not fit a float");
+                         ": modified value does not fit a float, under " + model.tables.source);
       }
       if (clip.masked(f, info.number)) held = v;
       out.value(f, info.number) = held;

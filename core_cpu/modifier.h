@@ -98,8 +98,16 @@ void clampToRange(std::span<double> y, double lo, double hi);
 // on return. A stage whose strength is 0 is skipped, so neutral leaves `y` untouched.
 void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const Model& model,
                    double fps);
+// The largest magnitude the modifier computes in float (docs/algorithm.md, "Bounds"): a float
+// holds 34 times it, so even a box pass's float sum of 4 taps stays finite.
+inline constexpr double kMaxModifiedMagnitude = 1e37;
+// What the modified values of inputs of magnitude at most `x` can reach under `tables`, for any
+// parameters: (1 + A_free) * (max(1, max A) * x + max |B|) (docs/algorithm.md, "Bounds").
+double modifiedBound(const Tables& tables, double x);
 // Throws InputError, naming `source` ("clips/beg.fap", "clip 3"), unless every job on `clip`
-// can run: its fps is in [kMinFps, kMaxFps]. Backends check it for every clip before a run.
+// can run: its fps is in [kMinFps, kMaxFps], its affected values are finite, and
+// modifiedBound(their largest magnitude) is at most kMaxModifiedMagnitude, so that no result
+// can leave float range. Backends check every clip before a run.
 void validateClip(const Clip& clip, const Model& model, const std::string& source);
 // The modified clip: same frames, fps, masks, FAP 1/2 fields and unaffected FAPs; each affected
 // channel runs modifyChannel over every frame, is rounded to float once, and masked-out frames

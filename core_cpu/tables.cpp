@@ -159,14 +159,19 @@ Tables tablesFromJson(const json& primary, const std::string& primarySource, con
 Tables parseTables(const std::string& primaryText, const std::string& primarySource,
                    const std::string& secondaryText, const std::string& secondarySource,
                    const std::string& constantsText, const std::string& constantsSource) {
-  return tablesFromJson(parseJson(primaryText, primarySource), primarySource,
-                        parseJson(secondaryText, secondarySource), secondarySource,
-                        parseJson(constantsText, constantsSource), constantsSource);
+  Tables tables = tablesFromJson(parseJson(primaryText, primarySource), primarySource,
+                                 parseJson(secondaryText, secondarySource), secondarySource,
+                                 parseJson(constantsText, constantsSource), constantsSource);
+  tables.source = "the tables of " + primarySource;
+  return tables;
 }
 
 Tables defaultTables() {
-  return parseTables(kDefault_primary_json, "default primary.json", kDefault_secondary_json,
-                     "default secondary.json", kDefault_constants_json, "default constants.json");
+  Tables tables =
+      parseTables(kDefault_primary_json, "default primary.json", kDefault_secondary_json,
+                  "default secondary.json", kDefault_constants_json, "default constants.json");
+  tables.source = "the default tables";
+  return tables;
 }
 
 Tables loadTables(const std::string& dir) {
@@ -174,7 +179,9 @@ Tables loadTables(const std::string& dir) {
   const auto file = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
   const std::string p = file("primary.json"), s = file("secondary.json"),
                     c = file("constants.json");
-  return tablesFromJson(readJsonFile(p), p, readJsonFile(s), s, readJsonFile(c), c);
+  Tables tables = tablesFromJson(readJsonFile(p), p, readJsonFile(s), s, readJsonFile(c), c);
+  tables.source = "the tables in " + dir;
+  return tables;
 }
 
 int functionFap(int fap) {

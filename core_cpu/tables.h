@@ -46,6 +46,8 @@ struct Tables {
   // secondaries only (a right FAP uses its left partner's row); all zero for "no weights".
   std::array<PrimaryWeights, kFapCount> weights{};
   Constants constants;
+  // Where they came from, for messages: "the default tables", "the tables in DIR".
+  std::string source = "tables made in memory";
 };
 
 // The defaults embedded in the binary (data/tables/*.json).

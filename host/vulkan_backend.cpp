@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "chunk_buffers.h"
+#include "error.h"
 #include "modifier_model.h"
 #include "vk_check.h"
 
@@ -163,8 +164,13 @@ class VulkanBackend::Run {
         output_.emplace(clips_[clip]);
         outputClip_ = clip;
       }
-      readPart(part, backend_.layout_, buffers_->outputs(), masks_[clip], *output_,
-               backend_.hostThreads_);
+      try {
+        readPart(part, backend_.layout_, buffers_->outputs(), masks_[clip], *output_,
+                 backend_.hostThreads_);
+      } catch (const InputError& e) {  // what validateJobs cannot see: name the job
+        throw InputError("job " + std::to_string(part.job) + " (clip " + std::to_string(clip) +
+                         "): " + e.what());
+      }
       unpackNs += nsSince(start);
       if (part.lastOfJob) sink(part.job, *output_);
     }

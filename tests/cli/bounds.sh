@@ -51,6 +51,15 @@ refused_everywhere "$t/constants.json: free_phase_pi.brows: expected a value in 
 t=$(tables_with constants.json 's/"eps_i0": 0.1,/"eps_i0": 0.1, "eps_i0": 0.2,/')
 refused_everywhere "$t/constants.json: duplicate key \"eps_i0\"" "$clip" --tables "$t"
 
+# A value the modifier could push past float range: refused before the run, naming the clip,
+# the frame and FAP of the value, and the tables (docs/algorithm.md, "Bounds").
+sed '3s/^0 [^ ]*/0 3e38/' "$clip" >"$tmp/huge.fap"
+refused_everywhere "huge.fap: frame 0, open_jaw: the value 3e+38 could become .* under the default tables" \
+  "$tmp/huge.fap" --preset direct-strong
+t=$(tables_with constants.json 's/"free_amplitude": 0.3/"free_amplitude": 4/')
+refused_everywhere "huge.fap: frame 0, open_jaw: .* under the tables in $t" \
+  "$tmp/huge.fap" --preset free --tables "$t"
+
 # JSON nested 50,000 deep (this crashed facemote with SIGSEGV): a message, not a crash.
 python3 -c 'print("{\"version\": " + "[" * 50000 + "]" * 50000 + ", \"ranges\": {}}")' \
   >"$tmp/deep.json"

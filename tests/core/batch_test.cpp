@@ -73,5 +73,36 @@ TEST(Batch, ClipAtARefusedRateIsRejectedBeforeAnyRuns) {
   }
 }
 
+// What the modifier can produce is bounded by the clip's largest value (docs/algorithm.md,
+// "Bounds"); a clip that could leave float range is refused before any job, and no result of an
+// accepted clip is ever beyond the bound.
+TEST(Batch, AClipThatCouldLeaveFloatRangeIsRejectedBeforeAnyRuns) {
+  const Model model = test::defaultModel();
+  EXPECT_DOUBLE_EQ(modifiedBound(model.tables, 1000), (1 + 0.3) * (1.35 * 1000));
+  const double limit = kMaxModifiedMagnitude / modifiedBound(model.tables, 1);
+  std::vector<Clip> clips{test::realClipData()[0], test::realClipData()[1]};
+  const std::vector<Job> jobs{{0, {}}, {1, {1, 1, -1, -1}}};
+  int calls = 0;
+  const JobSink count = [&](size_t, const Clip&) { ++calls; };
+  clips[1].value(40, test::kSqueezeLEyebrow) = static_cast<float>(limit * 1.01);
+  try {
+    CpuBackend().run(clips, jobs, model, count);
+    ADD_FAILURE() << "accepted a value of " << limit * 1.01;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("clip 1: frame 40, squeeze_l_eyebrow: the value "),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("under the default tables"), std::string::npos);
+  }
+  clips[1].value(40, test::kSqueezeLEyebrow) = std::nanf("");  // made in memory: not read
+  EXPECT_THROW(CpuBackend().run(clips, jobs, model, count), InputError);
+  EXPECT_EQ(calls, 0);
+  // Just below the limit the clip runs, and every result is within the bound.
+  clips[1].value(40, test::kSqueezeLEyebrow) = static_cast<float>(limit * 0.99);
+  CpuBackend().run(clips, jobs, model, [&](size_t, const Clip& out) {
+    for (float v : out.values) ASSERT_LE(std::abs(v), kMaxModifiedMagnitude);
+  });
+}
+
 }  // namespace
 }  // namespace facemote

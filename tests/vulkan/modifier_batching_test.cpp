@@ -4,6 +4,7 @@
 // before any output.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <string>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "batch.h"
+#include "batch_planner.h"
+#include "chunk_io.h"
 #include "error.h"
 #include "fap_table.h"
 #include "modifier.h"
@@ -184,23 +187,22 @@ TEST_F(VulkanBackendErrorTest, BadJobsAndTooLongClipsFailBeforeAnyOutput) {
   EXPECT_EQ(delivered, 0);
 }
 
-// A value the modifier pushes past the float range fails the job as the reference does, naming
-// the frame and FAP, and its output is never delivered: in both layouts, on a short clip and on
-// one long enough to be unpacked by several threads (the bad frame in the second thread's half).
-TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
+// A clip whose values the modifier could push past the float range is refused before the run
+// (validateClip, docs/algorithm.md "Bounds"), naming the frame and FAP of its largest value, and
+// nothing is delivered: in both layouts, on a short clip and on a long one.
+TEST_F(VulkanBackendErrorTest, AClipThatCouldLeaveFloatRangeIsRefusedBeforeAnyOutput) {
   const Model model{defaultTables(), std::nullopt};
   for (const auto& [frames, bad] : {std::pair{40, 17}, std::pair{40000, 31000}}) {
     Clip clip = synthesizeClip({.seed = 5, .frames = frames});
     clip.value(bad, 3) = 3.0e38f;  // open_jaw, masked in: synthesized clips mask every FAP in
-    ASSERT_TRUE(clip.masked(bad, 3));
     const std::vector<Clip> clips{clip};
-    const std::vector<Job> jobs{{0, Effort{1, 1, 0, 0}}};  // direct, strong: the jaw opens wider
-    const std::string expected = "frame " + std::to_string(bad) + ", open_jaw";
-    EXPECT_THROW(modifyClip(clip, jobs[0].effort, model), InputError);
+    const std::vector<Job> jobs{{0, Effort{}}, {0, Effort{1, 1, 0, 0}}};  // direct, strong
+    const std::string expected =
+        "clip 0: frame " + std::to_string(bad) + ", open_jaw: the value 3e+38 could become";
+    EXPECT_THROW(modifyClip(clip, jobs[1].effort, model), InputError);
     for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
       VulkanOptions options;
       options.layout = layout;
-      options.hostThreads = 2;
       VulkanBackend backend(context(), options);
       int delivered = 0;
       try {
@@ -209,8 +211,34 @@ TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
             << layoutName(layout) << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find("under the default tables"), std::string::npos);
       }
       EXPECT_EQ(delivered, 0) << layoutName(layout);
+    }
+  }
+}
+
+// The backstop behind it: an output the device left non-finite is refused as it is read back,
+// naming the frame and FAP, in both layouts, on one thread and on several (a long clip, the bad
+// frame in the second thread's half).
+TEST_F(VulkanBackendErrorTest, ANonFiniteOutputIsRefusedNamingItsFrameAndFap) {
+  for (const auto& [frames, bad] : {std::pair{40, 17}, std::pair{40000, 31000}}) {
+    const std::vector<Clip> clips{synthesizeClip({.seed = 5, .frames = frames})};
+    const std::uint64_t rows = paddedFrames(static_cast<std::uint64_t>(frames));
+    for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
+      std::vector<float> outputs(rows * gpu::kChannels, 0.0f);
+      // Channel 0 is open_jaw (FAP 3): frame `bad` of it in either layout.
+      outputs[layout == DataLayout::kChannel ? bad : bad * gpu::kChannels] = INFINITY;
+      const JobPart part{.job = 0, .input = 0, .firstChannel = 0, .channels = gpu::kChannels};
+      Clip out = clips[0];
+      try {
+        readPart(part, layout, outputs, channelMasks(clips)[0], out, 2);
+        ADD_FAILURE() << layoutName(layout) << ", " << frames << " frames: no error";
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "frame " + std::to_string(bad) +
+                                             ", open_jaw: modified value does not fit a float")
+            << layoutName(layout);
+      }
     }
   }
 }
