@@ -71,9 +71,10 @@ std::string quoted(std::string_view token) {
   return out + "\"";
 }
 
-// from_chars does not take a leading '+'; writers in the wild may emit one.
+// from_chars does not take a leading '+'; writers in the wild may emit one. "+-5" keeps its '+'
+// (and so stays no number).
 std::string_view withoutPlus(std::string_view token) {
-  if (token.size() > 1 && token.front() == '+') token.remove_prefix(1);
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
   return token;
 }
 

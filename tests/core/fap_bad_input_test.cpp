@@ -165,6 +165,7 @@ TEST(FapBadInput, NonNumericValue) {
   EXPECT_TRUE(rejects(withLine(validText(), 5, "1 0x1F 21"), "bad.fap:5: ",
                       "expected a finite number for FAP 3 (open_jaw), found \"0x1F\""));
   EXPECT_TRUE(rejects(withLine(validText(), 5, "1 1,5 21"), "bad.fap:5: ", "found \"1,5\""));
+  EXPECT_TRUE(rejects(withLine(validText(), 5, "1 +-5 21"), "bad.fap:5: ", "found \"+-5\""));
   EXPECT_TRUE(
       rejects(withLine(validText(), 5, "1 \xc3\xa9 21"), "bad.fap:5: ", "found \"\\xc3\\xa9\""));
 }
