@@ -15,7 +15,7 @@ namespace {
 using test::channel;
 using test::effortWith;
 
-constexpr int kSpace = 0, kWeight = 1, kTime = 2, kFlow = 3;
+constexpr int kSpace = 0, kWeight = 1, kTime = 2;  // and flow = 3
 
 struct ChannelScale {
   double peak;      // P = max |x|

@@ -193,9 +193,9 @@ TEST(Tables, EveryValueHasADocumentedRange) {
   const std::pair<const char*, double> tooLarge[] = {
       {"tau0_s", 1.5},       {"sustained_k25", 1001},   {"quick_n_max", 101},
       {"free_amplitude", 5}, {"free_frequency_hz", 26}, {"eps_i0", 1.5}};
-  for (auto [key, value] : tooLarge) {
-    expectRejected("constants.json", [&](json& d) { d[key] = value; },
-                   {std::string(key) + ": expected a value in ["});
+  for (const auto& constant : tooLarge) {
+    expectRejected("constants.json", [&](json& d) { d[constant.first] = constant.second; },
+                   {std::string(constant.first) + ": expected a value in ["});
   }
   // The bounds themselves are accepted.
   EXPECT_NO_THROW(loadTables(tablesDirWith("constants.json", [](json& d) {
