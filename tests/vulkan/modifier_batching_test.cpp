@@ -81,19 +81,17 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
   }
 }
 
-// Frame windows (one dispatch each, lavapipe's loop budget) do not change a bit: every pass
-// reads the halo it needs, however small the window (4 frames is below Sustained's 24-frame
-// halo and the envelope's 8-frame reach).
-TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
-  const std::vector<Clip> clips = someClips();
-  const std::vector<Job> jobs = everyEffort(clips);
+// Runs `jobs` whole and in frame windows of each of `windows` frames; every output the same bits.
+void expectSameInEveryWindow(const Context& context, DataLayout layout,
+                             const std::vector<Clip>& clips, const std::vector<Job>& jobs,
+                             std::initializer_list<std::uint32_t> windows) {
   VulkanOptions options;
-  options.layout = GetParam();
-  VulkanBackend whole(context(), options);
+  options.layout = layout;
+  VulkanBackend whole(context, options);
   const Outputs reference = runAll(whole, clips, jobs);
-  for (const std::uint32_t window : {4u, 64u, 100u}) {
+  for (const std::uint32_t window : windows) {
     options.maxWindowFrames = window;
-    VulkanBackend windowed(context(), options);
+    VulkanBackend windowed(context, options);
     const Outputs out = runAll(windowed, clips, jobs);
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       EXPECT_TRUE(sameBits(reference.at(j).values, out.at(j).values))
@@ -102,24 +100,20 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
   }
 }
 
-// The same for Sustained's spread passes at high rates (each reads taps up to 3 * 8 frames away
-// at level 2, across windows).
+// Frame windows (one dispatch each, lavapipe's loop budget) do not change a bit: every pass
+// reads the halo it needs, however small the window (4 frames is below Sustained's 24-frame
+// halo and the envelope's 8-frame reach).
+TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
+  const std::vector<Clip> clips = someClips();
+  expectSameInEveryWindow(context(), GetParam(), clips, everyEffort(clips), {4, 64, 100});
+}
+
+// The same for Sustained's spread passes at high rates (at level 2 a pass reads taps 3 * 8
+// frames away, across windows).
 TEST_P(VulkanBatchingTest, SpreadPassesDoNotDependOnFrameWindows) {
   const std::vector<Clip> clips{synthesizeClip({.seed = 9, .frames = 401, .fps = 1000})};
   const std::vector<Job> jobs{{0, Effort{0, 0, -1, 0}}, {0, Effort{0, 0, -0.004f, -1}}};
-  VulkanOptions options;
-  options.layout = GetParam();
-  VulkanBackend whole(context(), options);
-  const Outputs reference = runAll(whole, clips, jobs);
-  for (const std::uint32_t window : {64u, 100u}) {
-    options.maxWindowFrames = window;
-    VulkanBackend windowed(context(), options);
-    const Outputs out = runAll(windowed, clips, jobs);
-    for (std::size_t j = 0; j < jobs.size(); ++j) {
-      EXPECT_TRUE(sameBits(reference.at(j).values, out.at(j).values))
-          << "job " << j << ", windows of " << window << " frames";
-    }
-  }
+  expectSameInEveryWindow(context(), GetParam(), clips, jobs, {64, 100});
 }
 
 TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
