@@ -1,11 +1,15 @@
 #include "batch.h"
 
+#include <optional>
+
 #include "error.h"
 
 namespace facemote {
 
 void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model) {
   if (model.ranges) validateCaricature(model.ranges->caricature);
+  for (size_t c = 0; c < clips.size(); ++c)
+    validateClip(clips[c], model, "clip " + std::to_string(c));
   for (size_t j = 0; j < jobs.size(); ++j) {
     const std::string what = "job " + std::to_string(j);
     if (jobs[j].clip >= clips.size()) {
@@ -19,8 +23,16 @@ void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const 
 void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
                      const JobSink& sink) {
   validateJobs(clips, jobs, model);
-  for (size_t j = 0; j < jobs.size(); ++j)
-    sink(j, modifyClip(clips[jobs[j].clip], jobs[j].effort, model));
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    std::optional<Clip> out;
+    try {
+      out = modifyClip(clips[jobs[j].clip], jobs[j].effort, model);
+    } catch (const InputError& e) {  // what validateJobs cannot see: name the job
+      throw InputError("job " + std::to_string(j) + " (clip " + std::to_string(jobs[j].clip) +
+                       "): " + e.what());
+    }
+    sink(j, *out);
+  }
 }
 
 }  // namespace facemote

@@ -1,5 +1,7 @@
 #include "clip.h"
 
+#include <cstdio>
+
 namespace facemote {
 
 void BitArray::resize(std::size_t n) {
@@ -20,6 +22,18 @@ void Clip::resize(int n) {
 void Clip::reserve(int n) {
   values.reserve(static_cast<size_t>(n) * kFapCount);
   mask.reserve(static_cast<size_t>(n) * kFapCount);
+}
+
+std::string acceptedFpsText() {
+  char text[48];
+  std::snprintf(text, sizeof text, "from %g to %g", kMinFps, kMaxFps);
+  return text;
+}
+
+std::string refusedFpsText(double fps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "fps %g", fps);
+  return text + (" is not " + acceptedFpsText() + " (docs/fap-format.md)");
 }
 
 void holdMaskedOut(Clip& clip) {

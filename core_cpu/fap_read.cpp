@@ -46,9 +46,10 @@ std::string quoted(std::string_view token) {
   return out + "\"";
 }
 
-// from_chars does not take a leading '+'; writers in the wild may emit one.
+// from_chars does not take a leading '+'; writers in the wild may emit one. "+-5" keeps its '+'
+// (and so stays no number).
 std::string_view withoutPlus(std::string_view token) {
-  if (token.size() > 1 && token.front() == '+') token.remove_prefix(1);
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
   return token;
 }
 
@@ -119,9 +120,10 @@ Header parseHeader(const Line& line, const std::string& source) {
   header.version = tokens.front();
   header.name = trim(std::string_view(nameBegin, static_cast<size_t>(fpsToken.data() - nameBegin)));
   std::optional<double> fps = parseFinite(fpsToken);
-  if (!fps || *fps <= 0) {
-    throw InputError(source, line.number,
-                     "expected fps as a finite number > 0, found " + quoted(fpsToken));
+  if (!fps || !acceptedFps(*fps)) {
+    throw InputError(
+        source, line.number,
+        "expected fps as a number " + acceptedFpsText() + ", found " + quoted(fpsToken));
   }
   std::optional<int64_t> frames = parseCount(countToken);
   if (!frames) {

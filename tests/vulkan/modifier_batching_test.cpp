@@ -4,6 +4,7 @@
 // before any output.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <string>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "batch.h"
+#include "batch_planner.h"
+#include "chunk_io.h"
 #include "error.h"
 #include "fap_table.h"
 #include "modifier.h"
@@ -78,25 +81,39 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
   }
 }
 
-// Frame windows (one dispatch each, lavapipe's loop budget) do not change a bit: every pass
-// reads the halo it needs, however small the window (4 frames is below Sustained's 24-frame
-// halo and the envelope's 8-frame reach).
-TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
-  const std::vector<Clip> clips = someClips();
-  const std::vector<Job> jobs = everyEffort(clips);
+// Runs `jobs` whole and in frame windows of each of `windows` frames; every output the same bits.
+void expectSameInEveryWindow(const Context& context, DataLayout layout,
+                             const std::vector<Clip>& clips, const std::vector<Job>& jobs,
+                             std::initializer_list<std::uint32_t> windows) {
   VulkanOptions options;
-  options.layout = GetParam();
-  VulkanBackend whole(context(), options);
+  options.layout = layout;
+  VulkanBackend whole(context, options);
   const Outputs reference = runAll(whole, clips, jobs);
-  for (const std::uint32_t window : {4u, 64u, 100u}) {
+  for (const std::uint32_t window : windows) {
     options.maxWindowFrames = window;
-    VulkanBackend windowed(context(), options);
+    VulkanBackend windowed(context, options);
     const Outputs out = runAll(windowed, clips, jobs);
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       EXPECT_TRUE(sameBits(reference.at(j).values, out.at(j).values))
           << "job " << j << ", windows of " << window << " frames";
     }
   }
+}
+
+// Frame windows (one dispatch each, lavapipe's loop budget) do not change a bit: every pass
+// reads the halo it needs, however small the window (4 frames is below Sustained's 24-frame
+// halo and the envelope's 8-frame reach).
+TEST_P(VulkanBatchingTest, OutputDoesNotDependOnFrameWindows) {
+  const std::vector<Clip> clips = someClips();
+  expectSameInEveryWindow(context(), GetParam(), clips, everyEffort(clips), {4, 64, 100});
+}
+
+// The same for Sustained's spread passes at high rates (at level 2 a pass reads taps 3 * 8
+// frames away, across windows).
+TEST_P(VulkanBatchingTest, SpreadPassesDoNotDependOnFrameWindows) {
+  const std::vector<Clip> clips{synthesizeClip({.seed = 9, .frames = 401, .fps = 1000})};
+  const std::vector<Job> jobs{{0, Effort{0, 0, -1, 0}}, {0, Effort{0, 0, -0.004f, -1}}};
+  expectSameInEveryWindow(context(), GetParam(), clips, jobs, {64, 100});
 }
 
 TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
@@ -164,23 +181,22 @@ TEST_F(VulkanBackendErrorTest, BadJobsAndTooLongClipsFailBeforeAnyOutput) {
   EXPECT_EQ(delivered, 0);
 }
 
-// A value the modifier pushes past the float range fails the job as the reference does, naming
-// the frame and FAP, and its output is never delivered: in both layouts, on a short clip and on
-// one long enough to be unpacked by several threads (the bad frame in the second thread's half).
-TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
+// A clip whose values the modifier could push past the float range is refused before the run
+// (validateClip, docs/algorithm.md "Bounds"), naming the frame and FAP of its largest value, and
+// nothing is delivered: in both layouts, on a short clip and on a long one.
+TEST_F(VulkanBackendErrorTest, AClipThatCouldLeaveFloatRangeIsRefusedBeforeAnyOutput) {
   const Model model{defaultTables(), std::nullopt};
   for (const auto& [frames, bad] : {std::pair{40, 17}, std::pair{40000, 31000}}) {
     Clip clip = synthesizeClip({.seed = 5, .frames = frames});
     clip.value(bad, 3) = 3.0e38f;  // open_jaw, masked in: synthesized clips mask every FAP in
-    ASSERT_TRUE(clip.masked(bad, 3));
     const std::vector<Clip> clips{clip};
-    const std::vector<Job> jobs{{0, Effort{1, 1, 0, 0}}};  // direct, strong: the jaw opens wider
-    const std::string expected = "frame " + std::to_string(bad) + ", open_jaw";
-    EXPECT_THROW(modifyClip(clip, jobs[0].effort, model), InputError);
+    const std::vector<Job> jobs{{0, Effort{}}, {0, Effort{1, 1, 0, 0}}};  // direct, strong
+    const std::string expected =
+        "clip 0: frame " + std::to_string(bad) + ", open_jaw: the value 3e+38 could become";
+    EXPECT_THROW(modifyClip(clip, jobs[1].effort, model), InputError);
     for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
       VulkanOptions options;
       options.layout = layout;
-      options.hostThreads = 2;
       VulkanBackend backend(context(), options);
       int delivered = 0;
       try {
@@ -189,8 +205,34 @@ TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
             << layoutName(layout) << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find("under the default tables"), std::string::npos);
       }
       EXPECT_EQ(delivered, 0) << layoutName(layout);
+    }
+  }
+}
+
+// The backstop behind it: an output the device left non-finite is refused as it is read back,
+// naming the frame and FAP, in both layouts, on one thread and on several (a long clip, the bad
+// frame in the second thread's half).
+TEST_F(VulkanBackendErrorTest, ANonFiniteOutputIsRefusedNamingItsFrameAndFap) {
+  for (const auto& [frames, bad] : {std::pair{40, 17}, std::pair{40000, 31000}}) {
+    const std::vector<Clip> clips{synthesizeClip({.seed = 5, .frames = frames})};
+    const std::uint64_t rows = paddedFrames(static_cast<std::uint64_t>(frames));
+    for (const DataLayout layout : {DataLayout::kChannel, DataLayout::kInterleaved}) {
+      std::vector<float> outputs(rows * gpu::kChannels, 0.0f);
+      // Channel 0 is open_jaw (FAP 3): frame `bad` of it in either layout.
+      outputs[layout == DataLayout::kChannel ? bad : bad * gpu::kChannels] = INFINITY;
+      const JobPart part{.job = 0, .input = 0, .firstChannel = 0, .channels = gpu::kChannels};
+      Clip out = clips[0];
+      try {
+        readPart(part, layout, outputs, channelMasks(clips)[0], out, 2);
+        ADD_FAILURE() << layoutName(layout) << ", " << frames << " frames: no error";
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "frame " + std::to_string(bad) +
+                                             ", open_jaw: modified value does not fit a float")
+            << layoutName(layout);
+      }
     }
   }
 }
