@@ -4,6 +4,7 @@
 #include <string>
 
 #include "design.h"
+#include "effort.h"
 #include "error.h"
 #include "sweep_plan.h"
 
@@ -22,7 +23,7 @@ std::string shortest(float value) {
 
 // A parameter value as a float; -0 becomes 0 so that a fixed "-0" draws the same sets as "0".
 float parseRangeEnd(std::string_view text, std::string_view option) {
-  return static_cast<float>(parseParameterValue(text, option)) + 0.0f;
+  return static_cast<float>(parseEffortValue(text, option)) + 0.0f;
 }
 
 // A whole decimal number in [lo, hi], nothing else (no sign, no spaces).

@@ -79,10 +79,6 @@ float component(const Effort& e, std::size_t p) {
 
 }  // namespace
 
-double parseParameterValue(std::string_view text, std::string_view option) {
-  return parseValue(text, option);
-}
-
 std::vector<float> parseValueList(std::string_view text, std::string_view option) {
   std::vector<float> values;
   if (text.find(':') != std::string_view::npos) {

@@ -20,10 +20,6 @@ inline constexpr std::size_t kMaxSweepJobs = 100'000'000;
 inline constexpr std::array<std::string_view, 4> kSweepOptions{"--space", "--weight", "--time",
                                                                "--flow"};
 
-// A finite number in [-1, 1] (a leading '+' allowed, spaces around ignored). Throws InputError
-// "OPTION: 'TEXT' is not a number" or "OPTION: 'TEXT' is outside [-1, 1]".
-double parseParameterValue(std::string_view text, std::string_view option);
-
 // Parses `a,b,c` or `start:stop:count` (inclusive, evenly spaced, count >= 1, count 1 = start).
 // Every value must be a finite number in [-1, 1] and appear once. Throws InputError naming
 // `option` and the offending text.

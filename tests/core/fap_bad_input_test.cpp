@@ -128,7 +128,7 @@ TEST(FapBadInput, NumbersVersionsAndNamesOverTheirBounds) {
                       "expected a finite number of at most 128 bytes for FAP 3 (open_jaw), found "
                       "129 bytes"));
   EXPECT_TRUE(rejects(withLine(validText(), 1, "2.1 test 0" + value128 + " 3"),
-                      "bad.fap:1: ", "expected fps as a finite number > 0"));
+                      "bad.fap:1: ", "expected fps as a number from 1 to 1000"));
   EXPECT_TRUE(rejects(withLine(validText(), 1, std::string(129, 'v') + " test 25 3"),
                       "bad.fap:1: ", "expected a version of at most 128 bytes, found 129"));
   const std::string name4096 = "n" + std::string(4094, ' ') + "e";
