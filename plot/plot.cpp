@@ -1,17 +1,12 @@
 #include "plot.h"
 
-#include <cairo-svg.h>
-#include <cairo.h>
-
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <memory>
 #include <numbers>
 #include <optional>
 
+#include "cairo_output.h"
 #include "error.h"
 #include "fap_io.h"
 
@@ -43,17 +38,10 @@ struct Rect {
   double x, y, w, h;
 };
 
-using CairoPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-
-enum class Format { kSvg, kPng };
-
-Format formatFor(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  if (ext == ".svg") return Format::kSvg;
-  if (ext == ".png") return Format::kPng;
+PageFormat formatFor(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".svg") return PageFormat::kSvg;
+  if (ext == ".png") return PageFormat::kPng;
   throw InputError(path, 0, "unknown plot format '" + ext + "'; use .svg or .png");
 }
 
@@ -118,20 +106,6 @@ void setColour(cairo_t* cr, int index) {
   cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 }
 
-// Draws `text` with its anchor at (x, y): ax/ay are 0 (left/top), 0.5 (centre), 1 (right/bottom).
-void drawText(cairo_t* cr, const std::string& text, double x, double y, double ax, double ay) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, text.c_str(), &e);
-  cairo_move_to(cr, x - e.x_bearing - ax * e.width, y - e.y_bearing - ay * e.height);
-  cairo_show_text(cr, text.c_str());
-}
-
-double textWidth(cairo_t* cr, const std::string& text) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, text.c_str(), &e);
-  return e.x_advance;
-}
-
 // Legend entries flow left to right and wrap; returns the number of rows. Draws when `draw`.
 int layoutLegend(cairo_t* cr, const std::vector<PlotSeries>& series, double top, bool draw) {
   const double swatch = 24, pad = 8, spacing = 24;
@@ -156,12 +130,6 @@ int layoutLegend(cairo_t* cr, const std::vector<PlotSeries>& series, double top,
     x += w + spacing;
   }
   return row + 1;
-}
-
-void setFont(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
 }
 
 // Legend rows need text measurement, so they are counted on a scratch surface before the page
@@ -282,47 +250,11 @@ void render(cairo_t* cr, const Page& page, const std::vector<PlotSeries>& series
   }
 }
 
-cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-void checkSurface(cairo_surface_t* surface, const std::string& path) {
-  const cairo_status_t status = cairo_surface_status(surface);
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(path + ": cairo: " + cairo_status_to_string(status));
-  }
-}
-
-// Renders into memory; the caller writes the bytes atomically.
-std::string renderBytes(Format format, const Page& page, const std::vector<PlotSeries>& series,
-                        const std::vector<int>& faps, const std::string& title,
-                        const std::string& path) {
-  std::string bytes;
-  const int height = static_cast<int>(std::ceil(page.height));
-  SurfacePtr surface(format == Format::kSvg
-                         ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, kWidth, height)
-                         : cairo_image_surface_create(CAIRO_FORMAT_RGB24, kWidth, height),
-                     cairo_surface_destroy);
-  checkSurface(surface.get(), path);
-  {
-    CairoPtr cr(cairo_create(surface.get()), cairo_destroy);
-    render(cr.get(), page, series, faps, title);
-  }
-  if (format == Format::kPng && cairo_surface_write_to_png_stream(surface.get(), appendBytes,
-                                                                  &bytes) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(path + ": cairo could not encode the PNG");
-  }
-  cairo_surface_finish(surface.get());  // flushes the SVG stream
-  checkSurface(surface.get(), path);
-  return bytes;
-}
-
 }  // namespace
 
 void plotChannels(const std::vector<PlotSeries>& series, const std::vector<int>& faps,
                   const std::string& outPath, const std::string& title) {
-  const Format format = formatFor(outPath);
+  const PageFormat format = formatFor(outPath);
   if (series.empty()) throw InputError("plot: no clips to plot");
   if (faps.empty()) throw InputError("plot: no FAPs to plot");
   for (int fap : faps) {
@@ -332,7 +264,9 @@ void plotChannels(const std::vector<PlotSeries>& series, const std::vector<int>&
     }
   }
   const Page page = pageFor(series, faps.size());
-  writeFileAtomic(outPath, renderBytes(format, page, series, faps, title, outPath));
+  const int height = static_cast<int>(std::ceil(page.height));
+  writeFileAtomic(outPath, renderPage(format, kWidth, height, outPath,
+                                      [&](cairo_t* cr) { render(cr, page, series, faps, title); }));
 }
 
 std::vector<int> parseFapList(const std::string& list) {
