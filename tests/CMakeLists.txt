@@ -19,6 +19,13 @@ if(FACEMOTE_SANITIZE)
 endif()
 gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
 
+# The face preview (preview/): geometry against the FAP table, drawing, sheets, video via ffmpeg.
+file(GLOB preview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/preview/*_test.cpp")
+add_executable(facemote_preview_tests ${preview_tests} test_data.cpp)
+target_link_libraries(facemote_preview_tests PRIVATE facemote_preview facemote_default_face GTest::gtest_main)
+target_compile_definitions(facemote_preview_tests PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
+gtest_discover_tests(facemote_preview_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
 if(vulkan_tests)
   add_executable(facemote_vulkan_tests ${vulkan_tests} test_data.cpp)

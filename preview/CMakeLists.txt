@@ -1,0 +1,7 @@
+# `facemote preview`: FAP clips drawn as a face (cairo), as contact sheets and, through Debian's
+# ffmpeg program, as video. docs/preview.md.
+file(GLOB preview_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(facemote_preview STATIC ${preview_sources})
+target_include_directories(facemote_preview PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(facemote_preview PUBLIC facemote_core facemote_plot PkgConfig::CAIRO glm::glm
+                      PRIVATE facemote_default_face)
