@@ -7,7 +7,7 @@ packages=(
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev libvulkan-volk-dev libglm-dev googletest libgtest-dev
   libcli11-dev nlohmann-json3-dev libcairo2-dev libxxhash-dev xxhash libbenchmark-dev
-  python3 python3-numpy
+  python3 python3-numpy ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do
