@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   facemote::cli::addApplyCommand(app);
   facemote::cli::addRangesCommand(app);
   facemote::cli::addSweepCommand(app);
+  facemote::cli::addPreviewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
