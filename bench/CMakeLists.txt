@@ -15,3 +15,10 @@ target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA=
 add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)
 # No skip code: CI has lavapipe, so a missing Vulkan device fails the smoke run like any test.
 set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
+
+# build/bench/facemote_bench_preview: `facemote preview -o clip.mp4`'s time, drawing against
+# encoding (ffmpeg). bench.preview_smoke runs it tiny: it checks the video with ffprobe.
+add_executable(facemote_bench_preview preview_bench.cpp)
+target_link_libraries(facemote_bench_preview PRIVATE facemote_preview benchmark::benchmark)
+add_test(NAME bench.preview_smoke COMMAND facemote_bench_preview --quick)
+set_tests_properties(bench.preview_smoke PROPERTIES TIMEOUT 300)
