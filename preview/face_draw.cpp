@@ -10,20 +10,7 @@
 namespace facemote::preview {
 namespace {
 
-struct Rgb {
-  double r, g, b;
-};
-constexpr Rgb kBackground{0.93, 0.94, 0.96};
-constexpr Rgb kSkin{0.98, 0.87, 0.77};
-constexpr Rgb kLine{0.36, 0.25, 0.20};
-constexpr Rgb kCrease{0.78, 0.62, 0.52};
-constexpr Rgb kHair{0.36, 0.25, 0.17};
-constexpr Rgb kBrow{0.28, 0.19, 0.13};
-constexpr Rgb kEyeWhite{1.0, 1.0, 1.0};
-constexpr Rgb kIris{0.22, 0.45, 0.66};
-constexpr Rgb kPupil{0.05, 0.05, 0.08};
-constexpr Rgb kLips{0.80, 0.42, 0.43};
-constexpr Rgb kMouth{0.33, 0.09, 0.10};
+using namespace palette;
 
 // Line widths in model units (mm on the default face), so every cell size looks alike.
 constexpr double kOutlineWidth = 0.9;
@@ -100,17 +87,19 @@ void drawContours(cairo_t* cr, const FaceModel& face, const FacePose& pose,
         stroke(cr, cell, kLine, kOutlineWidth);
         break;
       case ContourStyle::kCrease:
-        addContour(cr, pose, cell, c);
-        stroke(cr, cell, kCrease, kCreaseWidth);
-        break;
       case ContourStyle::kNose:
+      case ContourStyle::kBrow: {
+        const bool brow = c.style == ContourStyle::kBrow, nose = c.style == ContourStyle::kNose;
         addContour(cr, pose, cell, c);
-        stroke(cr, cell, kLine, kNoseWidth);
+        stroke(cr, cell,
+               brow   ? kBrow
+               : nose ? kLine
+                      : kCrease,
+               brow   ? kBrowWidth
+               : nose ? kNoseWidth
+                      : kCreaseWidth);
         break;
-      case ContourStyle::kBrow:
-        addContour(cr, pose, cell, c);
-        stroke(cr, cell, kBrow, kBrowWidth);
-        break;
+      }
     }
   }
 }

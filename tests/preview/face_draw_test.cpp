@@ -18,12 +18,12 @@ using support::Image;
 using support::only;
 
 constexpr int kSize = 256;
-constexpr uint32_t kWhite = 0xffffff;
-constexpr uint32_t kPupil = 0x0d0d14;
-constexpr uint32_t kIris = 0x3873a8;
-constexpr uint32_t kSkin = 0xfadec4;
-constexpr uint32_t kHair = 0x5c402b;
-constexpr uint32_t kBackground = 0xedeff5;
+const uint32_t kWhite = support::pixelOf(palette::kEyeWhite);
+const uint32_t kPupil = support::pixelOf(palette::kPupil);
+const uint32_t kIris = support::pixelOf(palette::kIris);
+const uint32_t kSkin = support::pixelOf(palette::kSkin);
+const uint32_t kHair = support::pixelOf(palette::kHair);
+const uint32_t kBackground = support::pixelOf(palette::kBackground);
 
 const FaceModel& face() {
   return defaultFaceModel();

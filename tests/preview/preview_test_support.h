@@ -2,6 +2,7 @@
 // Shared by the preview tests: one face drawn into an image in memory, and pixel helpers.
 #include <cairo.h>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -54,6 +55,12 @@ inline Image drawCell(const FaceModel& face, const FapValues& values, int size,
   cairo_surface_destroy(s);
   if (cell) *cell = t;
   return image;
+}
+
+// A palette colour as an 8-bit 0x00RRGGBB pixel.
+inline uint32_t pixelOf(const Rgb& c) {
+  auto byte = [](double v) { return static_cast<uint32_t>(std::lround(v * 255)); };
+  return byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
 }
 
 inline int channel(uint32_t rgb, int shift) {
