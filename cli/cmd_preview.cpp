@@ -76,6 +76,7 @@ std::vector<PreviewRow> readRows(const std::vector<RowSource>& sources,
   std::vector<PreviewRow> rows;
   for (std::size_t i = 0; i < sources.size(); ++i) {
     PreviewRow row{labels.empty() ? sources[i].label : labels[i], {}, readFap(sources[i].path)};
+    if (row.clip.frames < 1) throw InputError(sources[i].path, 0, "has no frames to draw");
     if (sources[i].effort) row.detail = effortLines(*sources[i].effort);
     rows.push_back(std::move(row));
   }
@@ -97,8 +98,10 @@ void runPreview(const PreviewArgs& args) {
   const std::vector<RowSource> sources = rowSources(args);
   std::vector<std::string> inputs;
   for (const RowSource& s : sources) inputs.push_back(s.path);
-  if (args.inputs.size() == 1)
+  std::error_code ec;
+  if (fs::is_directory(args.inputs[0], ec)) {
     inputs.push_back((fs::path(args.inputs[0]) / "manifest.jsonl").string());
+  }
   if (args.face) inputs.push_back(*args.face);
   refuseToOverwrite(args.output, inputs);
   const FaceModel face = args.face ? loadFaceModel(*args.face) : defaultFaceModel();

@@ -78,6 +78,7 @@ void writeSheet(const std::string& path, const FaceModel& face, const std::vecto
   if (ext != ".png" && ext != ".svg") {
     throw InputError(path, 0, "unknown sheet format '" + ext + "'; use .png or .svg");
   }
+  checkRows(rows);
   const SheetLayout layout =
       sheetLayout(static_cast<int>(rows.size()), static_cast<int>(times.size()), cell);
   const PageFormat format = ext == ".png" ? PageFormat::kPng : PageFormat::kSvg;

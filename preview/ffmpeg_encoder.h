@@ -21,7 +21,9 @@ struct EncoderTimes {
 // The full path of `program` on PATH, or "" when there is none.
 std::string findOnPath(const std::string& program);
 
-// Move-only in principle; neither copied nor moved. One encoder writes one file.
+// One encoder writes one file. Neither copied nor moved: it owns a child process and a
+// temporary. Starting one ignores SIGPIPE for good (a CLI loses nothing by it), so a write to an
+// ffmpeg that has quit fails with EPIPE instead of killing facemote.
 class FfmpegEncoder {
  public:
   // Starts ffmpeg for `width` x `height` frames (both even) at `fps`. Throws std::runtime_error

@@ -43,6 +43,15 @@ void checkTime(double t, double last, const std::string& option, const std::stri
 
 }  // namespace
 
+void checkRows(const std::vector<PreviewRow>& rows) {
+  if (rows.empty() || rows.size() > kMaxRows) {
+    throw InputError("preview: expected 1 to 32 inputs, found " + std::to_string(rows.size()));
+  }
+  for (const PreviewRow& r : rows) {
+    if (r.clip.frames < 1) throw InputError(r.label, 0, "has no frames to draw");
+  }
+}
+
 int frameAt(const Clip& clip, double seconds) {
   const double f = std::floor(seconds * clip.fps + 1e-9);
   if (!(f > 0)) return 0;

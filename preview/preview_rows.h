@@ -14,6 +14,12 @@ struct PreviewRow {
   Clip clip;
 };
 
+// The most rows one preview draws.
+inline constexpr std::size_t kMaxRows = 32;
+
+// Throws InputError unless there are 1 to kMaxRows rows, each with at least one frame.
+void checkRows(const std::vector<PreviewRow>& rows);
+
 // The frame a player shows at `seconds`: the one that started last, the last frame after the
 // clip ends, frame 0 before it starts.
 int frameAt(const Clip& clip, double seconds);

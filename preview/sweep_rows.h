@@ -6,11 +6,9 @@
 #include <vector>
 
 #include "effort.h"
+#include "preview_rows.h"
 
 namespace facemote::preview {
-
-// The most rows one preview draws.
-inline constexpr std::size_t kMaxRows = 32;
 
 // A row to read: a FAP file and how to label it.
 struct RowSource {

@@ -12,6 +12,8 @@ namespace {
 
 constexpr int kMaxWidth = 8192;
 constexpr double kMaxFrames = 1'000'000;
+constexpr double kMinFps = 1;  // what browsers and ffmpeg's muxers take without complaint
+constexpr double kMaxFps = 1000;
 using Clock = std::chrono::steady_clock;
 
 void drawLabels(cairo_t* cr, const VideoLayout& layout, const std::vector<PreviewRow>& rows) {
@@ -48,7 +50,13 @@ VideoLayout videoLayout(int inputs, int cell) {
 }
 
 VideoTiming videoTiming(const std::vector<PreviewRow>& rows) {
+  checkRows(rows);
   VideoTiming t{rows.front().clip.fps, 1};
+  if (!(t.fps >= kMinFps && t.fps <= kMaxFps)) {
+    throw InputError(rows.front().label, 0,
+                     "has " + std::to_string(t.fps) +
+                         " fps; a video takes its rate from the first input, 1 to 1000 fps");
+  }
   double frames = 1;
   for (const PreviewRow& r : rows) {
     frames = std::max(frames, std::ceil(r.clip.frames / r.clip.fps * t.fps - 1e-9));

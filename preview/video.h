@@ -29,8 +29,8 @@ struct VideoTiming {
   int frames = 0;  // until the longest input ends
 };
 
-// Throws InputError when the video would have more than 1,000,000 frames (inputs at very
-// different frame rates).
+// Throws InputError for rows checkRows refuses, a first input outside 1..1000 fps, or more than
+// 1,000,000 frames (inputs at very different frame rates).
 VideoTiming videoTiming(const std::vector<PreviewRow>& rows);
 
 // Draws frame `frame`: each input at the frame it shows at time frame / fps.

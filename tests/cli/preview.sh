@@ -75,6 +75,11 @@ expect_exit 2 "after the last frame of every input" "$bin" preview "$tmp/in.fap"
 expect_exit 2 "--size: expected a cell size from 32 to 1024" "$bin" preview "$tmp/in.fap" \
   --size 5000 -o "$tmp/x.png"
 expect_exit 2 "nothere.fap" "$bin" preview "$tmp/nothere.fap" -o "$tmp/x.png"
+printf '2.1 empty 25 0\n' >"$tmp/empty.fap"
+expect_exit 2 "empty.fap: has no frames to draw" "$bin" preview "$tmp/empty.fap" -o "$tmp/x.png"
+printf '2.1 slow 0.5 1\n%s\n0\n' "$(printf '0 %.0s' $(seq 68) | sed 's/ $//')" >"$tmp/slow.fap"
+expect_exit 2 "a video takes its rate from the first input, 1 to 1000 fps" "$bin" preview \
+  "$tmp/slow.fap" -o "$tmp/x.mp4"
 [ ! -e "$tmp/x.png" ] && [ ! -e "$tmp/x.mp4" ] && [ ! -e "$tmp/x.jpg" ] || fail "a refused preview wrote"
 leftover=$(find "$tmp" -name '.*.tmp-*')
 [ -z "$leftover" ] || fail "temporaries left: $leftover"

@@ -73,6 +73,21 @@ TEST(ContactSheet, RefusedSheetsWriteNothing) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+TEST(ContactSheet, RowsWithoutFramesAreRefused) {
+  const std::string dir = facemote::test::tempDir();
+  std::vector<PreviewRow> rows{{"empty", {}, Clip{}}};
+  EXPECT_NE(test::inputErrorOf([&] {
+              writeSheet(dir + "/s.png", defaultFaceModel(), rows, {0}, 96);
+            }).find("empty: has no frames to draw"),
+            std::string::npos);
+  rows.clear();
+  EXPECT_NE(test::inputErrorOf([&] {
+              writeSheet(dir + "/s.png", defaultFaceModel(), rows, {0}, 96);
+            }).find("expected 1 to 32 inputs, found 0"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST(SheetTimes, EveryAtAndDefault) {
   EXPECT_EQ(everyTimes(0.5, 4.24), (std::vector<double>{0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4}));
   EXPECT_EQ(everyTimes(0.04, 0.08).size(), 3u);  // 0.08 / 0.04 is 1.9999999999999998

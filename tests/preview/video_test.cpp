@@ -196,6 +196,17 @@ TEST(Video, FailingFfmpegReportsItsMessageAndLeavesNoFile) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // bin
 }
 
+TEST(Video, TheFirstInputsRateMustSuitAVideo) {
+  std::vector<PreviewRow> r = rows();
+  r[0].clip.fps = 0.5;
+  EXPECT_NE(test::inputErrorOf([&] {
+              videoTiming(r);
+            }).find("beg.fap: has 0.500000 fps; a video takes its rate from the first input"),
+            std::string::npos);
+  r[0].clip.fps = 1000;  // joy.fap at 25 fps then lasts 4320 frames of 1/1000 s
+  EXPECT_EQ(videoTiming(r).frames, 4320);
+}
+
 TEST(Video, LayoutsAreEvenAndBounded) {
   const VideoLayout l = videoLayout(3, 256);
   EXPECT_EQ(l.width % 2, 0);
