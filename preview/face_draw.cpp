@@ -67,6 +67,23 @@ void drawHair(cairo_t* cr, const FacePose& pose, const CellTransform& cell, cons
   cairo_restore(cr);
 }
 
+struct Stroke {
+  Rgb colour;
+  double width;
+};
+
+// How the contours drawn as lines only are stroked.
+Stroke strokeFor(ContourStyle style) {
+  switch (style) {
+    case ContourStyle::kBrow:
+      return {kBrow, kBrowWidth};
+    case ContourStyle::kNose:
+      return {kLine, kNoseWidth};
+    default:
+      return {kCrease, kCreaseWidth};
+  }
+}
+
 void drawContours(cairo_t* cr, const FaceModel& face, const FacePose& pose,
                   const CellTransform& cell) {
   const Contour& head =
@@ -89,15 +106,13 @@ void drawContours(cairo_t* cr, const FaceModel& face, const FacePose& pose,
       case ContourStyle::kCrease:
       case ContourStyle::kNose:
       case ContourStyle::kBrow: {
-        const bool brow = c.style == ContourStyle::kBrow, nose = c.style == ContourStyle::kNose;
+        const Stroke line = strokeFor(c.style);
+        cairo_save(cr);
+        addContour(cr, pose, cell, head);  // a puffed cheek's crease ends at the outline
+        cairo_clip(cr);
         addContour(cr, pose, cell, c);
-        stroke(cr, cell,
-               brow   ? kBrow
-               : nose ? kLine
-                      : kCrease,
-               brow   ? kBrowWidth
-               : nose ? kNoseWidth
-                      : kCreaseWidth);
+        stroke(cr, cell, line.colour, line.width);
+        cairo_restore(cr);
         break;
       }
     }
