@@ -22,3 +22,7 @@ add_executable(facemote_bench_preview preview_bench.cpp)
 target_link_libraries(facemote_bench_preview PRIVATE facemote_preview benchmark::benchmark)
 add_test(NAME bench.preview_smoke COMMAND facemote_bench_preview --quick)
 set_tests_properties(bench.preview_smoke PROPERTIES TIMEOUT 300)
+if(FACEMOTE_SANITIZE)  # cairo's fontconfig caches live as long as the process (tests/lsan.supp)
+  set_tests_properties(bench.preview_smoke PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0")
+endif()

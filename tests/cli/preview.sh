@@ -18,7 +18,8 @@ png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256
   2>"$tmp/err" || fail "sheet of files: $(cat "$tmp/err")"
 is_png "$tmp/files.png" || fail "files.png is not a PNG"
 [ "$(png_size "$tmp/files.png")" = "602x298" ] || fail "files.png is $(png_size "$tmp/files.png")"
-[ ! -s "$tmp/err" ] || fail "real clips drew with a message: $(cat "$tmp/err")"
+# (Only facemote's own lines count: under ASan, LeakSanitizer adds its report of suppressions.)
+! grep -q '^\(preview\|facemote\):' "$tmp/err" || fail "real clips drew with a message: $(cat "$tmp/err")"
 "$bin" preview "$xface/beg.fap" --every 1 --label "the original" -o "$tmp/one.svg" \
   || fail "svg sheet"
 grep -q '</svg>' "$tmp/one.svg" || fail "one.svg is not finished"
@@ -53,7 +54,7 @@ expect_exit 1 "install Debian's ffmpeg package" env PATH="$tmp/nobin" "$bin" pre
 # Visemes and expressions are listed once, not silently dropped.
 hl="$data/dialects/high-level-and-comments.fap"
 "$bin" preview "$hl" "$hl" --at 0 -o "$tmp/hl.png" 2>"$tmp/err" || fail "high-level clip"
-[ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "expected one line: $(cat "$tmp/err")"
+[ "$(grep -c '^preview:' "$tmp/err")" -eq 1 ] || fail "expected one line: $(cat "$tmp/err")"
 grep -q "^preview: not drawn: FAP 1 viseme, FAP 2 expression" "$tmp/err" || fail "$(cat "$tmp/err")"
 
 # Bad requests: exit 2, and no file is written or changed.
