@@ -23,3 +23,14 @@ add_executable(facemote_bench_memory memory_bench.cpp "${PROJECT_SOURCE_DIR}/cli
 target_include_directories(facemote_bench_memory PRIVATE "${PROJECT_SOURCE_DIR}/cli")
 target_link_libraries(facemote_bench_memory PRIVATE facemote_vulkan facemote_core)
 add_test(NAME bench.memory_smoke COMMAND facemote_bench_memory --frames 1000,2000)
+
+# build/bench/facemote_bench_preview: `facemote preview -o clip.mp4`'s time, drawing against
+# encoding (ffmpeg). bench.preview_smoke runs it tiny: it checks the video with ffprobe.
+add_executable(facemote_bench_preview preview_bench.cpp)
+target_link_libraries(facemote_bench_preview PRIVATE facemote_preview benchmark::benchmark)
+add_test(NAME bench.preview_smoke COMMAND facemote_bench_preview --quick)
+set_tests_properties(bench.preview_smoke PROPERTIES TIMEOUT 300)
+if(FACEMOTE_SANITIZE)  # cairo's fontconfig caches live as long as the process (tests/lsan.supp)
+  set_tests_properties(bench.preview_smoke PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0")
+endif()
