@@ -6,18 +6,23 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# stage NAME: prints how long the previous stage took, so CI logs show where the time goes.
+stage_start=$SECONDS
+stage() { echo "== (${1:-end}; the stage before took $((SECONDS - stage_start)) s)"; stage_start=$SECONDS; }
 presets=(default asan)
 [ "${1:-}" = "--fast" ] && presets=(default)
 for preset in "${presets[@]}"; do
-  echo "== ctest --preset $preset"
+  stage "ctest --preset $preset"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
   ctest --preset "$preset" -j"$(nproc)"
 done
 [ "${1:-}" = "--fast" ] && exit 0
-echo "== clang: the whole project (fuzz preset), then each fuzz target for 20 s"
+stage "clang: the whole project (fuzz preset)"
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
+stage "each fuzz target for 20 s"
 bash scripts/fuzz.sh 20
-echo "== clang-format"
+stage "clang-format"
 bash scripts/check_format.sh
+stage
