@@ -9,7 +9,6 @@ target_link_libraries(facemote_bench_copy PRIVATE facemote_vulkan benchmark::ben
 # copy ceiling; backends come from the CLI's factory, compiled in. bench.smoke runs it tiny: it
 # checks the Vulkan outputs against the CPU reference and times nothing it asserts.
 add_executable(facemote_bench_modifier modifier_bench.cpp "${PROJECT_SOURCE_DIR}/cli/backend_choice.cpp")
-target_include_directories(facemote_bench_modifier PRIVATE "${PROJECT_SOURCE_DIR}/cli")
 target_link_libraries(facemote_bench_modifier PRIVATE facemote_vulkan facemote_core benchmark::benchmark)
 target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
 add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)

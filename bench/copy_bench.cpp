@@ -21,12 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "buffer.h"
-#include "command.h"
-#include "context.h"
-#include "copy_kernel.h"
-#include "timestamp.h"
-#include "transfer.h"
+#include "host/copy_kernel.h"
+#include "host/vk/buffer.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vk/timestamp.h"
+#include "host/vk/transfer.h"
 
 namespace facemote::bench {
 namespace {

@@ -35,16 +35,16 @@
 #include <string>
 #include <vector>
 
-#include "backend_choice.h"
-#include "batch.h"
-#include "buffer.h"
-#include "command.h"
-#include "context.h"
-#include "copy_kernel.h"
-#include "fap_io.h"
-#include "fap_table.h"
-#include "synth.h"
-#include "vulkan_backend.h"
+#include "cli/backend_choice.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/synth.h"
+#include "host/copy_kernel.h"
+#include "host/vk/buffer.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vulkan_backend.h"
 
 namespace facemote::bench {
 namespace {

@@ -1,4 +1,4 @@
-#include "backend_choice.h"
+#include "cli/backend_choice.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,10 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <utility>
 
-#include "error.h"
-#include "fault_injection.h"
-#include "vk_check.h"
-#include "vulkan_backend.h"
+#include "core_cpu/error.h"
+#include "host/vk/fault_injection.h"
+#include "host/vk/vk_check.h"
+#include "host/vulkan_backend.h"
 
 namespace facemote::cli {
 namespace {

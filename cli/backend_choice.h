@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "batch.h"
-#include "chunk_io.h"
+#include "core_cpu/batch.h"
+#include "host/chunk_io.h"
 
 namespace CLI {
 class App;

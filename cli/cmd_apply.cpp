@@ -5,10 +5,10 @@
 #include <memory>
 #include <optional>
 
-#include "backend_choice.h"
-#include "commands.h"
-#include "error.h"
-#include "fap_io.h"
+#include "cli/backend_choice.h"
+#include "cli/commands.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote::cli {
 namespace {

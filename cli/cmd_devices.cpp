@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "commands.h"
-#include "device_info.h"
-#include "instance.h"
-#include "vk_check.h"
+#include "cli/commands.h"
+#include "host/vk/device_info.h"
+#include "host/vk/instance.h"
+#include "host/vk/vk_check.h"
 
 namespace facemote::cli {
 namespace {

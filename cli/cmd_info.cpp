@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "clip_summary.h"
-#include "commands.h"
-#include "fap_io.h"
+#include "cli/commands.h"
+#include "core_cpu/clip_summary.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote::cli {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "fap_io.h"
-#include "plot.h"
+#include "cli/commands.h"
+#include "core_cpu/fap_io.h"
+#include "plot/plot.h"
 
 namespace facemote::cli {
 namespace {

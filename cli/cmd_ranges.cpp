@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
-#include "error.h"
-#include "fap_io.h"
-#include "ranges.h"
-#include "sweep_plan.h"
+#include "cli/commands.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/ranges.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
 namespace {

@@ -15,13 +15,13 @@
 #include <utility>
 #include <vector>
 
-#include "atomic_batch.h"
-#include "backend_choice.h"
-#include "commands.h"
-#include "error.h"
-#include "fap_io.h"
-#include "sweep_manifest.h"
-#include "sweep_plan.h"
+#include "cli/backend_choice.h"
+#include "cli/commands.h"
+#include "cli/sweep_manifest.h"
+#include "core_cpu/atomic_batch.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
 namespace {

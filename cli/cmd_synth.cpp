@@ -4,10 +4,10 @@
 #include <memory>
 #include <system_error>
 
-#include "commands.h"
-#include "error.h"
-#include "fap_io.h"
-#include "synth.h"
+#include "cli/commands.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/synth.h"
 
 namespace facemote::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "commands.h"
-#include "error.h"
+#include "cli/commands.h"
+#include "core_cpu/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"facemote: apply the FacEMOTE Effort modifiers to MPEG-4 FAP animation streams"};

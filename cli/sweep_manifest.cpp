@@ -1,4 +1,4 @@
-#include "sweep_manifest.h"
+#include "cli/sweep_manifest.h"
 
 #include <xxhash.h>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "effort.h"
+#include "core_cpu/effort.h"
 
 namespace facemote::cli {
 

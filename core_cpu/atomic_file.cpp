@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "atomic_batch.h"
-#include "fap_io.h"
+#include "core_cpu/atomic_batch.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote {
 namespace {

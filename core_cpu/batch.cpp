@@ -1,6 +1,6 @@
-#include "batch.h"
+#include "core_cpu/batch.h"
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

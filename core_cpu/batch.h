@@ -5,9 +5,9 @@
 #include <span>
 #include <string>
 
-#include "clip.h"
-#include "effort.h"
-#include "modifier.h"
+#include "core_cpu/clip.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/modifier.h"
 
 namespace facemote {
 

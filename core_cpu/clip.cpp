@@ -1,4 +1,4 @@
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "fap_table.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote {
 

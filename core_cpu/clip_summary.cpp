@@ -1,4 +1,4 @@
-#include "clip_summary.h"
+#include "core_cpu/clip_summary.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,8 +1,8 @@
-#include "effort.h"
+#include "core_cpu/effort.h"
 
 #include <cmath>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

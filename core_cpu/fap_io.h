@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote {
 

@@ -1,5 +1,5 @@
 // Reading every FAP text dialect seen in the wild (docs/fap-format.md).
-#include "fap_io.h"
+#include "core_cpu/fap_io.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -17,7 +17,7 @@
 #include <system_error>
 #include <vector>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 namespace {

@@ -1,4 +1,4 @@
-#include "fap_table.h"
+#include "core_cpu/fap_table.h"
 
 #include <algorithm>
 #include <stdexcept>

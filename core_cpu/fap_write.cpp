@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "fap_io.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote {
 namespace {

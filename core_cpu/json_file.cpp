@@ -1,4 +1,4 @@
-#include "json_file.h"
+#include "core_cpu/json_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

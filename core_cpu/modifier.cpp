@@ -1,10 +1,10 @@
-#include "modifier.h"
+#include "core_cpu/modifier.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

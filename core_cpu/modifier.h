@@ -5,10 +5,10 @@
 #include <span>
 #include <vector>
 
-#include "clip.h"
-#include "effort.h"
-#include "ranges.h"
-#include "tables.h"
+#include "core_cpu/clip.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/ranges.h"
+#include "core_cpu/tables.h"
 
 namespace facemote {
 

@@ -1,11 +1,11 @@
-#include "ranges.h"
+#include "core_cpu/ranges.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "error.h"
-#include "fap_io.h"
-#include "json_file.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/json_file.h"
 
 namespace facemote {
 

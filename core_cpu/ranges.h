@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote {
 

@@ -1,4 +1,4 @@
-#include "sweep_plan.h"
+#include "core_cpu/sweep_plan.h"
 
 #include <algorithm>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 namespace {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "effort.h"
+#include "core_cpu/effort.h"
 
 namespace facemote {
 

@@ -1,11 +1,11 @@
-#include "synth.h"
+#include "core_cpu/synth.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote {
 

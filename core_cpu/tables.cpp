@@ -1,14 +1,14 @@
-#include "tables.h"
+#include "core_cpu/tables.h"
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
-#include "default_constants_json.h"
-#include "default_primary_json.h"
-#include "default_secondary_json.h"
-#include "error.h"
-#include "json_file.h"
+#include "core_cpu/error.h"
+#include "core_cpu/json_file.h"
+#include "data/tables/default_constants_json.h"
+#include "data/tables/default_primary_json.h"
+#include "data/tables/default_secondary_json.h"
 
 namespace facemote {
 

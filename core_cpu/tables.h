@@ -5,8 +5,8 @@
 #include <array>
 #include <string>
 
-#include "effort.h"
-#include "fap_table.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote {
 

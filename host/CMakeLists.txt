@@ -1,8 +1,6 @@
-# The Vulkan backend: one Vulkan object per .h/.cpp pair, and the batch runner on top.
+# The modifier engine on the generic Vulkan layer (host/vk/): planner, chunk I/O and buffers, the
+# modifier's kernels and the backend.
 file(GLOB host_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-add_library(facemote_vulkan STATIC ${host_sources} /usr/include/volk.c)
-target_include_directories(facemote_vulkan PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(facemote_vulkan PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(facemote_vulkan PUBLIC facemote_core facemote_shaders Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
-# volk.c is third-party C: keep our warning flags off it.
-set_source_files_properties(/usr/include/volk.c PROPERTIES COMPILE_OPTIONS "-w")
+add_library(facemote_vulkan STATIC ${host_sources})
+target_link_libraries(facemote_vulkan PUBLIC facemote_vk facemote_core facemote_shaders glm::glm)
+add_subdirectory(vk)

@@ -1,4 +1,4 @@
-#include "batch_planner.h"
+#include "host/batch_planner.h"
 
 #include <algorithm>
 #include <map>
@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "error.h"
-#include "modifier_layout.h"
+#include "core_cpu/error.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
 namespace {

@@ -1,4 +1,4 @@
-#include "chunk_buffers.h"
+#include "host/chunk_buffers.h"
 
 namespace facemote::vk {
 namespace {

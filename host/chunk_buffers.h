@@ -6,12 +6,12 @@
 #include <optional>
 #include <span>
 
-#include "buffer.h"
-#include "buffer_view.h"
-#include "command.h"
-#include "context.h"
-#include "descriptor.h"
-#include "modifier_layout.h"
+#include "host/vk/buffer.h"
+#include "host/vk/buffer_view.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vk/descriptor.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
 

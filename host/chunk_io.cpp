@@ -1,4 +1,4 @@
-#include "chunk_io.h"
+#include "host/chunk_io.h"
 
 #include <algorithm>
 #include <bit>
@@ -7,9 +7,9 @@
 #include <string>
 #include <thread>
 
-#include "error.h"
-#include "fap_table.h"
-#include "modifier_model.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_table.h"
+#include "host/modifier_model.h"
 
 namespace facemote::vk {
 namespace {

@@ -6,11 +6,11 @@
 #include <span>
 #include <vector>
 
-#include "batch.h"
-#include "batch_planner.h"
-#include "clip.h"
-#include "modifier_kernels.h"
-#include "modifier_layout.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/clip.h"
+#include "host/batch_planner.h"
+#include "host/modifier_kernels.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
 

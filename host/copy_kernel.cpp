@@ -1,7 +1,7 @@
-#include "copy_kernel.h"
+#include "host/copy_kernel.h"
 
-#include "copy_spv.h"
-#include "group_count.h"
+#include "host/vk/group_count.h"
+#include "shaders/copy_spv.h"
 
 namespace facemote::vk {
 

@@ -2,12 +2,12 @@
 // The streaming-copy kernel (shaders/copy.comp): the bandwidth ceiling later kernels compare to.
 #include <cstdint>
 
-#include "buffer.h"
-#include "command.h"
-#include "context.h"
-#include "copy.h"
-#include "descriptor.h"
-#include "pipeline.h"
+#include "host/vk/buffer.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vk/descriptor.h"
+#include "host/vk/pipeline.h"
+#include "shaders/copy.h"
 
 namespace facemote::vk {
 

@@ -1,19 +1,19 @@
-#include "modifier_kernels.h"
+#include "host/modifier_kernels.h"
 
 #include <algorithm>
 #include <string>
 
-#include "analyze_spv.h"
-#include "clamp_spv.h"
-#include "error.h"
-#include "free_spv.h"
-#include "fused_spv.h"
-#include "group_count.h"
-#include "modifier_layout.h"
-#include "modulate_spv.h"
-#include "quick_spv.h"
-#include "sustain_spv.h"
-#include "vk_check.h"
+#include "core_cpu/error.h"
+#include "host/vk/group_count.h"
+#include "host/vk/vk_check.h"
+#include "shaders/analyze_spv.h"
+#include "shaders/clamp_spv.h"
+#include "shaders/free_spv.h"
+#include "shaders/fused_spv.h"
+#include "shaders/modifier_layout.h"
+#include "shaders/modulate_spv.h"
+#include "shaders/quick_spv.h"
+#include "shaders/sustain_spv.h"
 
 namespace facemote::vk {
 namespace {

@@ -3,11 +3,11 @@
 #include <array>
 #include <cstdint>
 
-#include "command.h"
-#include "context.h"
-#include "descriptor.h"
-#include "pipeline.h"
-#include "timestamp.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vk/descriptor.h"
+#include "host/vk/pipeline.h"
+#include "host/vk/timestamp.h"
 
 namespace facemote::vk {
 

@@ -1,6 +1,6 @@
 // Keeps the C++ view of shaders/modifier_layout.h honest: std430 puts these scalar-only structs
 // at 4-byte alignment with no padding, so their sizes must be the sums of their members.
-#include "modifier_layout.h"
+#include "shaders/modifier_layout.h"
 
 #include <cstddef>
 

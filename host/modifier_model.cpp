@@ -1,11 +1,11 @@
-#include "modifier_model.h"
+#include "host/modifier_model.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "fap_table.h"
-#include "ranges.h"
-#include "tables.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/ranges.h"
+#include "core_cpu/tables.h"
 
 namespace facemote::vk {
 namespace {

@@ -3,9 +3,9 @@
 // it, and the per-job constants the host computes in double.
 #include <array>
 
-#include "effort.h"
-#include "modifier.h"
-#include "modifier_layout.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/modifier.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
 

@@ -1,4 +1,4 @@
-#include "vulkan_backend.h"
+#include "host/vulkan_backend.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,9 +8,9 @@
 #include <thread>
 #include <vector>
 
-#include "chunk_buffers.h"
-#include "modifier_model.h"
-#include "vk_check.h"
+#include "host/chunk_buffers.h"
+#include "host/modifier_model.h"
+#include "host/vk/vk_check.h"
 
 namespace facemote::vk {
 namespace {

@@ -7,13 +7,13 @@
 #include <span>
 #include <string>
 
-#include "batch.h"
-#include "batch_planner.h"
-#include "chunk_buffers.h"
-#include "chunk_io.h"
-#include "context.h"
-#include "fault_injection.h"
-#include "modifier_kernels.h"
+#include "core_cpu/batch.h"
+#include "host/batch_planner.h"
+#include "host/chunk_buffers.h"
+#include "host/chunk_io.h"
+#include "host/modifier_kernels.h"
+#include "host/vk/context.h"
+#include "host/vk/fault_injection.h"
 
 namespace facemote::vk {
 

@@ -1,5 +1,4 @@
 # Channel-over-time plots (SVG/PNG) with cairo, for `facemote plot` and the docs.
 file(GLOB plot_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(facemote_plot STATIC ${plot_sources})
-target_include_directories(facemote_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(facemote_plot PUBLIC facemote_core PkgConfig::CAIRO)

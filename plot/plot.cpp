@@ -1,4 +1,4 @@
-#include "plot.h"
+#include "plot/plot.h"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -12,8 +12,8 @@
 #include <numbers>
 #include <optional>
 
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote {
 

@@ -1,5 +1,5 @@
 # Every shaders/*.comp is compiled at build time to SPIR-V, embedded as a uint32_t array in a
-# generated header <name>_spv.h (array kNameSpv, e.g. copy.comp -> kCopySpv). No .spv is committed.
+# generated header shaders/<name>_spv.h (array kNameSpv, e.g. copy.comp -> kCopySpv). No .spv is committed.
 file(GLOB comp_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.comp")
 file(GLOB glsl_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h" "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl")
 set(spv_dir "${CMAKE_BINARY_DIR}/generated/shaders")
@@ -28,4 +28,4 @@ endforeach()
 add_custom_target(facemote_shaders_gen DEPENDS ${spv_headers})
 add_library(facemote_shaders INTERFACE)
 add_dependencies(facemote_shaders facemote_shaders_gen)
-target_include_directories(facemote_shaders INTERFACE "${spv_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(facemote_shaders INTERFACE "${CMAKE_BINARY_DIR}/generated")

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "atomic_batch.h"
+#include "core_cpu/atomic_batch.h"
 
 namespace facemote {
 namespace {

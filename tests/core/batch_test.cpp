@@ -1,11 +1,11 @@
 // The batch interface: the CPU backend gives each job exactly modifyClip's output, and a bad job
 // is rejected before any job runs.
-#include "batch.h"
+#include "core_cpu/batch.h"
 
 #include <gtest/gtest.h>
 
-#include "error.h"
-#include "modifier_test_support.h"
+#include "core_cpu/error.h"
+#include "tests/core/modifier_test_support.h"
 
 namespace facemote {
 namespace {

@@ -1,12 +1,12 @@
 // `facemote info`'s summary: on the real beg.fap and on every shared dialect.
-#include "clip_summary.h"
+#include "core_cpu/clip_summary.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "fap_io.h"
+#include "core_cpu/fap_io.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -9,9 +9,9 @@
 #include <optional>
 #include <sstream>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "fap_io.h"
+#include "core_cpu/fap_io.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "fap_table.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote {
 namespace {

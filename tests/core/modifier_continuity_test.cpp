@@ -7,7 +7,7 @@
 
 #include <numbers>
 
-#include "modifier_test_support.h"
+#include "tests/core/modifier_test_support.h"
 
 namespace facemote {
 namespace {

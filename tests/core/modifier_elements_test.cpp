@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "modifier_test_support.h"
+#include "tests/core/modifier_test_support.h"
 
 namespace facemote {
 namespace {

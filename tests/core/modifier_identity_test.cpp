@@ -7,8 +7,8 @@
 #include <cstring>
 #include <random>
 
-#include "error.h"
-#include "modifier_test_support.h"
+#include "core_cpu/error.h"
+#include "tests/core/modifier_test_support.h"
 
 namespace facemote {
 namespace {

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "clip.h"
-#include "fap_io.h"
-#include "fap_table.h"
-#include "modifier.h"
-#include "synth.h"
+#include "core_cpu/clip.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/modifier.h"
+#include "core_cpu/synth.h"
+#include "tests/test_data.h"
 
 namespace facemote::test {
 

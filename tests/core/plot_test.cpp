@@ -1,6 +1,6 @@
 // `facemote plot`'s library: valid PNG and SVG files, curves only where masked in, clear errors and
 // no partial files.
-#include "plot.h"
+#include "plot/plot.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -1,13 +1,13 @@
 // Movement ranges: derived from masked-in values only, saved and loaded losslessly, validated, and
 // applied by Step C without ever narrowing what the input already does.
-#include "ranges.h"
+#include "core_cpu/ranges.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "error.h"
-#include "modifier_test_support.h"
+#include "core_cpu/error.h"
+#include "tests/core/modifier_test_support.h"
 
 namespace facemote {
 namespace {

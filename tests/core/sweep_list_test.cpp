@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "error.h"
-#include "sweep_plan.h"
+#include "core_cpu/error.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote {
 namespace {

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <set>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "error.h"
-#include "sweep_plan.h"
+#include "core_cpu/error.h"
+#include "core_cpu/sweep_plan.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -1,5 +1,5 @@
 // The default-data generator: deterministic, valid FAP files, plausible motion, symmetry as named.
-#include "synth.h"
+#include "core_cpu/synth.h"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <map>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

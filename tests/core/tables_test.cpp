@@ -1,6 +1,6 @@
 // The default tables say what docs/tables.md says, the per-channel functions blend as the spec
 // says, and every malformed table file is an InputError naming the file and the JSON path.
-#include "tables.h"
+#include "core_cpu/tables.h"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "default_constants_json.h"
-#include "default_primary_json.h"
-#include "default_secondary_json.h"
-#include "error.h"
+#include "core_cpu/error.h"
+#include "data/tables/default_constants_json.h"
+#include "data/tables/default_primary_json.h"
+#include "data/tables/default_secondary_json.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -6,9 +6,9 @@
 #include <set>
 #include <vector>
 
-#include "batch_planner.h"
-#include "error.h"
-#include "modifier_layout.h"
+#include "core_cpu/error.h"
+#include "host/batch_planner.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
 namespace {

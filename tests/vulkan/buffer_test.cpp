@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "buffer.h"
-#include "transfer.h"
-#include "vk_check.h"
-#include "vk_test_env.h"
+#include "host/vk/buffer.h"
+#include "host/vk/transfer.h"
+#include "host/vk/vk_check.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <stdexcept>
 
-#include "buffer.h"
-#include "buffer_view.h"
-#include "descriptor.h"
-#include "vk_test_env.h"
+#include "host/vk/buffer.h"
+#include "host/vk/buffer_view.h"
+#include "host/vk/descriptor.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

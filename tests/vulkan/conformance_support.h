@@ -8,11 +8,11 @@
 #include <sstream>
 #include <string>
 
-#include "clip.h"
-#include "effort.h"
-#include "fap_table.h"
-#include "modifier.h"
-#include "modifier_model.h"
+#include "core_cpu/clip.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/modifier.h"
+#include "host/modifier_model.h"
 
 namespace facemote::vk::test {
 

@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "batch.h"
-#include "conformance_support.h"
-#include "fap_io.h"
-#include "modifier_model.h"
-#include "ranges.h"
-#include "synth.h"
-#include "vk_test_env.h"
-#include "vulkan_backend.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/ranges.h"
+#include "core_cpu/synth.h"
+#include "host/modifier_model.h"
+#include "host/vulkan_backend.h"
+#include "tests/test_data.h"
+#include "tests/vulkan/conformance_support.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

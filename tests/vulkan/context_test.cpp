@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "context.h"
-#include "device_info.h"
-#include "error.h"
-#include "instance.h"
-#include "vk_check.h"
-#include "vk_test_env.h"
+#include "core_cpu/error.h"
+#include "host/vk/context.h"
+#include "host/vk/device_info.h"
+#include "host/vk/instance.h"
+#include "host/vk/vk_check.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

@@ -6,11 +6,11 @@
 #include <random>
 #include <vector>
 
-#include "buffer.h"
-#include "command.h"
-#include "copy_kernel.h"
-#include "transfer.h"
-#include "vk_test_env.h"
+#include "host/copy_kernel.h"
+#include "host/vk/buffer.h"
+#include "host/vk/command.h"
+#include "host/vk/transfer.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

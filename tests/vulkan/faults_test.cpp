@@ -13,14 +13,14 @@
 #include <string_view>
 #include <vector>
 
-#include "batch.h"
-#include "batch_planner.h"
-#include "error.h"
-#include "fault_injection.h"
-#include "synth.h"
-#include "vk_check.h"
-#include "vk_test_env.h"
-#include "vulkan_backend.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/error.h"
+#include "core_cpu/synth.h"
+#include "host/batch_planner.h"
+#include "host/vk/fault_injection.h"
+#include "host/vk/vk_check.h"
+#include "host/vulkan_backend.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "group_count.h"
+#include "host/vk/group_count.h"
 
 namespace facemote::vk {
 namespace {

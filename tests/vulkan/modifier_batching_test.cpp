@@ -10,13 +10,13 @@
 #include <utility>
 #include <vector>
 
-#include "batch.h"
-#include "error.h"
-#include "fap_table.h"
-#include "modifier.h"
-#include "synth.h"
-#include "vk_test_env.h"
-#include "vulkan_backend.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/modifier.h"
+#include "core_cpu/synth.h"
+#include "host/vulkan_backend.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

@@ -3,11 +3,11 @@
 
 #include <vector>
 
-#include "buffer.h"
-#include "command.h"
-#include "copy_kernel.h"
-#include "timestamp.h"
-#include "vk_test_env.h"
+#include "host/copy_kernel.h"
+#include "host/vk/buffer.h"
+#include "host/vk/command.h"
+#include "host/vk/timestamp.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

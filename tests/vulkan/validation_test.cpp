@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "command.h"
-#include "copy_kernel.h"
-#include "instance.h"
-#include "vk_check.h"
-#include "vk_test_env.h"
+#include "host/copy_kernel.h"
+#include "host/vk/command.h"
+#include "host/vk/instance.h"
+#include "host/vk/vk_check.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {

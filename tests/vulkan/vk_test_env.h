@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "context.h"
-#include "validation_log.h"
+#include "host/vk/context.h"
+#include "host/vk/validation_log.h"
 
 namespace facemote::vk::test {
 

@@ -2,8 +2,8 @@
 // A VkBufferView: a buffer's bytes as texels of one format, for texel-buffer descriptors.
 #include <volk.h>
 
-#include "buffer.h"
-#include "context.h"
+#include "host/vk/buffer.h"
+#include "host/vk/context.h"
 
 namespace facemote::vk {
 

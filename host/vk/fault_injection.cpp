@@ -1,9 +1,9 @@
-#include "fault_injection.h"
+#include "host/vk/fault_injection.h"
 
 #include <charconv>
 #include <string>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote::vk {
 namespace {

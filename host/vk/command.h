@@ -7,11 +7,11 @@
 
 #include <volk.h>
 
-#include "buffer.h"
-#include "context.h"
-#include "descriptor.h"
-#include "group_count.h"
-#include "pipeline.h"
+#include "host/vk/buffer.h"
+#include "host/vk/context.h"
+#include "host/vk/descriptor.h"
+#include "host/vk/group_count.h"
+#include "host/vk/pipeline.h"
 
 namespace facemote::vk {
 

@@ -6,7 +6,7 @@
 
 #include <volk.h>
 
-#include "validation_log.h"
+#include "host/vk/validation_log.h"
 
 namespace facemote::vk {
 

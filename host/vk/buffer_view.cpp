@@ -1,11 +1,11 @@
-#include "buffer_view.h"
+#include "host/vk/buffer_view.h"
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

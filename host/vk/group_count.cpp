@@ -1,4 +1,4 @@
-#include "group_count.h"
+#include "host/vk/group_count.h"
 
 #include <stdexcept>
 #include <string>

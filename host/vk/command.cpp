@@ -1,12 +1,12 @@
-#include "command.h"
+#include "host/vk/command.h"
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "timestamp.h"
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/timestamp.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

@@ -1,12 +1,12 @@
-#include "descriptor.h"
+#include "host/vk/descriptor.h"
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

@@ -1,10 +1,10 @@
-#include "timestamp.h"
+#include "host/vk/timestamp.h"
 
 #include <stdexcept>
 #include <utility>
 
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

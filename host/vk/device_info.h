@@ -10,7 +10,7 @@
 
 #include <volk.h>
 
-#include "instance.h"
+#include "host/vk/instance.h"
 
 namespace facemote::vk {
 

@@ -1,11 +1,11 @@
-#include "device_info.h"
+#include "host/vk/device_info.h"
 
 #include <string>
 
-#include "device_features.h"
-#include "error.h"
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "core_cpu/error.h"
+#include "host/vk/device_features.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 namespace {

@@ -1,4 +1,4 @@
-#include "device_features.h"
+#include "host/vk/device_features.h"
 
 #include <stdexcept>
 

@@ -1,11 +1,11 @@
-#include "pipeline.h"
+#include "host/vk/pipeline.h"
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <volk.h>
 
-#include "buffer.h"
-#include "context.h"
+#include "host/vk/buffer.h"
+#include "host/vk/context.h"
 
 namespace facemote::vk {
 

@@ -5,9 +5,9 @@
 
 #include <volk.h>
 
-#include "buffer.h"
-#include "buffer_view.h"
-#include "context.h"
+#include "host/vk/buffer.h"
+#include "host/vk/buffer_view.h"
+#include "host/vk/context.h"
 
 namespace facemote::vk {
 

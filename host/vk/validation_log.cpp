@@ -1,6 +1,6 @@
-#include "validation_log.h"
+#include "host/vk/validation_log.h"
 
-#include "vk_struct.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

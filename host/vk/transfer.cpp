@@ -1,6 +1,6 @@
-#include "transfer.h"
+#include "host/vk/transfer.h"
 
-#include "command.h"
+#include "host/vk/command.h"
 
 namespace facemote::vk {
 

@@ -6,7 +6,7 @@
 
 #include <volk.h>
 
-#include "vk_struct.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

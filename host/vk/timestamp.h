@@ -5,7 +5,7 @@
 
 #include <volk.h>
 
-#include "context.h"
+#include "host/vk/context.h"
 
 namespace facemote::vk {
 

@@ -1,12 +1,12 @@
-#include "context.h"
+#include "host/vk/context.h"
 
 #include <bit>
 #include <cstdio>
 #include <string>
 
-#include "device_features.h"
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/device_features.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 

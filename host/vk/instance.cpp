@@ -1,4 +1,4 @@
-#include "instance.h"
+#include "host/vk/instance.h"
 
 #include <algorithm>
 #include <cstring>
@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "vk_check.h"
-#include "vk_struct.h"
+#include "host/vk/vk_check.h"
+#include "host/vk/vk_struct.h"
 
 namespace facemote::vk {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <volk.h>
 
-#include "device_info.h"
-#include "fault_injection.h"
-#include "instance.h"
-#include "validation_log.h"
+#include "host/vk/device_info.h"
+#include "host/vk/fault_injection.h"
+#include "host/vk/instance.h"
+#include "host/vk/validation_log.h"
 
 namespace facemote::vk {
 

@@ -6,8 +6,8 @@
 
 #include <volk.h>
 
-#include "context.h"
-#include "descriptor.h"
+#include "host/vk/context.h"
+#include "host/vk/descriptor.h"
 
 namespace facemote::vk {
 

@@ -1,4 +1,4 @@
-#include "vk_check.h"
+#include "host/vk/vk_check.h"
 
 namespace facemote::vk {
 
