@@ -11,7 +11,10 @@ namespace facemote::vk {
 
 Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
                MemoryRequest memory)
-    : context_(&context), size_(size) {
+    : context_(&context),
+      memory_(context.device(), vkFreeMemory),
+      buffer_(context.device(), vkDestroyBuffer),
+      size_(size) {
   if (size == 0) {
     throw std::invalid_argument("Buffer: size 0");
   }
@@ -26,83 +29,36 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkDevice device = context.device();
-  VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer_));
-  try {
-    VkMemoryRequirements needs{};
-    vkGetBufferMemoryRequirements(device, buffer_, &needs);
-    const std::uint32_t type =
-        context.memoryType(needs.memoryTypeBits, memory.required, memory.preferred);
-    flags_ = context.memoryFlags(type);
-    allocationSize_ = needs.size;
-    auto alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-    alloc.allocationSize = needs.size;
-    alloc.memoryTypeIndex = type;
-    allocate(alloc);
-    VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
-    if (flags_ & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
-      void* pointer = nullptr;
-      VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &pointer));
-      mapped_ = static_cast<std::byte*>(pointer);
-    }
-  } catch (...) {
-    destroy();
-    throw;
+  VK_CHECK(vkCreateBuffer(device, &info, nullptr, buffer_.out()));
+  // From here a throw destroys the buffer and frees its memory: they are members.
+  VkMemoryRequirements needs{};
+  vkGetBufferMemoryRequirements(device, buffer_.get(), &needs);
+  const std::uint32_t type =
+      context.memoryType(needs.memoryTypeBits, memory.required, memory.preferred);
+  flags_ = context.memoryFlags(type);
+  allocationSize_ = needs.size;
+  auto alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+  alloc.allocationSize = needs.size;
+  alloc.memoryTypeIndex = type;
+  allocate(alloc);
+  VK_CHECK(vkBindBufferMemory(device, buffer_.get(), memory_.get(), 0));
+  if (flags_ & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
+    void* pointer = nullptr;
+    VK_CHECK(vkMapMemory(device, memory_.get(), 0, VK_WHOLE_SIZE, 0, &pointer));
+    mapped_ = static_cast<std::byte*>(pointer);
   }
 }
 
 void Buffer::allocate(const VkMemoryAllocateInfo& alloc) {
   VkResult result = context_->faults().beforeAllocation(alloc.allocationSize);
   if (result == VK_SUCCESS) {
-    result = vkAllocateMemory(context_->device(), &alloc, nullptr, &memory_);
+    result = vkAllocateMemory(context_->device(), &alloc, nullptr, memory_.out());
   }
   if (result != VK_SUCCESS) {
     throw VulkanError(result, "cannot allocate " + std::to_string(alloc.allocationSize) +
                                   " bytes of memory type " + std::to_string(alloc.memoryTypeIndex) +
                                   " for a buffer on " + context_->info().name +
                                   ": vkAllocateMemory failed with " + resultName(result));
-  }
-}
-
-Buffer::~Buffer() {
-  destroy();
-}
-
-Buffer::Buffer(Buffer&& other) noexcept
-    : context_(other.context_),
-      buffer_(std::exchange(other.buffer_, VK_NULL_HANDLE)),
-      memory_(std::exchange(other.memory_, VK_NULL_HANDLE)),
-      size_(std::exchange(other.size_, 0)),
-      allocationSize_(std::exchange(other.allocationSize_, 0)),
-      flags_(std::exchange(other.flags_, 0)),
-      mapped_(std::exchange(other.mapped_, nullptr)) {}
-
-Buffer& Buffer::operator=(Buffer&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
-    memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
-    size_ = std::exchange(other.size_, 0);
-    allocationSize_ = std::exchange(other.allocationSize_, 0);
-    flags_ = std::exchange(other.flags_, 0);
-    mapped_ = std::exchange(other.mapped_, nullptr);
-  }
-  return *this;
-}
-
-void Buffer::destroy() noexcept {
-  if (context_ == nullptr) {
-    return;
-  }
-  VkDevice device = context_->device();
-  if (buffer_ != VK_NULL_HANDLE) {
-    vkDestroyBuffer(device, buffer_, nullptr);
-    buffer_ = VK_NULL_HANDLE;
-  }
-  if (memory_ != VK_NULL_HANDLE) {
-    vkFreeMemory(device, memory_, nullptr);  // Also unmaps.
-    memory_ = VK_NULL_HANDLE;
-    mapped_ = nullptr;
   }
 }
 
@@ -136,7 +92,7 @@ void Buffer::read(std::span<std::byte> out, VkDeviceSize offset) const {
 VkMappedMemoryRange Buffer::atomRange(VkDeviceSize offset, VkDeviceSize size) const {
   const VkDeviceSize atom = context_->info().nonCoherentAtomSize;
   auto range = vkStruct<VkMappedMemoryRange>(VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE);
-  range.memory = memory_;
+  range.memory = memory_.get();
   range.offset = offset / atom * atom;
   const VkDeviceSize end = size == VK_WHOLE_SIZE ? allocationSize_ : offset + size;
   const VkDeviceSize alignedEnd = (end + atom - 1) / atom * atom;

@@ -7,6 +7,7 @@
 #include <volk.h>
 
 #include "host/vk/context.h"
+#include "host/vk/handle.h"
 
 namespace facemote::vk {
 
@@ -31,19 +32,15 @@ inline constexpr VkBufferUsageFlags kStorageUsage = VK_BUFFER_USAGE_STORAGE_BUFF
                                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-// Move-only; the Context must outlive it. Throws VulkanError when `size` exceeds the device's
-// maxMemoryAllocationSize or allocation fails, std::invalid_argument for size 0.
+// Move-only (a moved-from Buffer may only be destroyed or assigned); the Context must outlive it.
+// Throws VulkanError when `size` exceeds the device's maxMemoryAllocationSize or allocation fails,
+// std::invalid_argument for size 0.
 class Buffer {
  public:
   Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage = kStorageUsage,
          MemoryRequest memory = kDeviceMemory);
-  ~Buffer();
-  Buffer(Buffer&& other) noexcept;
-  Buffer& operator=(Buffer&& other) noexcept;
-  Buffer(const Buffer&) = delete;
-  Buffer& operator=(const Buffer&) = delete;
 
-  VkBuffer handle() const { return buffer_; }
+  VkBuffer handle() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
   VkMemoryPropertyFlags memoryFlags() const { return flags_; }
   // Whether the buffer is mapped (its memory is host-visible).
@@ -71,11 +68,10 @@ class Buffer {
   void allocate(const VkMemoryAllocateInfo& alloc);
   VkMappedMemoryRange atomRange(VkDeviceSize offset, VkDeviceSize size) const;
   void checkRange(VkDeviceSize offset, VkDeviceSize size) const;
-  void destroy() noexcept;
 
   const Context* context_ = nullptr;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  Owned<VkDeviceMemory> memory_;  // freed after the buffer (also unmaps)
+  Owned<VkBuffer> buffer_;
   VkDeviceSize size_ = 0;
   VkDeviceSize allocationSize_ = 0;
   VkMemoryPropertyFlags flags_ = 0;

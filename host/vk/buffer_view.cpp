@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "host/vk/vk_check.h"
 #include "host/vk/vk_struct.h"
@@ -11,7 +10,7 @@ namespace facemote::vk {
 
 BufferView::BufferView(const Context& context, const Buffer& buffer, VkFormat format,
                        VkDeviceSize texelBytes, VkDeviceSize offset, VkDeviceSize range)
-    : context_(&context) {
+    : view_(context.device(), vkDestroyBufferView) {
   const DeviceInfo& info = context.info();
   const VkDeviceSize bytes = range == VK_WHOLE_SIZE ? buffer.size() - offset : range;
   if (offset >= buffer.size() || bytes > buffer.size() - offset || texelBytes == 0 ||
@@ -29,30 +28,7 @@ BufferView::BufferView(const Context& context, const Buffer& buffer, VkFormat fo
   create.format = format;
   create.offset = offset;
   create.range = bytes;
-  VK_CHECK(vkCreateBufferView(context.device(), &create, nullptr, &view_));
-}
-
-BufferView::~BufferView() {
-  destroy();
-}
-
-BufferView::BufferView(BufferView&& other) noexcept
-    : context_(other.context_), view_(std::exchange(other.view_, VK_NULL_HANDLE)) {}
-
-BufferView& BufferView::operator=(BufferView&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    view_ = std::exchange(other.view_, VK_NULL_HANDLE);
-  }
-  return *this;
-}
-
-void BufferView::destroy() noexcept {
-  if (view_ != VK_NULL_HANDLE) {
-    vkDestroyBufferView(context_->device(), view_, nullptr);
-    view_ = VK_NULL_HANDLE;
-  }
+  VK_CHECK(vkCreateBufferView(context.device(), &create, nullptr, view_.out()));
 }
 
 }  // namespace facemote::vk

@@ -4,6 +4,7 @@
 
 #include "host/vk/buffer.h"
 #include "host/vk/context.h"
+#include "host/vk/handle.h"
 
 namespace facemote::vk {
 
@@ -16,19 +17,11 @@ class BufferView {
   // the view cannot be made.
   BufferView(const Context& context, const Buffer& buffer, VkFormat format, VkDeviceSize texelBytes,
              VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
-  ~BufferView();
-  BufferView(BufferView&& other) noexcept;
-  BufferView& operator=(BufferView&& other) noexcept;
-  BufferView(const BufferView&) = delete;
-  BufferView& operator=(const BufferView&) = delete;
 
-  VkBufferView handle() const { return view_; }
+  VkBufferView handle() const { return view_.get(); }
 
  private:
-  void destroy() noexcept;
-
-  const Context* context_ = nullptr;
-  VkBufferView view_ = VK_NULL_HANDLE;
+  Owned<VkBufferView> view_;
 };
 
 }  // namespace facemote::vk

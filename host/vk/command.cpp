@@ -10,68 +10,29 @@
 
 namespace facemote::vk {
 
-CommandBuffer::CommandBuffer(const Context& context) : context_(&context) {
+CommandBuffer::CommandBuffer(const Context& context)
+    : context_(&context),
+      pool_(context.device(), vkDestroyCommandPool),
+      fence_(context.device(), vkDestroyFence) {
   VkDevice device = context.device();
   auto poolInfo = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = context.queueFamily();
-  VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool_));
-  try {
-    auto info =
-        vkStruct<VkCommandBufferAllocateInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO);
-    info.commandPool = pool_;
-    info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    info.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(device, &info, &buffer_));
-    auto fenceInfo = vkStruct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
-    VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence_));
-  } catch (...) {
-    destroy();
-    throw;
-  }
+  VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, pool_.out()));
+  auto info = vkStruct<VkCommandBufferAllocateInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO);
+  info.commandPool = pool_.get();
+  info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  info.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(device, &info, &buffer_));
+  auto fenceInfo = vkStruct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
+  VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, fence_.out()));
 }
 
 CommandBuffer::~CommandBuffer() {
-  destroy();
-}
-
-CommandBuffer::CommandBuffer(CommandBuffer&& other) noexcept
-    : context_(other.context_),
-      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
-      buffer_(std::exchange(other.buffer_, VK_NULL_HANDLE)),
-      fence_(std::exchange(other.fence_, VK_NULL_HANDLE)),
-      inFlight_(std::exchange(other.inFlight_, false)) {}
-
-CommandBuffer& CommandBuffer::operator=(CommandBuffer&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
-    fence_ = std::exchange(other.fence_, VK_NULL_HANDLE);
-    inFlight_ = std::exchange(other.inFlight_, false);
-  }
-  return *this;
-}
-
-void CommandBuffer::destroy() noexcept {
-  if (context_ == nullptr) {
-    return;
-  }
-  VkDevice device = context_->device();
-  if (inFlight_) {
+  if (inFlight_ && fence_.get() != VK_NULL_HANDLE) {
     // Destroying a pending command buffer is invalid: wait (a lost device returns at once).
-    vkWaitForFences(device, 1, &fence_, VK_TRUE, UINT64_MAX);
-    inFlight_ = false;
-  }
-  if (fence_ != VK_NULL_HANDLE) {
-    vkDestroyFence(device, fence_, nullptr);
-    fence_ = VK_NULL_HANDLE;
-  }
-  if (pool_ != VK_NULL_HANDLE) {
-    vkDestroyCommandPool(device, pool_, nullptr);  // Frees the command buffer too.
-    pool_ = VK_NULL_HANDLE;
-    buffer_ = VK_NULL_HANDLE;
+    const VkFence fence = fence_.get();
+    vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, UINT64_MAX);
   }
 }
 
@@ -167,13 +128,14 @@ void CommandBuffer::writeTimestamp(const TimestampPool& pool, std::uint32_t inde
 }
 
 void CommandBuffer::submit() {
-  VK_CHECK(vkResetFences(context_->device(), 1, &fence_));
+  const VkFence fence = fence_.get();
+  VK_CHECK(vkResetFences(context_->device(), 1, &fence));
   auto info = vkStruct<VkSubmitInfo>(VK_STRUCTURE_TYPE_SUBMIT_INFO);
   info.commandBufferCount = 1;
   info.pCommandBuffers = &buffer_;
   // Host writes made before this call (mapped, flushed) are visible to the commands: a queue
   // submission is an implicit host -> device memory dependency.
-  VK_CHECK(vkQueueSubmit(context_->queue(), 1, &info, fence_));
+  VK_CHECK(vkQueueSubmit(context_->queue(), 1, &info, fence));
   inFlight_ = true;
 }
 
@@ -181,7 +143,8 @@ void CommandBuffer::wait(std::chrono::nanoseconds timeout) {
   if (!inFlight_) {
     throw std::logic_error("CommandBuffer::wait without a submission");
   }
-  VkResult result = vkWaitForFences(context_->device(), 1, &fence_, VK_TRUE,
+  const VkFence fence = fence_.get();
+  VkResult result = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE,
                                     static_cast<std::uint64_t>(timeout.count()));
   result = context_->faults().afterWait(result);  // tests may turn success into a lost device
   if (result == VK_TIMEOUT) {

@@ -11,6 +11,7 @@
 #include "host/vk/context.h"
 #include "host/vk/descriptor.h"
 #include "host/vk/group_count.h"
+#include "host/vk/handle.h"
 #include "host/vk/pipeline.h"
 
 namespace facemote::vk {
@@ -21,16 +22,15 @@ class TimestampPool;
 inline constexpr std::chrono::nanoseconds kDefaultTimeout = std::chrono::seconds(120);
 
 // A command pool with one primary command buffer and a fence, re-recordable after each wait.
-// Submits to the Context's queue, which is not thread-safe: submit from one thread. Move-only;
-// the destructor waits for a submission still in flight.
+// Submits to the Context's queue, which is not thread-safe: submit from one thread. The
+// destructor waits for a submission still in flight. Movable, not assignable: an assignment would
+// destroy the old pool and fence before that wait.
 class CommandBuffer {
  public:
   explicit CommandBuffer(const Context& context);
   ~CommandBuffer();
-  CommandBuffer(CommandBuffer&& other) noexcept;
-  CommandBuffer& operator=(CommandBuffer&& other) noexcept;
-  CommandBuffer(const CommandBuffer&) = delete;
-  CommandBuffer& operator=(const CommandBuffer&) = delete;
+  CommandBuffer(CommandBuffer&&) noexcept = default;
+  CommandBuffer& operator=(CommandBuffer&&) = delete;
 
   VkCommandBuffer handle() const { return buffer_; }
 
@@ -80,13 +80,12 @@ class CommandBuffer {
  private:
   void memoryBarrier(VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
                      VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
-  void destroy() noexcept;
 
   const Context* context_ = nullptr;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer buffer_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
-  bool inFlight_ = false;
+  Owned<VkCommandPool> pool_;                // frees the command buffer with it
+  VkCommandBuffer buffer_ = VK_NULL_HANDLE;  // allocated from pool_
+  Owned<VkFence> fence_;                     // destroyed before the pool
+  bool inFlight_ = false;                    // submitted and not yet waited for
 };
 
 // Records with `record` into a fresh command buffer, submits it and waits.

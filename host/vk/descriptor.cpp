@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "host/vk/vk_check.h"
@@ -12,7 +11,9 @@ namespace facemote::vk {
 
 DescriptorLayout::DescriptorLayout(const Context& context, std::uint32_t storageBuffers,
                                    std::uint32_t texelBuffers)
-    : context_(&context), count_(storageBuffers), texels_(texelBuffers) {
+    : layout_(context.device(), vkDestroyDescriptorSetLayout),
+      count_(storageBuffers),
+      texels_(texelBuffers) {
   std::vector<VkDescriptorSetLayoutBinding> bindings(storageBuffers + texelBuffers);
   for (std::uint32_t i = 0; i < bindings.size(); ++i) {
     bindings[i].binding = i;
@@ -25,39 +26,14 @@ DescriptorLayout::DescriptorLayout(const Context& context, std::uint32_t storage
       VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
   info.bindingCount = static_cast<std::uint32_t>(bindings.size());
   info.pBindings = bindings.data();
-  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout_));
-}
-
-DescriptorLayout::~DescriptorLayout() {
-  destroy();
-}
-
-DescriptorLayout::DescriptorLayout(DescriptorLayout&& other) noexcept
-    : context_(other.context_),
-      layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
-      count_(other.count_),
-      texels_(other.texels_) {}
-
-DescriptorLayout& DescriptorLayout::operator=(DescriptorLayout&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-    count_ = other.count_;
-    texels_ = other.texels_;
-  }
-  return *this;
-}
-
-void DescriptorLayout::destroy() noexcept {
-  if (layout_ != VK_NULL_HANDLE) {
-    vkDestroyDescriptorSetLayout(context_->device(), layout_, nullptr);
-    layout_ = VK_NULL_HANDLE;
-  }
+  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, layout_.out()));
 }
 
 DescriptorSet::DescriptorSet(const Context& context, const DescriptorLayout& layout)
-    : context_(&context), count_(layout.storageBuffers()), texels_(layout.texelBuffers()) {
+    : context_(&context),
+      pool_(context.device(), vkDestroyDescriptorPool),
+      count_(layout.storageBuffers()),
+      texels_(layout.texelBuffers()) {
   const VkDescriptorPoolSize sizes[] = {
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count_ > 0 ? count_ : 1},
       {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texels_}};
@@ -66,48 +42,13 @@ DescriptorSet::DescriptorSet(const Context& context, const DescriptorLayout& lay
   poolInfo.maxSets = 1;
   poolInfo.poolSizeCount = texels_ > 0 ? 2 : 1;
   poolInfo.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &pool_));
+  VK_CHECK(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, pool_.out()));
   VkDescriptorSetLayout setLayout = layout.handle();
   auto info = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
-  info.descriptorPool = pool_;
+  info.descriptorPool = pool_.get();
   info.descriptorSetCount = 1;
   info.pSetLayouts = &setLayout;
-  VkResult result = vkAllocateDescriptorSets(context.device(), &info, &set_);
-  if (result != VK_SUCCESS) {
-    destroy();
-    throwVkError(result, "vkAllocateDescriptorSets", __FILE__, __LINE__);
-  }
-}
-
-DescriptorSet::~DescriptorSet() {
-  destroy();
-}
-
-DescriptorSet::DescriptorSet(DescriptorSet&& other) noexcept
-    : context_(other.context_),
-      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
-      set_(std::exchange(other.set_, VK_NULL_HANDLE)),
-      count_(other.count_),
-      texels_(other.texels_) {}
-
-DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-    set_ = std::exchange(other.set_, VK_NULL_HANDLE);
-    count_ = other.count_;
-    texels_ = other.texels_;
-  }
-  return *this;
-}
-
-void DescriptorSet::destroy() noexcept {
-  if (pool_ != VK_NULL_HANDLE) {
-    vkDestroyDescriptorPool(context_->device(), pool_, nullptr);  // Frees the set too.
-    pool_ = VK_NULL_HANDLE;
-    set_ = VK_NULL_HANDLE;
-  }
+  VK_CHECK(vkAllocateDescriptorSets(context.device(), &info, &set_));  // a throw frees the pool
 }
 
 void DescriptorSet::bind(std::uint32_t binding, const Buffer& buffer, VkDeviceSize offset,

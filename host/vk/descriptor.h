@@ -8,6 +8,7 @@
 #include "host/vk/buffer.h"
 #include "host/vk/buffer_view.h"
 #include "host/vk/context.h"
+#include "host/vk/handle.h"
 
 namespace facemote::vk {
 
@@ -17,21 +18,13 @@ class DescriptorLayout {
  public:
   DescriptorLayout(const Context& context, std::uint32_t storageBuffers,
                    std::uint32_t texelBuffers = 0);
-  ~DescriptorLayout();
-  DescriptorLayout(DescriptorLayout&& other) noexcept;
-  DescriptorLayout& operator=(DescriptorLayout&& other) noexcept;
-  DescriptorLayout(const DescriptorLayout&) = delete;
-  DescriptorLayout& operator=(const DescriptorLayout&) = delete;
 
-  VkDescriptorSetLayout handle() const { return layout_; }
+  VkDescriptorSetLayout handle() const { return layout_.get(); }
   std::uint32_t storageBuffers() const { return count_; }
   std::uint32_t texelBuffers() const { return texels_; }
 
  private:
-  void destroy() noexcept;
-
-  const Context* context_ = nullptr;
-  VkDescriptorSetLayout layout_ = VK_NULL_HANDLE;
+  Owned<VkDescriptorSetLayout> layout_;
   std::uint32_t count_ = 0;
   std::uint32_t texels_ = 0;
 };
@@ -41,11 +34,6 @@ class DescriptorLayout {
 class DescriptorSet {
  public:
   DescriptorSet(const Context& context, const DescriptorLayout& layout);
-  ~DescriptorSet();
-  DescriptorSet(DescriptorSet&& other) noexcept;
-  DescriptorSet& operator=(DescriptorSet&& other) noexcept;
-  DescriptorSet(const DescriptorSet&) = delete;
-  DescriptorSet& operator=(const DescriptorSet&) = delete;
 
   // Points `binding` at `range` bytes of `buffer` from `offset` (VK_WHOLE_SIZE: to its end).
   // Throws std::invalid_argument when the range exceeds maxStorageBufferRange or the offset is
@@ -58,14 +46,13 @@ class DescriptorSet {
   VkDescriptorSet handle() const { return set_; }
 
  private:
-  void destroy() noexcept;
   // One descriptor of `binding`: a buffer range or a texel view.
   void write(std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
              const VkBufferView* view);
 
   const Context* context_ = nullptr;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  Owned<VkDescriptorPool> pool_;          // frees the set with it
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // allocated from pool_
   std::uint32_t count_ = 0;
   std::uint32_t texels_ = 0;
 };

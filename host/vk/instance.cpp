@@ -62,6 +62,12 @@ std::uint32_t chooseApiVersion() {
   return std::min(loader, VK_API_VERSION_1_3);
 }
 
+// vkDestroyInstance as Owned calls it: instances have no parent.
+VKAPI_ATTR void VKAPI_CALL destroyInstance(std::nullptr_t, VkInstance instance,
+                                           const VkAllocationCallbacks* allocator) {
+  vkDestroyInstance(instance, allocator);
+}
+
 }  // namespace
 
 void loadVulkan() {
@@ -75,7 +81,7 @@ void loadVulkan() {
   }
 }
 
-Instance::Instance(bool validation) {
+Instance::Instance(bool validation) : instance_(nullptr, destroyInstance) {
   loadVulkan();
   apiVersion_ = chooseApiVersion();
   std::vector<const char*> layers;
@@ -100,7 +106,7 @@ Instance::Instance(bool validation) {
   if (log_) {
     info.pNext = &messengerInfo;
   }
-  const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
+  const VkResult created = vkCreateInstance(&info, nullptr, instance_.out());
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
     throw VulkanError(created, "vkCreateInstance: no Vulkan driver (ICD) supports API " +
                                    versionString(apiVersion_) +
@@ -110,54 +116,22 @@ Instance::Instance(bool validation) {
   // volkLoadInstance (not volkLoadDevice): core calls go through the loader's trampolines, which
   // stay correct when several instances and devices exist, with and without layers. Extension
   // pointers are per instance, so the debug-utils ones are kept here, not in volk's globals.
-  volkLoadInstance(instance_);
-  if (log_) {
-    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    destroyMessenger_ = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    const VkResult result = create != nullptr && destroyMessenger_ != nullptr
-                                ? create(instance_, &messengerInfo, nullptr, &messenger_)
-                                : VK_ERROR_EXTENSION_NOT_PRESENT;
-    if (result != VK_SUCCESS) {
-      destroy();
-      throwVkError(result, "vkCreateDebugUtilsMessengerEXT", __FILE__, __LINE__);
-    }
-  }
+  volkLoadInstance(instance_.get());
+  if (log_) createMessenger(messengerInfo);
 }
 
-Instance::~Instance() {
-  destroy();
-}
-
-Instance::Instance(Instance&& other) noexcept
-    : instance_(std::exchange(other.instance_, VK_NULL_HANDLE)),
-      messenger_(std::exchange(other.messenger_, VK_NULL_HANDLE)),
-      destroyMessenger_(other.destroyMessenger_),
-      apiVersion_(other.apiVersion_),
-      log_(std::move(other.log_)) {}
-
-Instance& Instance::operator=(Instance&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    instance_ = std::exchange(other.instance_, VK_NULL_HANDLE);
-    messenger_ = std::exchange(other.messenger_, VK_NULL_HANDLE);
-    destroyMessenger_ = other.destroyMessenger_;
-    apiVersion_ = other.apiVersion_;
-    log_ = std::move(other.log_);
-  }
-  return *this;
-}
-
-void Instance::destroy() noexcept {
-  if (messenger_ != VK_NULL_HANDLE) {
-    destroyMessenger_(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
-  if (instance_ != VK_NULL_HANDLE) {
-    vkDestroyInstance(instance_, nullptr);
-    instance_ = VK_NULL_HANDLE;
-  }
+void Instance::createMessenger(const VkDebugUtilsMessengerCreateInfoEXT& info) {
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance_.get(), "vkCreateDebugUtilsMessengerEXT"));
+  auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance_.get(), "vkDestroyDebugUtilsMessengerEXT"));
+  messenger_ = Owned<VkDebugUtilsMessengerEXT, VkInstance>(instance_.get(), destroy);
+  const VkResult result = create != nullptr && destroy != nullptr
+                              ? create(instance_.get(), &info, nullptr, messenger_.out())
+                              : VK_ERROR_EXTENSION_NOT_PRESENT;
+  // A throw here destroys the instance (a member) too.
+  if (result != VK_SUCCESS)
+    throwVkError(result, "vkCreateDebugUtilsMessengerEXT", __FILE__, __LINE__);
 }
 
 std::string versionString(std::uint32_t version) {

@@ -1,11 +1,13 @@
 #pragma once
 // The Vulkan loader (through volk) and one VkInstance, with optional validation.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include <volk.h>
 
+#include "host/vk/handle.h"
 #include "host/vk/validation_log.h"
 
 namespace facemote::vk {
@@ -15,17 +17,16 @@ void loadVulkan();
 
 // A VkInstance (Vulkan 1.2 or newer). With validation it enables VK_LAYER_KHRONOS_validation and
 // a debug messenger that records every warning and error in validationLog(); a missing layer is
-// an error (VK_ERROR_LAYER_NOT_PRESENT), never a silent fallback. Move-only.
+// an error (VK_ERROR_LAYER_NOT_PRESENT), never a silent fallback. Movable, not assignable: the
+// messengers write into the log, which must outlive them, and an assignment would free the old
+// log before the old instance's last messages.
 class Instance {
  public:
   explicit Instance(bool validation);
-  ~Instance();
-  Instance(Instance&& other) noexcept;
-  Instance& operator=(Instance&& other) noexcept;
-  Instance(const Instance&) = delete;
-  Instance& operator=(const Instance&) = delete;
+  Instance(Instance&&) noexcept = default;
+  Instance& operator=(Instance&&) = delete;
 
-  VkInstance handle() const { return instance_; }
+  VkInstance handle() const { return instance_.get(); }
   // The API version the instance was created with: the loader's, capped at 1.3.
   std::uint32_t apiVersion() const { return apiVersion_; }
   // The validation messages; null when validation is off. Shared, so the log can be read after
@@ -33,11 +34,11 @@ class Instance {
   const std::shared_ptr<ValidationLog>& validationLog() const { return log_; }
 
  private:
-  void destroy() noexcept;
+  void createMessenger(const VkDebugUtilsMessengerCreateInfoEXT& info);
 
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-  PFN_vkDestroyDebugUtilsMessengerEXT destroyMessenger_ = nullptr;
+  // Destroyed after the messenger, which is declared after it.
+  Owned<VkInstance, std::nullptr_t> instance_;
+  Owned<VkDebugUtilsMessengerEXT, VkInstance> messenger_;
   std::uint32_t apiVersion_ = 0;
   // Heap-held so the messenger's user-data pointer survives moves of the Instance.
   std::shared_ptr<ValidationLog> log_;

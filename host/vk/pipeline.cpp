@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "host/vk/vk_check.h"
 #include "host/vk/vk_struct.h"
@@ -34,15 +33,12 @@ void checkSpec(const DeviceInfo& info, const KernelSpec& spec) {
 ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec)
     : context_(&context),
       descriptors_(context, spec.storageBuffers, spec.texelBuffers),
+      layout_(context.device(), vkDestroyPipelineLayout),
+      pipeline_(context.device(), vkDestroyPipeline),
       workgroupSize_(spec.workgroupSize),
       pushBytes_(spec.pushConstantBytes) {
   checkSpec(context.info(), spec);
-  try {
-    create(spec);
-  } catch (...) {
-    destroy();
-    throw;
-  }
+  create(spec);  // a throw destroys what was made: the handles are members
 }
 
 void ComputePipeline::create(const KernelSpec& spec) {
@@ -55,7 +51,7 @@ void ComputePipeline::create(const KernelSpec& spec) {
   layoutInfo.pSetLayouts = &setLayout;
   layoutInfo.pushConstantRangeCount = spec.pushConstantBytes > 0 ? 1 : 0;
   layoutInfo.pPushConstantRanges = &push;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_));
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, layout_.out()));
 
   // Constant 0 is the workgroup size; constants 1..N follow it, one uint32 each.
   std::vector<std::uint32_t> values{spec.workgroupSize};
@@ -71,59 +67,22 @@ void ComputePipeline::create(const KernelSpec& spec) {
   auto moduleInfo = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
   moduleInfo.codeSize = spec.spirv.size_bytes();
   moduleInfo.pCode = spec.spirv.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
+  Owned<VkShaderModule> module(device, vkDestroyShaderModule);
+  VK_CHECK(vkCreateShaderModule(device, &moduleInfo, nullptr, module.out()));
   auto info = vkStruct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
   info.stage = vkStruct<VkPipelineShaderStageCreateInfo>(
       VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO);
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  info.stage.module = module;
+  info.stage.module = module.get();
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = &specialization;
-  info.layout = layout_;
+  info.layout = layout_.get();
   VkResult result = context_->faults().beforePipeline();
   if (result == VK_SUCCESS) {
-    result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+    result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, pipeline_.out());
   }
-  vkDestroyShaderModule(device, module, nullptr);
   if (result != VK_SUCCESS) {
     throwVkError(result, "vkCreateComputePipelines", __FILE__, __LINE__);
-  }
-}
-
-ComputePipeline::~ComputePipeline() {
-  destroy();
-}
-
-ComputePipeline::ComputePipeline(ComputePipeline&& other) noexcept
-    : context_(other.context_),
-      descriptors_(std::move(other.descriptors_)),
-      layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
-      pipeline_(std::exchange(other.pipeline_, VK_NULL_HANDLE)),
-      workgroupSize_(other.workgroupSize_),
-      pushBytes_(other.pushBytes_) {}
-
-ComputePipeline& ComputePipeline::operator=(ComputePipeline&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    descriptors_ = std::move(other.descriptors_);
-    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-    pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
-    workgroupSize_ = other.workgroupSize_;
-    pushBytes_ = other.pushBytes_;
-  }
-  return *this;
-}
-
-void ComputePipeline::destroy() noexcept {
-  if (pipeline_ != VK_NULL_HANDLE) {
-    vkDestroyPipeline(context_->device(), pipeline_, nullptr);
-    pipeline_ = VK_NULL_HANDLE;
-  }
-  if (layout_ != VK_NULL_HANDLE) {
-    vkDestroyPipelineLayout(context_->device(), layout_, nullptr);
-    layout_ = VK_NULL_HANDLE;
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "host/vk/context.h"
 #include "host/vk/descriptor.h"
+#include "host/vk/handle.h"
 
 namespace facemote::vk {
 
@@ -29,14 +30,9 @@ struct KernelSpec {
 class ComputePipeline {
  public:
   ComputePipeline(const Context& context, const KernelSpec& spec);
-  ~ComputePipeline();
-  ComputePipeline(ComputePipeline&& other) noexcept;
-  ComputePipeline& operator=(ComputePipeline&& other) noexcept;
-  ComputePipeline(const ComputePipeline&) = delete;
-  ComputePipeline& operator=(const ComputePipeline&) = delete;
 
-  VkPipeline handle() const { return pipeline_; }
-  VkPipelineLayout layout() const { return layout_; }
+  VkPipeline handle() const { return pipeline_.get(); }
+  VkPipelineLayout layout() const { return layout_.get(); }
   // The layout descriptor sets for this pipeline are made from.
   const DescriptorLayout& descriptorLayout() const { return descriptors_; }
   std::uint32_t workgroupSize() const { return workgroupSize_; }
@@ -44,12 +40,12 @@ class ComputePipeline {
 
  private:
   void create(const KernelSpec& spec);
-  void destroy() noexcept;
 
   const Context* context_ = nullptr;
+  // Destroyed in reverse: the pipeline, its layout, the descriptor set layout.
   DescriptorLayout descriptors_;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  Owned<VkPipelineLayout> layout_;
+  Owned<VkPipeline> pipeline_;
   std::uint32_t workgroupSize_ = 0;
   std::uint32_t pushBytes_ = 0;
 };

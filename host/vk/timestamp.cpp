@@ -1,7 +1,6 @@
 #include "host/vk/timestamp.h"
 
 #include <stdexcept>
-#include <utility>
 
 #include "host/vk/vk_check.h"
 #include "host/vk/vk_struct.h"
@@ -9,7 +8,10 @@
 namespace facemote::vk {
 
 TimestampPool::TimestampPool(const Context& context, std::uint32_t count)
-    : context_(&context), count_(count), period_(context.info().timestampPeriod) {
+    : context_(&context),
+      pool_(context.device(), vkDestroyQueryPool),
+      count_(count),
+      period_(context.info().timestampPeriod) {
   const std::uint32_t bits = context.info().timestampValidBits;
   if (bits == 0) {
     throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT,
@@ -19,44 +21,14 @@ TimestampPool::TimestampPool(const Context& context, std::uint32_t count)
   auto info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = count;
-  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool_));
-}
-
-TimestampPool::~TimestampPool() {
-  destroy();
-}
-
-TimestampPool::TimestampPool(TimestampPool&& other) noexcept
-    : context_(other.context_),
-      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)),
-      count_(other.count_),
-      mask_(other.mask_),
-      period_(other.period_) {}
-
-TimestampPool& TimestampPool::operator=(TimestampPool&& other) noexcept {
-  if (this != &other) {
-    destroy();
-    context_ = other.context_;
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-    count_ = other.count_;
-    mask_ = other.mask_;
-    period_ = other.period_;
-  }
-  return *this;
-}
-
-void TimestampPool::destroy() noexcept {
-  if (pool_ != VK_NULL_HANDLE) {
-    vkDestroyQueryPool(context_->device(), pool_, nullptr);
-    pool_ = VK_NULL_HANDLE;
-  }
+  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, pool_.out()));
 }
 
 std::vector<std::uint64_t> TimestampPool::ticks() const {
   std::vector<std::uint64_t> values(count_);
   VK_CHECK(vkGetQueryPoolResults(
-      context_->device(), pool_, 0, count_, values.size() * sizeof(std::uint64_t), values.data(),
-      sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+      context_->device(), pool_.get(), 0, count_, values.size() * sizeof(std::uint64_t),
+      values.data(), sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   for (std::uint64_t& v : values) {
     v &= mask_;
   }

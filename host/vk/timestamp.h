@@ -6,6 +6,7 @@
 #include <volk.h>
 
 #include "host/vk/context.h"
+#include "host/vk/handle.h"
 
 namespace facemote::vk {
 
@@ -15,13 +16,8 @@ namespace facemote::vk {
 class TimestampPool {
  public:
   TimestampPool(const Context& context, std::uint32_t count);
-  ~TimestampPool();
-  TimestampPool(TimestampPool&& other) noexcept;
-  TimestampPool& operator=(TimestampPool&& other) noexcept;
-  TimestampPool(const TimestampPool&) = delete;
-  TimestampPool& operator=(const TimestampPool&) = delete;
 
-  VkQueryPool handle() const { return pool_; }
+  VkQueryPool handle() const { return pool_.get(); }
   std::uint32_t count() const { return count_; }
 
   // All `count` ticks, masked; waits until every query is available (after the submission).
@@ -32,10 +28,8 @@ class TimestampPool {
   double elapsedNs(std::uint32_t first, std::uint32_t last) const;
 
  private:
-  void destroy() noexcept;
-
   const Context* context_ = nullptr;
-  VkQueryPool pool_ = VK_NULL_HANDLE;
+  Owned<VkQueryPool> pool_;
   std::uint32_t count_ = 0;
   std::uint64_t mask_ = 0;
   double period_ = 0.0;
