@@ -66,7 +66,7 @@ std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
   if (options.device) return makeVulkan(options);  // a named device is not optional
   try {
     return makeVulkan(options);
-  } catch (const vk::VulkanError& e) {
+  } catch (const vk::DeviceError& e) {
     const std::string line =
         std::string("Vulkan is unavailable (") + e.what() + "); using the CPU reference";
     if (options.notice) {

@@ -32,7 +32,7 @@ struct BackendOptions {
 // Names makeBackend accepts, in the order `--help` lists them.
 std::vector<std::string> backendNames();
 // The backend `options` name; throws InputError for an unknown name or a bad `--device`, and
-// VulkanError when "vulkan" was asked for and no device can be made. With `validate`, a run
+// vk::DeviceError when "vulkan" was asked for and no device can be made. With `validate`, a run
 // throws (before handing over any further output) once the layer has reported anything.
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
 // What the model options name: `--tables DIR`, `--ranges FILE`, `--caricature K`.

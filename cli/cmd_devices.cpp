@@ -2,8 +2,8 @@
 // can use it (and why not). Exit 1 when there is no loader, no device or no usable device, or
 // with --validate when the validation layer reported anything.
 #include <cstdio>
+#include <exception>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -57,11 +57,11 @@ void runDevices(bool validate) {
   vk::Instance instance(validate);
   const std::vector<vk::DeviceInfo> devices = vk::surveyDevices(instance, {});
   const vk::DeviceInfo* selected = nullptr;
-  std::optional<vk::VulkanError> failure;
+  std::exception_ptr failure;  // no usable device: reported after the list
   try {
     selected = &vk::selectDevice(devices, std::nullopt);
-  } catch (const vk::VulkanError& e) {
-    failure = e;
+  } catch (const vk::DeviceError&) {
+    failure = std::current_exception();
   }
   for (const vk::DeviceInfo& d : devices) {
     printDevice(d, &d == selected);
@@ -74,7 +74,7 @@ void runDevices(bool validate) {
     }
   }
   if (failure) {
-    throw *failure;
+    std::rethrow_exception(failure);
   }
   if (validate && instance.validationLog()->count() > 0) {
     throw std::runtime_error("the validation layer reported messages; see above");

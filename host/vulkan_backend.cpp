@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "core_cpu/error.h"
 #include "host/chunk_buffers.h"
 #include "host/modifier_model.h"
 #include "host/vk/vk_check.h"
@@ -42,6 +43,16 @@ ChunkCapacity capacityOf(const BatchPlan& plan) {
 // Nanoseconds since `start`.
 double nsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The backend's own Context. A `--device N` naming no device is the user's input, so it is
+// reported as InputError (exit 2), not as a device failure.
+std::unique_ptr<Context> makeContext(const VulkanOptions& options) {
+  try {
+    return std::make_unique<Context>(options.context, options.faults);
+  } catch (const DeviceIndexError& e) {
+    throw InputError(e.what());
+  }
 }
 
 }  // namespace
@@ -191,7 +202,7 @@ class VulkanBackend::Run {
 };
 
 VulkanBackend::VulkanBackend(const VulkanOptions& options)
-    : owned_(std::make_unique<Context>(options.context, options.faults)),
+    : owned_(makeContext(options)),
       context_(owned_.get()),
       options_(options),
       layout_(resolveLayout(options.layout, context_->info())),

@@ -51,8 +51,8 @@ struct StageProfile {
 
 class VulkanBackend final : public Backend {
  public:
-  // Makes its own Context from options.context and options.faults; throws VulkanError (no device:
-  // with every device's rejection) or InputError (bad `--device`).
+  // Makes its own Context from options.context and options.faults; throws DeviceError (no device:
+  // with every device's rejection; VulkanError for a failed call) or InputError (bad `--device`).
   explicit VulkanBackend(const VulkanOptions& options = {});
   // Borrows `context`, which must outlive the backend (options.context and options.faults are
   // ignored: the context's own faults apply).
@@ -62,7 +62,7 @@ class VulkanBackend final : public Backend {
   std::string name() const override { return "vulkan"; }
   // Every output equals modifyClip within docs/conformance.md's tolerances. The sink gets each
   // job's complete output as its chunk finishes; neutral jobs get their input, unchanged, first.
-  // On an error (VulkanError, InputError) no further output is delivered.
+  // On an error (DeviceError, InputError) no further output is delivered.
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
 

@@ -20,9 +20,8 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   }
   const VkDeviceSize limit = context.info().maxMemoryAllocationSize;
   if (limit != 0 && size > limit) {
-    throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY,
-                      "Buffer: " + std::to_string(size) + " bytes exceed maxMemoryAllocationSize " +
-                          std::to_string(limit) + " of " + context.info().name);
+    throw DeviceError("Buffer: " + std::to_string(size) + " bytes exceed maxMemoryAllocationSize " +
+                      std::to_string(limit) + " of " + context.info().name);
   }
   auto info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
   info.size = size;

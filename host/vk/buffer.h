@@ -33,8 +33,8 @@ inline constexpr VkBufferUsageFlags kStorageUsage = VK_BUFFER_USAGE_STORAGE_BUFF
                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 // Move-only (a moved-from Buffer may only be destroyed or assigned); the Context must outlive it.
-// Throws VulkanError when `size` exceeds the device's maxMemoryAllocationSize or allocation fails,
-// std::invalid_argument for size 0.
+// Throws DeviceError when `size` exceeds the device's maxMemoryAllocationSize, VulkanError when
+// the allocation fails, std::invalid_argument for size 0.
 class Buffer {
  public:
   Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage = kStorageUsage,

@@ -60,7 +60,7 @@ std::uint32_t Context::memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags 
     char text[160];
     std::snprintf(text, sizeof text, "no memory type with property flags 0x%x among types 0x%x on ",
                   required, typeBits);
-    throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT, text + info_.name);
+    throw DeviceError(text + info_.name);
   }
   return best;
 }

@@ -44,7 +44,7 @@ class Context {
   std::shared_ptr<ValidationLog> validationLog() const { return instance_.validationLog(); }
 
   // The memory type among `typeBits` that has every `required` flag and the most `preferred`
-  // ones (lowest index on ties); throws VulkanError if none has the required flags.
+  // ones (lowest index on ties); throws DeviceError if none has the required flags.
   std::uint32_t memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
                            VkMemoryPropertyFlags preferred) const;
   // The property flags of memory type `type`.

@@ -2,7 +2,6 @@
 
 #include <string>
 
-#include "core_cpu/error.h"
 #include "host/vk/device_features.h"
 #include "host/vk/vk_check.h"
 #include "host/vk/vk_struct.h"
@@ -143,21 +142,20 @@ std::vector<DeviceInfo> surveyDevices(const Instance& instance,
 const DeviceInfo& selectDevice(const std::vector<DeviceInfo>& devices,
                                std::optional<std::uint32_t> index) {
   if (devices.empty()) {
-    throw VulkanError(VK_ERROR_INITIALIZATION_FAILED,
-                      "no Vulkan physical devices found (is a driver installed? lavapipe is in "
-                      "mesa-vulkan-drivers)");
+    throw DeviceError(
+        "no Vulkan physical devices found (is a driver installed? lavapipe is in "
+        "mesa-vulkan-drivers)");
   }
   if (index) {
     if (*index >= devices.size()) {
-      throw InputError("--device " + std::to_string(*index) + " is out of range: there are " +
-                       std::to_string(devices.size()) + " Vulkan device(s), numbered 0.." +
-                       std::to_string(devices.size() - 1));
+      throw DeviceIndexError("--device " + std::to_string(*index) + " is out of range: there are " +
+                             std::to_string(devices.size()) + " Vulkan device(s), numbered 0.." +
+                             std::to_string(devices.size() - 1));
     }
     const DeviceInfo& chosen = devices[*index];
     if (!chosen.usable()) {
-      throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "Vulkan device " + std::to_string(*index) +
-                                                            " (" + chosen.name +
-                                                            ") is not usable: " + chosen.rejection);
+      throw DeviceError("Vulkan device " + std::to_string(*index) + " (" + chosen.name +
+                        ") is not usable: " + chosen.rejection);
     }
     return chosen;
   }
@@ -172,7 +170,7 @@ const DeviceInfo& selectDevice(const std::vector<DeviceInfo>& devices,
     for (const DeviceInfo& d : devices) {
       reasons += "\n  [" + std::to_string(d.index) + "] " + d.name + ": " + d.rejection;
     }
-    throw VulkanError(VK_ERROR_INITIALIZATION_FAILED, "no usable Vulkan device:" + reasons);
+    throw DeviceError("no usable Vulkan device:" + reasons);
   }
   return *best;
 }

@@ -64,9 +64,9 @@ struct DeviceInfo {
 std::vector<DeviceInfo> surveyDevices(const Instance& instance,
                                       const DeviceRequirements& requirements);
 
-// The device to use: `index` if given (InputError when out of range, VulkanError when rejected),
-// else the best usable type (discrete > integrated > virtual > cpu > other), lowest index first.
-// With none usable, the VulkanError lists every device and the reason it was rejected.
+// The device to use: `index` if given (DeviceIndexError when out of range, DeviceError when
+// rejected), else the best usable type (discrete > integrated > virtual > cpu > other), lowest
+// index first. With none usable, the DeviceError lists every device and why it was rejected.
 const DeviceInfo& selectDevice(const std::vector<DeviceInfo>& devices,
                                std::optional<std::uint32_t> index);
 

@@ -38,14 +38,13 @@ bool hasExtension(const char* layer, const char* name) {
 // Throws unless VK_LAYER_KHRONOS_validation and VK_EXT_debug_utils are available.
 void requireValidationLayer() {
   if (!hasLayer(kValidationLayer)) {
-    throw VulkanError(VK_ERROR_LAYER_NOT_PRESENT,
-                      std::string(kValidationLayer) +
-                          " was not found by the loader: install vulkan-validationlayers or "
-                          "point VK_ADD_LAYER_PATH at its manifest");
+    throw DeviceError(std::string(kValidationLayer) +
+                      " was not found by the loader: install vulkan-validationlayers or "
+                      "point VK_ADD_LAYER_PATH at its manifest");
   }
   if (!hasExtension(kValidationLayer, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
       !hasExtension(nullptr, VK_EXT_DEBUG_UTILS_EXTENSION_NAME)) {
-    throw VulkanError(VK_ERROR_EXTENSION_NOT_PRESENT, "validation needs VK_EXT_debug_utils");
+    throw DeviceError("validation needs VK_EXT_debug_utils, which the loader does not offer");
   }
 }
 
@@ -55,9 +54,8 @@ std::uint32_t chooseApiVersion() {
     VK_CHECK(vkEnumerateInstanceVersion(&loader));
   }
   if (loader < VK_API_VERSION_1_2) {
-    throw VulkanError(VK_ERROR_INCOMPATIBLE_DRIVER, "the Vulkan loader supports API " +
-                                                        versionString(loader) +
-                                                        "; facemote needs 1.2 or newer");
+    throw DeviceError("the Vulkan loader supports API " + versionString(loader) +
+                      "; facemote needs 1.2 or newer");
   }
   return std::min(loader, VK_API_VERSION_1_3);
 }
@@ -125,13 +123,12 @@ void Instance::createMessenger(const VkDebugUtilsMessengerCreateInfoEXT& info) {
       vkGetInstanceProcAddr(instance_.get(), "vkCreateDebugUtilsMessengerEXT"));
   auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
       vkGetInstanceProcAddr(instance_.get(), "vkDestroyDebugUtilsMessengerEXT"));
-  messenger_ = Owned<VkDebugUtilsMessengerEXT, VkInstance>(instance_.get(), destroy);
-  const VkResult result = create != nullptr && destroy != nullptr
-                              ? create(instance_.get(), &info, nullptr, messenger_.out())
-                              : VK_ERROR_EXTENSION_NOT_PRESENT;
   // A throw here destroys the instance (a member) too.
-  if (result != VK_SUCCESS)
-    throwVkError(result, "vkCreateDebugUtilsMessengerEXT", __FILE__, __LINE__);
+  if (create == nullptr || destroy == nullptr) {
+    throw DeviceError("the instance lacks the VK_EXT_debug_utils messenger functions");
+  }
+  messenger_ = Owned<VkDebugUtilsMessengerEXT, VkInstance>(instance_.get(), destroy);
+  VK_CHECK(create(instance_.get(), &info, nullptr, messenger_.out()));
 }
 
 std::string versionString(std::uint32_t version) {

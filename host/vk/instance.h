@@ -17,7 +17,7 @@ void loadVulkan();
 
 // A VkInstance (Vulkan 1.2 or newer). With validation it enables VK_LAYER_KHRONOS_validation and
 // a debug messenger that records every warning and error in validationLog(); a missing layer is
-// an error (VK_ERROR_LAYER_NOT_PRESENT), never a silent fallback. Movable, not assignable: the
+// an error (DeviceError), never a silent fallback. Movable, not assignable: the
 // messengers write into the log, which must outlive them, and an assignment would free the old
 // log before the old instance's last messages.
 class Instance {

@@ -14,8 +14,7 @@ TimestampPool::TimestampPool(const Context& context, std::uint32_t count)
       period_(context.info().timestampPeriod) {
   const std::uint32_t bits = context.info().timestampValidBits;
   if (bits == 0) {
-    throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT,
-                      "the compute queue of " + context.info().name + " has no timestamps");
+    throw DeviceError("the compute queue of " + context.info().name + " has no timestamps");
   }
   mask_ = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
   auto info = vkStruct<VkQueryPoolCreateInfo>(VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO);

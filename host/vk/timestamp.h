@@ -11,8 +11,8 @@
 namespace facemote::vk {
 
 // `count` timestamp queries. Ticks are masked to the queue family's timestampValidBits and
-// converted with timestampPeriod kept as a double. Move-only. Throws VulkanError
-// (VK_ERROR_FEATURE_NOT_PRESENT) when the compute queue has no timestamps.
+// converted with timestampPeriod kept as a double. Move-only. Throws DeviceError when
+// the compute queue has no timestamps.
 class TimestampPool {
  public:
   TimestampPool(const Context& context, std::uint32_t count);

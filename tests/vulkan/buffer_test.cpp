@@ -63,7 +63,7 @@ TEST_F(VulkanBufferTest, RangesAndSizesAreChecked) {
   EXPECT_THROW(buffer.write(std::span<const std::byte>(big).first(8), 60), std::out_of_range);
   EXPECT_THROW(Buffer(context(), 0), std::invalid_argument);
   const VkDeviceSize tooBig = context().info().maxMemoryAllocationSize + 1;
-  EXPECT_THROW(Buffer(context(), tooBig), VulkanError);
+  EXPECT_THROW(Buffer(context(), tooBig), DeviceError) << "a limit, not a failed call";
 }
 
 TEST_F(VulkanBufferTest, MoveTransfersOwnership) {

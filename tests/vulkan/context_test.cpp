@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "core_cpu/error.h"
 #include "host/vk/context.h"
 #include "host/vk/device_info.h"
 #include "host/vk/instance.h"
@@ -62,7 +61,7 @@ TEST(VulkanDeviceSelectionTest, OutOfRangeIndexNamesTheIndexAndTheCount) {
   try {
     Context context(ContextOptions{true, bad, {}});
     FAIL() << "--device " << bad << " was accepted";
-  } catch (const InputError& e) {
+  } catch (const DeviceIndexError& e) {
     const std::string text = e.what();
     EXPECT_NE(text.find("--device " + std::to_string(bad)), std::string::npos) << text;
     EXPECT_NE(text.find("there are " + std::to_string(devices.size())), std::string::npos) << text;
@@ -82,7 +81,7 @@ TEST(VulkanDeviceSelectionTest, NoUsableDeviceListsEveryRejectionReason) {
   try {
     Context context(ContextOptions{true, std::nullopt, impossible});
     FAIL() << "a device was accepted for Vulkan 9.0";
-  } catch (const VulkanError& e) {
+  } catch (const DeviceError& e) {
     const std::string text = e.what();
     EXPECT_NE(text.find("no usable Vulkan device"), std::string::npos) << text;
     EXPECT_NE(text.find("[0] "), std::string::npos) << text;
@@ -133,8 +132,9 @@ TEST(VulkanDeviceSelectionTest, PrefersDiscreteThenIntegratedThenVirtualThenCpu)
   devices.erase(devices.begin() + 2);
   EXPECT_EQ(selectDevice(devices, std::nullopt).index, 1u);
   EXPECT_EQ(selectDevice(devices, 0u).index, 0u) << "an explicit index wins";
-  EXPECT_THROW(selectDevice(devices, 2u), VulkanError) << "index 2 is the rejected discrete";
-  EXPECT_THROW(selectDevice({}, std::nullopt), VulkanError);
+  EXPECT_THROW(selectDevice(devices, 2u), DeviceError) << "index 2 is the rejected discrete";
+  EXPECT_THROW(selectDevice({}, std::nullopt), DeviceError);
+  EXPECT_THROW(selectDevice(devices, 9u), DeviceIndexError);
 }
 
 }  // namespace

@@ -195,6 +195,19 @@ TEST_F(VulkanBackendErrorTest, AnOutputBeyondTheFloatRangeNamesItsFrameAndFap) {
   }
 }
 
+// `--device N` beyond the devices is the user's mistake (exit 2 in the CLI), not a device failure.
+TEST(VulkanBackendDeviceTest, ADeviceIndexOutOfRangeIsBadInput) {
+  VulkanOptions options;
+  options.context.deviceIndex = 1000;
+  try {
+    VulkanBackend backend(options);
+    ADD_FAILURE() << "--device 1000 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--device 1000 is out of range"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
   const VulkanBackend backend(context(), VulkanOptions{});
   const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
