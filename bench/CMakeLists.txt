@@ -6,10 +6,10 @@ add_executable(facemote_bench_copy copy_bench.cpp)
 target_link_libraries(facemote_bench_copy PRIVATE facemote_vulkan benchmark::benchmark)
 
 # build/bench/facemote_bench_modifier: CPU reference and Vulkan backend side by side, with the
-# copy ceiling; backends come from the CLI's factory, compiled in. bench.smoke runs it tiny: it
-# checks the Vulkan outputs against the CPU reference and times nothing it asserts.
-add_executable(facemote_bench_modifier modifier_bench.cpp "${PROJECT_SOURCE_DIR}/cli/backend_choice.cpp")
-target_link_libraries(facemote_bench_modifier PRIVATE facemote_vulkan facemote_core benchmark::benchmark)
+# copy ceiling, through the library's public headers only. bench.smoke runs it tiny: it checks
+# the Vulkan outputs against the CPU reference and times nothing it asserts.
+add_executable(facemote_bench_modifier modifier_bench.cpp)
+target_link_libraries(facemote_bench_modifier PRIVATE facemote_vulkan benchmark::benchmark)
 target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
 add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)
 # No skip code: CI has lavapipe, so a missing Vulkan device fails the smoke run like any test.

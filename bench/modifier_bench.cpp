@@ -16,8 +16,8 @@
 // (every affected value within 1 count once rounded); a mismatch aborts. Options: --quick (tiny
 // workloads, one iteration each: a smoke run that checks, for CI), --device N, --layout NAME
 // (auto, channel, interleaved; as `facemote sweep`), --profile (the Vulkan arm with per-stage
-// GPU timestamps: a table of where its time went after each of its benchmarks; with it,
-// --workgroup N sets the passes' workgroup size), --w2-frames N (W2's clip length), --w2-fps F
+// GPU timestamps: a table of where its time went after each of its benchmarks), --workgroup N
+// (the passes' workgroup size), --w2-frames N (W2's clip length), --w2-fps F
 // (W2's frame rate, 25 by default), plus every --benchmark_* flag.
 // Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
 #include <benchmark/benchmark.h>
@@ -32,10 +32,10 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "cli/backend_choice.h"
 #include "core_cpu/batch.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
@@ -290,24 +290,12 @@ std::optional<std::string> takeValue(int& argc, char** argv, const char* flag) {
   return std::nullopt;
 }
 
-// The Vulkan backend from the CLI's factory (with `profile`, made directly with profiling on),
-// or null with the reason printed.
-std::unique_ptr<Backend> makeVulkan(const cli::BackendOptions& options, bool profile,
-                                    std::optional<std::uint32_t> workgroup) {
+// The Vulkan backend as `facemote --backend vulkan` makes it (the same options, with profiling
+// when asked), or null with the reason printed.
+std::unique_ptr<vk::VulkanBackend> makeVulkan(const vk::VulkanOptions& options) {
   try {
-    std::unique_ptr<Backend> backend;
-    if (profile) {
-      vk::VulkanOptions v;
-      v.context.deviceIndex = options.device;
-      v.layout = options.layout;
-      v.profile = true;
-      if (workgroup) v.workgroupSize = *workgroup;
-      backend = std::make_unique<vk::VulkanBackend>(v);
-    } else {
-      backend = cli::makeBackend(options);
-    }
-    if (const auto* v = dynamic_cast<const vk::VulkanBackend*>(backend.get()))
-      std::printf("vulkan backend: layout %s\n", vk::layoutName(v->layout()));
+    auto backend = std::make_unique<vk::VulkanBackend>(options);
+    std::printf("vulkan backend: layout %s\n", vk::layoutName(backend->layout()));
     return backend;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modifier/vulkan: not available, its arm is skipped: %s\n", e.what());
@@ -330,12 +318,20 @@ int main(int argc, char** argv) {
     if (auto frames = takeValue(argc, argv, "--w2-frames")) w2Frames = std::stoi(*frames);
     double w2Fps = 25.0;
     if (auto fps = takeValue(argc, argv, "--w2-fps")) w2Fps = std::stod(*fps);
-    cli::BackendOptions options;
-    options.name = "vulkan";
-    if (auto device = takeValue(argc, argv, "--device")) options.device = std::stoul(*device);
-    if (auto layout = takeValue(argc, argv, "--layout")) options.layout = cli::parseLayout(*layout);
+    vk::VulkanOptions options;
+    options.profile = profile;
+    if (workgroup) options.workgroupSize = *workgroup;
+    if (auto device = takeValue(argc, argv, "--device")) {
+      options.context.deviceIndex = std::stoul(*device);
+    }
+    if (auto layout = takeValue(argc, argv, "--layout")) {
+      const std::optional<vk::DataLayout> named = vk::layoutFromName(*layout);
+      if (!named)
+        throw std::invalid_argument("--layout " + *layout + ": auto, channel or interleaved");
+      options.layout = *named;
+    }
     benchmark::Initialize(&argc, argv);
-    const vk::Context context(vk::ContextOptions{false, options.device, {}});
+    const vk::Context context(options.context);
     std::printf("device [%u] %s, driver %s %s%s\n", context.info().index,
                 context.info().name.c_str(), context.info().driverName.c_str(),
                 context.info().driverInfo.c_str(), quick ? " (--quick: tiny sizes)" : "");
@@ -344,7 +340,7 @@ int main(int argc, char** argv) {
         makeWorkload("W1", realClips(), quick ? 8 : 1000),
         makeWorkload("W2", longClips(quick ? 2 : 16, w2Frames, w2Fps), quick ? 2 : 16)};
     CpuBackend cpu;
-    std::unique_ptr<Backend> vulkan = makeVulkan(options, profile, workgroup);
+    std::unique_ptr<vk::VulkanBackend> vulkan = makeVulkan(options);
     for (const Workload& w : workloads) {
       if (vulkan && !checkOnce(*vulkan, w, model)) {
         std::fprintf(stderr,

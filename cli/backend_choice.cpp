@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "core_cpu/error.h"
-#include "host/vk/fault_injection.h"
+#include "host/vk/context.h"
 #include "host/vk/vk_check.h"
 #include "host/vulkan_backend.h"
 
@@ -118,10 +118,7 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
 }
 
 vk::DataLayout parseLayout(const std::string& name) {
-  for (vk::DataLayout l :
-       {vk::DataLayout::kAuto, vk::DataLayout::kChannel, vk::DataLayout::kInterleaved}) {
-    if (name == vk::layoutName(l)) return l;
-  }
+  if (const std::optional<vk::DataLayout> layout = vk::layoutFromName(name)) return *layout;
   throw InputError("unknown layout '" + name + "'; expected one of: auto, channel, interleaved");
 }
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core_cpu/batch.h"
-#include "host/chunk_io.h"
+#include "host/vulkan_options.h"
 
 namespace CLI {
 class App;

@@ -1,5 +1,7 @@
 #include "host/chunk_buffers.h"
 
+#include <algorithm>
+
 namespace facemote::vk {
 namespace {
 
@@ -22,6 +24,19 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 }
 
 }  // namespace
+
+PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options) {
+  std::uint64_t binding =
+      std::min<std::uint64_t>(options.maxChunkBytes, info.maxStorageBufferRange);
+  if (info.maxMemoryAllocationSize != 0) {
+    binding = std::min<std::uint64_t>(binding, info.maxMemoryAllocationSize);
+  }
+  binding = std::min<std::uint64_t>(binding, std::uint64_t{info.maxTexelBufferElements} * kTexel);
+  const std::uint64_t perPart = gpu::kChannels * sizeof(gpu::ChannelStats);  // the stats binding
+  const std::uint64_t parts = std::max<std::uint64_t>(1, binding / perPart);
+  return {binding,
+          static_cast<std::uint32_t>(std::min<std::uint64_t>(options.maxPartsPerChunk, parts))};
+}
 
 ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity,
                            const gpu::ModelTables& model, bool staging)

@@ -6,14 +6,22 @@
 #include <optional>
 #include <span>
 
+#include "host/batch_planner.h"
 #include "host/vk/buffer.h"
 #include "host/vk/buffer_view.h"
 #include "host/vk/command.h"
 #include "host/vk/context.h"
 #include "host/vk/descriptor.h"
+#include "host/vulkan_options.h"
 #include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
+
+// The chunk limits the options and the device allow: a binding within maxChunkBytes,
+// maxStorageBufferRange, maxMemoryAllocationSize and maxTexelBufferElements texels (the passes
+// read the data buffers as RGBA32F texels too); as many parts as maxPartsPerChunk and the stats
+// binding allow.
+PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options);
 
 // What the buffers must hold: the largest chunk of a BatchPlan.
 struct ChunkCapacity {

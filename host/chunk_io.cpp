@@ -27,17 +27,6 @@ Strides stridesOf(DataLayout layout, std::uint64_t frames, std::uint32_t channel
 
 }  // namespace
 
-const char* layoutName(DataLayout layout) {
-  switch (layout) {
-    case DataLayout::kChannel:
-      return "channel";
-    case DataLayout::kInterleaved:
-      return "interleaved";
-    default:
-      return "auto";
-  }
-}
-
 void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
                  std::span<float> inputs) {
   for (const InputSlice& slice : chunk.inputs) {

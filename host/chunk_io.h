@@ -10,18 +10,10 @@
 #include "core_cpu/clip.h"
 #include "host/batch_planner.h"
 #include "host/modifier_kernels.h"
+#include "host/vulkan_options.h"
 #include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
-
-// How a part's samples lie in the buffers. kChannel: each channel's frames contiguous
-// (chStride = frames, frameStride = 1), for one invocation streaming a channel on CPU devices.
-// kInterleaved: a frame's channels contiguous (chStride = 1, frameStride = channels), so that
-// neighbouring invocations read neighbouring addresses on GPUs. kAuto picks by device.
-enum class DataLayout { kAuto, kChannel, kInterleaved };
-
-// "auto", "channel" or "interleaved".
-const char* layoutName(DataLayout layout);
 
 // Writes every input slice of `chunk` (the held input values of its channels) into `inputs`.
 void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,

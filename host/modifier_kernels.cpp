@@ -73,12 +73,6 @@ std::uint32_t windowFrames(bool fused, bool sustain, bool analyze, std::uint32_t
 
 }  // namespace
 
-const char* passName(int pass) {
-  static constexpr const char* kNames[kPassKinds] = {"fused", "modulate", "analyze", "free",
-                                                     "quick", "sustain",  "clamp"};
-  return pass >= 0 && pass < kPassKinds ? kNames[pass] : "?";
-}
-
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize,
                                  bool channelLayout, std::uint32_t maxWindowFrames)
     : context_(&context),

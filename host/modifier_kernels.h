@@ -8,6 +8,7 @@
 #include "host/vk/descriptor.h"
 #include "host/vk/pipeline.h"
 #include "host/vk/timestamp.h"
+#include "host/vulkan_options.h"
 
 namespace facemote::vk {
 
@@ -36,11 +37,6 @@ struct ChunkWork {
 // after 65535 (shaders/modifier_layout.h, PassConstants); the margin covers channelFunction.
 inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
 
-// The passes in the order they run; a profile's GPU times are indexed by them.
-enum class PassKind { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp };
-inline constexpr int kPassKinds = 7;
-// "fused", "modulate", "analyze", "free", "quick", "sustain", "clamp".
-const char* passName(int pass);
 // Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 

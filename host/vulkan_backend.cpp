@@ -2,15 +2,20 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "core_cpu/error.h"
+#include "host/batch_planner.h"
 #include "host/chunk_buffers.h"
+#include "host/chunk_io.h"
+#include "host/modifier_kernels.h"
 #include "host/modifier_model.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vk/timestamp.h"
 #include "host/vk/vk_check.h"
 
 namespace facemote::vk {
@@ -57,30 +62,49 @@ std::unique_ptr<Context> makeContext(const VulkanOptions& options) {
 
 }  // namespace
 
-double StageProfile::gpuTotalNs() const {
-  return std::accumulate(gpuNs.begin(), gpuNs.end(), 0.0);
-}
+// What VulkanBackend runs on: one device's pipelines, the buffers kept from run to run (fresh
+// memory costs a page fault a page on first touch, docs/performance.md) and the profile.
+class VulkanBackend::Engine {
+ public:
+  Engine(const Context& context, const VulkanOptions& options)
+      : context_(context),
+        options_(options),
+        layout_(resolveLayout(options.layout, context.info())),
+        kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
+                 layout_ == DataLayout::kChannel, options.maxWindowFrames),
+        hostThreads_(resolveHostThreads(options.hostThreads)) {}
+
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink);
+
+  const Context& context_;
+  const VulkanOptions options_;
+  const DataLayout layout_;
+  const ModifierKernels kernels_;
+  const unsigned hostThreads_;
+  std::optional<ChunkBuffers> buffers_;  // kept from run to run while they hold its chunks
+  StageProfile profile_;
+
+ private:
+  class Run;
+};
 
 // One run(): the plan, the buffers it runs in and the outputs of jobs split across chunks.
-class VulkanBackend::Run {
+class VulkanBackend::Engine::Run {
  public:
-  // `buffers`: the backend's buffers, kept from run to run.
-  Run(const VulkanBackend& backend, std::optional<ChunkBuffers>& buffers,
-      std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
-      StageProfile* profile)
-      : backend_(backend),
+  Run(Engine& engine, std::span<const Clip> clips, std::span<const Job> jobs, const Model& model)
+      : engine_(engine),
         clips_(clips),
         jobs_(jobs),
         model_(model),
-        buffers_(buffers),
-        profile_(profile) {
-    if (profile_) marks_.emplace(*backend.context_, kPassMarks);
+        buffers_(engine.buffers_),
+        profile_(engine.options_.profile ? &engine.profile_ : nullptr) {
+    if (profile_) marks_.emplace(engine.context_, kPassMarks);
   }
 
   // Plans the jobs that are not neutral and allocates the buffers, unless those of an earlier
-  // run hold the plan's chunks (fresh memory costs a page fault per page on first touch: W1
-  // spent ~16% of its time there); on a failed allocation plans again with chunks half the
-  // size, down to the smallest chunk the longest clip allows.
+  // run hold the plan's chunks; on a failed allocation plans again with chunks half the size,
+  // down to the smallest chunk the longest clip allows.
   void prepare(std::span<const PlanJob> todo) {
     std::vector<std::uint64_t> frames;
     for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
@@ -92,7 +116,7 @@ class VulkanBackend::Run {
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
     masks_ = channelMasks(clips_);
-    PlanLimits limits = backend_.limits();
+    PlanLimits limits = planLimits(engine_.context_.info(), engine_.options_);
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
       const ChunkCapacity need = capacityOf(plan_);
@@ -102,7 +126,7 @@ class VulkanBackend::Run {
       }
       buffers_.reset();  // the old buffers go before the new ones are made
       try {
-        buffers_.emplace(*backend_.context_, need, tables, backend_.options_.forceStaging);
+        buffers_.emplace(engine_.context_, need, tables, engine_.options_.forceStaging);
         return;
       } catch (const VulkanError& e) {
         if (!outOfMemory(e)) throw;  // e.g. a device lost while the model was staged
@@ -120,8 +144,8 @@ class VulkanBackend::Run {
 
   // Runs every chunk in order and hands each job's output to `sink` once it is complete.
   void execute(const JobSink& sink) {
-    const DescriptorSet set = buffers_->makeSet(backend_.kernels_.descriptorLayout());
-    CommandBuffer commands(*backend_.context_);
+    const DescriptorSet set = buffers_->makeSet(engine_.kernels_.descriptorLayout());
+    CommandBuffer commands(engine_.context_);
     for (const Chunk& chunk : plan_.chunks) {
       submit(commands, set, chunk);
       deliver(chunk, sink);
@@ -130,10 +154,10 @@ class VulkanBackend::Run {
 
  private:
   void submit(CommandBuffer& commands, const DescriptorSet& set, const Chunk& chunk) {
-    const DataLayout layout = backend_.layout_;
+    const DataLayout layout = engine_.layout_;
     auto start = std::chrono::steady_clock::now();
     // Chunks are ordered by clip: a chunk whose inputs are the previous chunk's, at the same
-    // offsets, finds them in the buffer already (W2: one upload per clip, not per job).
+    // offsets, finds them in the buffer already (one upload per clip of a long clip's jobs).
     if (chunk.inputs != written_) {
       writeInputs(chunk, clips_, layout, buffers_->inputs());
       written_ = chunk.inputs;
@@ -144,8 +168,8 @@ class VulkanBackend::Run {
     const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
     commands.begin();
     buffers_->recordUpload(commands, chunk.inputFloats, parts);
-    backend_.kernels_.record(commands, set, parts, chunkWork(chunk, clips_, jobs_, model_),
-                             marks_ ? &*marks_ : nullptr);
+    engine_.kernels_.record(commands, set, parts, chunkWork(chunk, clips_, jobs_, model_),
+                            marks_ ? &*marks_ : nullptr);
     buffers_->recordDownload(commands, chunk.outputFloats);
     commands.end();
     start = std::chrono::steady_clock::now();
@@ -174,15 +198,15 @@ class VulkanBackend::Run {
         output_.emplace(clips_[clip]);
         outputClip_ = clip;
       }
-      readPart(part, backend_.layout_, buffers_->outputs(), masks_[clip], *output_,
-               backend_.hostThreads_);
+      readPart(part, engine_.layout_, buffers_->outputs(), masks_[clip], *output_,
+               engine_.hostThreads_);
       unpackNs += nsSince(start);
       if (part.lastOfJob) sink(part.job, *output_);
     }
     if (profile_) profile_->unpackNs += unpackNs;
   }
 
-  const VulkanBackend& backend_;
+  Engine& engine_;
   std::span<const Clip> clips_;
   std::span<const Job> jobs_;
   const Model& model_;
@@ -201,54 +225,49 @@ class VulkanBackend::Run {
   std::optional<TimestampPool> marks_;  // the chunk's pass marks, when profiling
 };
 
-VulkanBackend::VulkanBackend(const VulkanOptions& options)
-    : owned_(makeContext(options)),
-      context_(owned_.get()),
-      options_(options),
-      layout_(resolveLayout(options.layout, context_->info())),
-      kernels_(*context_, resolveWorkgroup(options.workgroupSize, context_->info()),
-               layout_ == DataLayout::kChannel, options.maxWindowFrames),
-      hostThreads_(resolveHostThreads(options.hostThreads)) {}
-
-VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& options)
-    : context_(&context),
-      options_(options),
-      layout_(resolveLayout(options.layout, context.info())),
-      kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
-               layout_ == DataLayout::kChannel, options.maxWindowFrames),
-      hostThreads_(resolveHostThreads(options.hostThreads)) {}
-
-VulkanBackend::~VulkanBackend() = default;
-
-PlanLimits VulkanBackend::limits() const {
-  const DeviceInfo& info = context_->info();
-  std::uint64_t binding =
-      std::min<std::uint64_t>(options_.maxChunkBytes, info.maxStorageBufferRange);
-  if (info.maxMemoryAllocationSize != 0) {
-    binding = std::min<std::uint64_t>(binding, info.maxMemoryAllocationSize);
-  }
-  // The passes read the data buffers as RGBA32F texels too.
-  binding = std::min<std::uint64_t>(binding, std::uint64_t{info.maxTexelBufferElements} * 16);
-  const std::uint64_t perPart = gpu::kChannels * sizeof(gpu::ChannelStats);  // the stats binding
-  const std::uint64_t parts = std::max<std::uint64_t>(1, binding / perPart);
-  return {binding,
-          static_cast<std::uint32_t>(std::min<std::uint64_t>(options_.maxPartsPerChunk, parts))};
-}
-
-void VulkanBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
-                        const JobSink& sink) {
+void VulkanBackend::Engine::run(std::span<const Clip> clips, std::span<const Job> jobs,
+                                const Model& model, const JobSink& sink) {
   validateJobs(clips, jobs, model);
   std::vector<PlanJob> todo;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
-  Run run(*this, buffers_, clips, jobs, model, options_.profile ? &profile_ : nullptr);
+  Run run(*this, clips, jobs, model);
   if (!todo.empty()) run.prepare(todo);
   // Neutral is the identity, bit for bit (docs/algorithm.md): no device work.
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (jobs[j].effort.neutral()) sink(j, clips[jobs[j].clip]);
   }
   if (!todo.empty()) run.execute(sink);
+}
+
+VulkanBackend::VulkanBackend(const VulkanOptions& options)
+    : owned_(makeContext(options)), engine_(std::make_unique<Engine>(*owned_, options)) {}
+
+VulkanBackend::VulkanBackend(const Context& context, const VulkanOptions& options)
+    : engine_(std::make_unique<Engine>(context, options)) {}
+
+VulkanBackend::~VulkanBackend() = default;
+
+void VulkanBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                        const JobSink& sink) {
+  engine_->run(clips, jobs, model, sink);
+}
+
+const Context& VulkanBackend::context() const {
+  return engine_->context_;
+}
+
+DataLayout VulkanBackend::layout() const {
+  return engine_->layout_;
+}
+
+const StageProfile& VulkanBackend::profile() const {
+  return engine_->profile_;
+}
+
+void VulkanBackend::resetProfile() {
+  engine_->profile_ = {};
 }
 
 }  // namespace facemote::vk

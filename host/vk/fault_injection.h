@@ -1,10 +1,10 @@
 #pragma once
 // Test-only fault injection: a Context's allocations, submissions and pipeline creations fail on
 // demand with the VkResult a driver would return, so tests can prove every error path above them
-// (docs/vulkan.md, "Faults"). Off unless a test, or the CLI's FACEMOTE_INJECT_FAULT, asks.
+// (docs/vulkan.md, "Faults"). Off unless a test, or the CLI's FACEMOTE_INJECT_FAULT
+// (parseFaultInjection, host/vulkan_options.h), asks.
 #include <atomic>
 #include <cstdint>
-#include <string_view>
 
 #include <volk.h>
 
@@ -23,11 +23,6 @@ struct FaultInjection {
 
   bool operator==(const FaultInjection&) const = default;
 };
-
-// Parses FACEMOTE_INJECT_FAULT: comma-separated `allocations-fail-from:BYTES`,
-// `device-lost-at-submission:N` and `pipelines-fail-from:N`, each number at least 1; empty text
-// injects nothing. Throws InputError naming the text otherwise.
-FaultInjection parseFaultInjection(std::string_view text);
 
 // A Context's faults and the counts they are judged by. Each hook returns what the Vulkan call it
 // guards must report: VK_SUCCESS means "make the real call" (or keep its result).

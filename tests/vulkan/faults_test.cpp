@@ -1,4 +1,4 @@
-// The Vulkan backend's faults, injected (host/fault_injection.h): a failed allocation is retried
+// The Vulkan backend's faults, injected (host/vk/fault_injection.h): a failed allocation is retried
 // with smaller chunks and gives the same outputs, or fails clearly before any output; a lost device
 // stops the run with only complete outputs delivered; a failed pipeline fails the constructor and
 // leaks nothing. Every faulty context runs with validation on, and any message fails the test.
@@ -17,6 +17,7 @@
 #include "core_cpu/error.h"
 #include "core_cpu/synth.h"
 #include "host/batch_planner.h"
+#include "host/chunk_buffers.h"
 #include "host/vk/fault_injection.h"
 #include "host/vk/vk_check.h"
 #include "host/vulkan_backend.h"
@@ -199,7 +200,7 @@ TEST_F(VulkanFaultTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsCompleteBeforeIt
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
   const std::vector<std::uint64_t> frames{300, 97};
-  const BatchPlan plan = planBatch(frames, todo, reference.limits());
+  const BatchPlan plan = planBatch(frames, todo, planLimits(context().info(), options));
   ASSERT_EQ(plan.chunks.size(), 6u) << "the plan this test is about changed";
   ASSERT_FALSE(plan.chunks[0].parts.back().lastOfJob) << "no job is split across chunks";
   // Submissions a run makes besides its chunks' (a staged model upload on discrete GPUs).

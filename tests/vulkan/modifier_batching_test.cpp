@@ -15,6 +15,7 @@
 #include "core_cpu/fap_table.h"
 #include "core_cpu/modifier.h"
 #include "core_cpu/synth.h"
+#include "host/chunk_buffers.h"
 #include "host/vulkan_backend.h"
 #include "tests/vulkan/vk_test_env.h"
 
@@ -212,7 +213,8 @@ TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
   const VulkanBackend backend(context(), VulkanOptions{});
   const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
   EXPECT_EQ(backend.layout(), cpu ? DataLayout::kChannel : DataLayout::kInterleaved);
-  EXPECT_LE(backend.limits().bindingBytes, context().info().maxStorageBufferRange);
+  EXPECT_LE(planLimits(context().info(), VulkanOptions{}).bindingBytes,
+            context().info().maxStorageBufferRange);
 }
 
 }  // namespace

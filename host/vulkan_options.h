@@ -1,0 +1,68 @@
+#pragma once
+// The Vulkan backend's options and what it reports: with vulkan_backend.h, all that callers
+// (cli/, bench/, other projects) see of host/; the engine's internals stay behind the backend.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "host/vk/context.h"
+#include "host/vk/fault_injection.h"
+
+namespace facemote::vk {
+
+// How a part's samples lie in the buffers. kChannel: each channel's frames contiguous
+// (chStride = frames, frameStride = 1), for one invocation streaming a channel on CPU devices.
+// kInterleaved: a frame's channels contiguous (chStride = 1, frameStride = channels), so that
+// neighbouring invocations read neighbouring addresses on GPUs. kAuto picks by device.
+enum class DataLayout { kAuto, kChannel, kInterleaved };
+
+// "auto", "channel" or "interleaved".
+const char* layoutName(DataLayout layout);
+// The layout layoutName gives `name`; empty for any other text.
+std::optional<DataLayout> layoutFromName(std::string_view name);
+
+// How the backend runs. The defaults suit every device; tests force the rest.
+struct VulkanOptions {
+  ContextOptions context;                   // validation and `--device N`
+  DataLayout layout = DataLayout::kAuto;    // auto: kChannel on CPU devices, else kInterleaved
+  bool forceStaging = false;                // staging copies even where buffers are mapped
+  std::uint64_t maxChunkBytes = 32u << 20;  // per binding, below the device's own limits
+  std::uint32_t maxPartsPerChunk = 16384;   // job parts (x 51 invocations) per chunk
+  // 0: the subgroup size on CPU devices (lavapipe runs each workgroup on one thread, so small
+  // groups spread a chunk's few channels over its threads: docs/performance.md), else 64.
+  std::uint32_t workgroupSize = 0;
+  bool profile = false;  // per-stage GPU timestamps and host times, into VulkanBackend::profile()
+  // Caps each dispatch's frame window (0: only lavapipe's loop budget does; test-only: many
+  // windows on short clips).
+  std::uint32_t maxWindowFrames = 0;
+  // Threads that unpack a long clip's outputs (the device is idle then); 0: the hardware's, at
+  // most 8.
+  unsigned hostThreads = 0;
+  // Test-only failures of the Context the backend makes (host/vk/fault_injection.h).
+  FaultInjection faults;
+};
+
+// Parses FACEMOTE_INJECT_FAULT, the CLI's testing hook: comma-separated
+// `allocations-fail-from:BYTES`, `device-lost-at-submission:N` and `pipelines-fail-from:N`, each
+// number at least 1; empty text injects nothing. Throws InputError naming the text otherwise.
+FaultInjection parseFaultInjection(std::string_view text);
+
+// The modifier's passes in the order they run; a profile's GPU times are indexed by them.
+enum class PassKind { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp };
+inline constexpr int kPassKinds = 7;
+// "fused", "modulate", "analyze", "free", "quick", "sustain", "clamp".
+const char* passName(int pass);
+
+// Where a profiled backend's time went, summed over the runs since the last resetProfile().
+struct StageProfile {
+  std::array<double, kPassKinds> gpuNs{};  // per pass kind (passName), all chunks
+  double packNs = 0;    // host: writing inputs and JobDescs into the mapped buffers
+  double submitNs = 0;  // host wall time from submit to the fence wait's return
+  double unpackNs = 0;  // host: reading outputs back into clips (the sink excluded)
+  std::uint64_t chunks = 0;
+  // GPU time of all passes; submitNs minus this is the submission's overhead.
+  double gpuTotalNs() const;
+};
+
+}  // namespace facemote::vk
