@@ -116,15 +116,15 @@ void ChunkBuffers::invalidateOutputs(std::uint64_t outputFloats) const {
 
 DescriptorSet ChunkBuffers::makeSet(const DescriptorLayout& layout) const {
   DescriptorSet set(*context_, layout);
-  set.bind(0, input_);
-  set.bind(1, output_);
-  set.bind(2, envelope_);
-  set.bind(3, jobs_);
-  set.bind(4, stats_);
-  set.bind(5, model_);
-  set.bindTexels(6, inputTexels_);
-  set.bindTexels(7, outputTexels_);
-  set.bindTexels(8, envelopeTexels_);
+  set.bind(gpu::kBindingInput, input_);
+  set.bind(gpu::kBindingOutput, output_);
+  set.bind(gpu::kBindingEnvelope, envelope_);
+  set.bind(gpu::kBindingJobs, jobs_);
+  set.bind(gpu::kBindingStats, stats_);
+  set.bind(gpu::kBindingModel, model_);
+  set.bindTexels(gpu::kBindingInputTexels, inputTexels_);
+  set.bindTexels(gpu::kBindingOutputTexels, outputTexels_);
+  set.bindTexels(gpu::kBindingEnvelopeTexels, envelopeTexels_);
   return set;
 }
 

@@ -59,8 +59,8 @@ class ChunkBuffers {
   // Invalidates the outputs' host view; call after the wait, before outputs().
   void invalidateOutputs(std::uint64_t outputFloats) const;
 
-  // A set binding input, output, envelope, jobs, stats, model to bindings 0..5, and input,
-  // output, envelope as texels to 6..8.
+  // A set binding every buffer to its gpu::kBinding* (input, output and envelope twice: as
+  // storage and as texels).
   DescriptorSet makeSet(const DescriptorLayout& layout) const;
 
  private:

@@ -43,8 +43,9 @@ void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout lay
   }
 }
 
-void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-               const Model& model, DataLayout layout, std::span<gpu::JobDesc> descs) {
+void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+                   const Model& model, DataLayout layout, std::vector<gpu::JobDesc>& descs) {
+  descs.resize(chunk.parts.size());
   for (std::size_t p = 0; p < chunk.parts.size(); ++p) {
     const JobPart& part = chunk.parts[p];
     const Job& job = jobs[part.job];
@@ -61,39 +62,6 @@ void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const 
     d.frameStride = static_cast<gpu::uint>(s.frame);
     descs[p] = d;
   }
-}
-
-ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-                    const Model& model) {
-  ChunkWork work;
-  PassMask& mask = work.mask;
-  mask.clamp = model.ranges.has_value();
-  const Constants& k = model.tables.constants;
-  for (const JobPart& part : chunk.parts) {
-    const Effort& e = jobs[part.job].effort;
-    const Clip& clip = clips[jobs[part.job].clip];
-    const auto frames = static_cast<std::uint32_t>(clip.frames);
-    work.frames = std::max(work.frames, frames);
-    // The same float values the shaders see (JobDesc::radius, ::repeats).
-    const gpu::JobDesc d = describeJob(e, clip.fps, k);
-    const bool fused = d.fused != 0;
-    mask.fused = mask.fused || d.fused == 1;
-    mask.fusedWide = mask.fusedWide || d.fused == 2;
-    mask.modulate = mask.modulate || !fused;
-    mask.free = mask.free || (!fused && e.flow < 0);
-    mask.quick = mask.quick || (!fused && e.time > 0);
-    mask.sustain = mask.sustain || e.time < 0;
-    if (!fused && (e.flow < 0 || e.time > 0)) {
-      const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, frames);
-      work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
-    }
-    // A part that starts in the output with an odd group count copies back at the end.
-    const std::uint32_t groups = sustainGroups(d);
-    const std::uint32_t copyBack = d.sustainFrom == 0 && groups % 2 == 1 ? 1 : 0;
-    work.sustainSteps = std::max(work.sustainSteps, groups + copyBack);
-  }
-  mask.analyze = mask.free || mask.quick;
-  return work;
 }
 
 // Frame by frame, each clip row once (a clip is frame-major: a channel at a time would walk

@@ -9,7 +9,6 @@
 #include "core_cpu/batch.h"
 #include "core_cpu/clip.h"
 #include "host/batch_planner.h"
-#include "host/modifier_kernels.h"
 #include "host/vulkan_options.h"
 #include "shaders/modifier_layout.h"
 
@@ -19,14 +18,10 @@ namespace facemote::vk {
 void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
                  std::span<float> inputs);
 
-// One JobDesc per part of `chunk`, into `descs`.
-void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-               const Model& model, DataLayout layout, std::span<gpu::JobDesc> descs);
-
-// The passes some part of `chunk` needs, its longest clip, the widest analysis window and the
-// most Sustained box passes.
-ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-                    const Model& model);
+// One routed JobDesc per part of `chunk` into `descs` (resized to the parts): what the passes
+// read, and what chunkWork (host/job_route.h) derives the chunk's passes from.
+void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+                   const Model& model, DataLayout layout, std::vector<gpu::JobDesc>& descs);
 
 // Each clip's 51 affected channels' input range (ChannelStats::xmin, ::xmax; peak 0), once a run.
 using ClipRanges = std::array<gpu::ChannelStats, gpu::kChannels>;

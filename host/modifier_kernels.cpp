@@ -18,9 +18,6 @@
 namespace facemote::vk {
 namespace {
 
-constexpr std::uint32_t kBindings = 6;
-constexpr std::uint32_t kTexelBindings = 3;  // input, output, envelope again, as RGBA32F texels
-
 // sustain.comp's cascade lags by 3 frames per 2 stages and waits kDelay = a whole quad's rest
 // more, which it keeps in an array: one of 0 would not compile.
 constexpr std::uint32_t kSustainLag = 3 * gpu::kSustainFuse / 2;
@@ -36,11 +33,11 @@ ComputePipeline makePass(const Context& context, PassKind pass,
   const std::uint32_t layout = channelLayout ? 1u : 0u;
   try {
     return ComputePipeline(context, KernelSpec{spirv,
-                                               kBindings,
+                                               gpu::kStorageBindings,
                                                workgroupSize,
                                                {layout, reach},
                                                sizeof(gpu::PassConstants),
-                                               kTexelBindings});
+                                               gpu::kTexelBindings});
   } catch (const VulkanError& e) {
     throw VulkanError(e.result(), std::string("cannot create the modifier's ") +
                                       passName(static_cast<int>(pass)) + " pipeline: " + e.what());
@@ -108,9 +105,15 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
                              const ChunkWork& work, const TimestampPool* marks) const {
-  const PassMask& m = work.mask;
-  const std::array<bool, kPassCount> run{
-      m.fused || m.fusedWide, m.modulate, m.analyze, m.free, m.quick, m.sustain, m.clamp};
+  const bool fused = work.runs(gpu::kRouteFused);
+  const bool fusedWide = work.runs(gpu::kRouteFusedWide);
+  const std::array<bool, kPassCount> run{fused || fusedWide,
+                                         work.runs(gpu::kRouteModulate),
+                                         work.runs(gpu::kRouteAnalyze),
+                                         work.runs(gpu::kRouteFree),
+                                         work.runs(gpu::kRouteQuick),
+                                         work.runs(gpu::kRouteSustain),
+                                         work.clamp};
   if (marks) {
     commands.resetTimestamps(*marks, 0, kPassMarks);
     commands.writeTimestamp(*marks, 0);
@@ -128,10 +131,10 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       if (!first) commands.computeToCompute();
       first = false;
       // The two fused pipelines serve disjoint parts and both read only the input: no barrier.
-      if (pass != kFused || m.fused) {
+      if (pass != kFused || fused) {
         recordWindows(commands, set, pipelines_[p], pass, parts, step, work);
       }
-      if (pass == kFused && m.fusedWide) {
+      if (pass == kFused && fusedWide) {
         recordWindows(commands, set, fusedWide_, pass, parts, step, work);
       }
     }

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 
+#include "host/job_route.h"
 #include "host/vk/command.h"
 #include "host/vk/context.h"
 #include "host/vk/descriptor.h"
@@ -12,27 +13,6 @@
 
 namespace facemote::vk {
 
-// Which passes a chunk needs: a pass no part uses is skipped. Fused parts run fused.comp; the
-// others modulate and, as they need, analyze, free and quick.
-struct PassMask {
-  bool fused = false;      // some part is fused (JobDesc::fused 1)
-  bool fusedWide = false;  // some part is fused wide (JobDesc::fused 2)
-  bool modulate = false;   // some part is not
-  bool analyze = false;    // some unfused part has Quick, or Free on a Free region
-  bool free = false;       // some unfused part has flow < 0
-  bool quick = false;      // some unfused part has time > 0
-  bool sustain = false;    // some part has time < 0
-  bool clamp = false;      // the model has ranges
-};
-
-// What a chunk asks of the passes: which run, and how many frame windows and box passes.
-struct ChunkWork {
-  PassMask mask;
-  std::uint32_t frames = 0;        // the longest part's frames
-  std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
-  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups of box passes + copy back
-};
-
 // Loop iterations one invocation may run in one dispatch: lavapipe ends an invocation silently
 // after 65535 (shaders/modifier_layout.h, PassConstants); the margin covers channelFunction.
 inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
@@ -40,9 +20,8 @@ inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
 // Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
-// The pipelines, built once per device. All seven share one descriptor layout: bindings 0 input,
-// 1 output, 2 envelope, 3 jobs, 4 stats, 5 model as storage buffers, and 6 input, 7 output,
-// 8 envelope as uniform texel buffers (shaders/modifier_common.glsl).
+// The pipelines, built once per device. All seven share one descriptor layout, the kBinding*
+// of shaders/modifier_layout.h.
 class ModifierKernels {
  public:
   // `channelLayout`: the data is in DataLayout::kChannel (quads are vec4s there), else
@@ -54,8 +33,9 @@ class ModifierKernels {
 
   // The layout the chunk's descriptor set is made from.
   const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
-  // Records every needed pass over `parts` job parts, in the order fused (M, A, F, T(Quick) of
-  // the fused parts), M, A, F, T(Quick) of the others, T(Sustained), C, each in frame windows
+  // Records the passes the parts' routes name over `parts` job parts, in the order fused (M, A,
+  // F, T(Quick) of the fused parts), M, A, F, T(Quick) of the others, T(Sustained), C (when
+  // work.clamp), each in frame windows
   // within kLoopBudget, with a barrier between dependent dispatches. With `marks`, resets it and
   // writes mark 0 before the passes and mark p + 1 after pass kind p (run or skipped). Throws
   // InputError when one frame alone needs more than the budget.

@@ -6,6 +6,7 @@
 #include "core_cpu/fap_table.h"
 #include "core_cpu/ranges.h"
 #include "core_cpu/tables.h"
+#include "host/job_route.h"
 
 namespace facemote::vk {
 namespace {
@@ -92,19 +93,8 @@ gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& cons
     d.cyclesHi[j] = static_cast<float>(hi);
     d.cyclesLo[j] = static_cast<float>(perStep - hi);
   }
-  // fused.comp's envelope reaches r0 + 1 frames either side: kFusedReach, or ...Wide.
-  const bool envelope = effort.time > 0 || effort.flow < 0;
-  const double reach = std::floor(d.radius) + 1;
-  d.fused = !envelope || reach <= gpu::kFusedReach ? 1 : reach <= gpu::kFusedReachWide ? 2 : 0;
-  // A fused part's y can start where an odd count of groups ends in the output.
-  d.sustainFrom = d.fused != 0 && sustainGroups(d) % 2 == 1 ? 1 : 0;
+  routeJob(d);
   return d;
-}
-
-std::uint32_t sustainGroups(const gpu::JobDesc& d) {
-  const auto whole = static_cast<std::uint32_t>(std::floor(d.repeats));
-  const std::uint32_t passes = whole + (d.repeats > static_cast<float>(whole) ? 1 : 0);
-  return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
 }
 
 }  // namespace facemote::vk

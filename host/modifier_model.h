@@ -19,12 +19,8 @@ gpu::ModelTables packModel(const Model& model);
 
 // The job-level fields of a JobDesc for `effort` on a clip at `fps`: the parameters, Step A's
 // radius and Step T's Sustained repeats (computed in double as the reference does), the Free
-// sine's split phase constants, the path (`fused`) and where Sustained starts (`sustainFrom`).
-// Buffer bases, strides and channels are left 0.
+// sine's split phase constants, and its route (routeJob). Buffer bases, strides, frames and
+// channels are left 0.
 gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& constants);
-
-// The sustain.comp groups (dispatches of kSustainFuse box passes) that filter a part, from its
-// float `repeats` as the shader reads it.
-std::uint32_t sustainGroups(const gpu::JobDesc& d);
 
 }  // namespace facemote::vk

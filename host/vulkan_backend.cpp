@@ -11,6 +11,7 @@
 #include "host/batch_planner.h"
 #include "host/chunk_buffers.h"
 #include "host/chunk_io.h"
+#include "host/job_route.h"
 #include "host/modifier_kernels.h"
 #include "host/modifier_model.h"
 #include "host/vk/command.h"
@@ -162,13 +163,14 @@ class VulkanBackend::Engine::Run {
       writeInputs(chunk, clips_, layout, buffers_->inputs());
       written_ = chunk.inputs;
     }
-    writeJobs(chunk, clips_, jobs_, model_, layout, buffers_->jobs());
+    describeParts(chunk, clips_, jobs_, model_, layout, descs_);
+    std::copy(descs_.begin(), descs_.end(), buffers_->jobs().begin());
     writeStats(chunk, jobs_, ranges_, buffers_->stats());
     if (profile_) profile_->packNs += nsSince(start);
     const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
     commands.begin();
     buffers_->recordUpload(commands, chunk.inputFloats, parts);
-    engine_.kernels_.record(commands, set, parts, chunkWork(chunk, clips_, jobs_, model_),
+    engine_.kernels_.record(commands, set, parts, chunkWork(descs_, model_.ranges.has_value()),
                             marks_ ? &*marks_ : nullptr);
     buffers_->recordDownload(commands, chunk.outputFloats);
     commands.end();
@@ -219,6 +221,7 @@ class VulkanBackend::Engine::Run {
   std::optional<Clip> output_;
   std::uint32_t outputClip_ = 0;
   std::vector<InputSlice> written_;     // the input slices the input buffer holds
+  std::vector<gpu::JobDesc> descs_;     // the chunk's parts, routed, as the passes read them
   std::vector<ClipRanges> ranges_;      // each clip's channels' input ranges
   std::vector<ClipMasks> masks_;        // how each clip's channels are masked
   StageProfile* profile_;               // null unless profiling

@@ -27,9 +27,7 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  bool quick = d.time > 0.0;
-  bool free = d.flow < 0.0 && model.region[l.ch] != kRegionNone;
-  if (d.fused != 0u || (!quick && !free)) return;
+  if (!routed(d, kRouteAnalyze) || !needsEnvelope(d, l.ch)) return;
   int r0 = int(floor(d.radius));
   float phi = d.radius - float(r0);
   int last = int(d.frames) - 1;

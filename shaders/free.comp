@@ -7,15 +7,15 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  uint region = model.region[l.ch];
-  if (d.fused != 0u || d.flow >= 0.0 || region == kRegionNone) return;
+  if (!routed(d, kRouteFree) || !freeChannel(d, l.ch)) return;
   float strength = -d.flow * model.freeAmplitude;
   float epsI = intensityThreshold(d, stats[d.statsBase + l.local].peak);
-  float phase = regionPhase(region);
+  float phase = regionPhase(model.region[l.ch]);
   uint begin, end;
   frameWindow(d, begin, end);
   for (uint f = begin; f < end; ++f) {
     uint at = outIndex(d, l.local, f);
-    outputs[at] += freeMovement(d, f, envelope[at], epsI, strength, phase);
+    float e = envelope[at];
+    outputs[at] = freeMoved(outputs[at], strength, e, gate(e, epsI), freeSine(d, f, phase));
   }
 }

@@ -1,5 +1,6 @@
 #version 450
-// Steps M, A, F and T(Quick) in one pass, for the parts the host marked fused (JobDesc::fused):
+// Steps M, A, F and T(Quick) in one pass, for the parts the host routed here (kRouteFused or
+// kRouteFusedWide, by the reach their envelope needs):
 // each input quad is read once and each output quad written once. y = a * x + b on the fly; the
 // peak of y is max(|a * xmin + b|, |a * xmax + b|), y being affine in x (the input's range from
 // the stats, written by the host). The envelope of frame f needs |y| of frames f - r0 - 1 ..
@@ -12,9 +13,9 @@
 #include "modifier_common.glsl"
 
 // The window's half-width: kFusedReach or kFusedReachWide; this pipeline serves the parts whose
-// JobDesc::fused names it.
+// route names it.
 layout(constant_id = 2) const uint kReach = kFusedReach;
-const uint kVariant = kReach == kFusedReach ? 1u : 2u;
+const uint kRoute = kReach == kFusedReach ? kRouteFused : kRouteFusedWide;
 const uint kReachQuads = kReach / kQuad;
 const uint kSpan = 2u * kReach + kQuad;
 
@@ -91,7 +92,7 @@ void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, 
     [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
       float e = envelopeAt(j, r0, phi);
       float g = gateBy(e, epsI, inverseEpsI);
-      float y = ys[0][j] + strength * e * g * sines[j];  // step F (strength 0 unless free)
+      float y = freeMoved(ys[0][j], strength, e, g, sines[j]);  // strength 0 unless free
       out4[j] = quickened(y, e, gain * g);
     }
     storeQuad(toEnvelope, d, s.local, q, out4);
@@ -103,7 +104,7 @@ void main() {
   Stream s;
   if (!invocation(l, s.d)) return;
   s.local = l.local;
-  if (s.d.fused != kVariant || modulatedBySustain(s.d, l.ch)) return;
+  if (!routed(s.d, kRoute) || modulatedBySustain(s.d, l.ch)) return;
   uint begin, end;
   frameWindow(s.d, begin, end);
   if (begin >= end) return;
@@ -111,8 +112,8 @@ void main() {
   uint qEnd = (end + kQuad - 1u) / kQuad;
   channelFunction(l.ch, s.d, s.a, s.b);
   bool free = freeChannel(s.d, l.ch);
-  bool toEnvelope = s.d.sustainFrom != 0u;
-  if (s.d.time > 0.0 || free) {
+  bool toEnvelope = routed(s.d, kRouteSustainFromEnvelope);
+  if (needsEnvelope(s.d, l.ch)) {
     streamEnvelope(s, l.ch, free, toEnvelope, qBegin, qEnd);
   } else {
     modulateOnly(s, toEnvelope, qBegin, qEnd);

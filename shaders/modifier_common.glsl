@@ -1,42 +1,43 @@
-// Bindings, push constants and the per-(job, channel) helpers every modifier pass shares.
-// One invocation streams one channel of one job (docs/vulkan.md explains the kernel shape).
+// Bindings, push constants and the per-(job, channel) helpers every modifier pass shares: one
+// helper per modifier step, which every pass that runs the step calls. One invocation streams one
+// channel of one job (docs/vulkan.md explains the kernel shape).
 #include "modifier_layout.h"
 
 layout(local_size_x_id = 0) in;
 // 1 for the channel layout (JobDesc::frameStride = 1): a quad of frames is one vec4 there.
 layout(constant_id = 1) const uint kChannelLayout = 0;
 
-layout(std430, binding = 0) readonly buffer Input {
+layout(std430, binding = kBindingInput) readonly buffer Input {
   float inputs[];
 };
-layout(std430, binding = 1) buffer Output {
+layout(std430, binding = kBindingOutput) buffer Output {
   float outputs[];
 };
-layout(std430, binding = 2) buffer Envelope {
+layout(std430, binding = kBindingEnvelope) buffer Envelope {
   float envelope[];
 };
 // Output and envelope as quads, for writes in the channel layout (blocks may alias a binding).
-layout(std430, binding = 1) buffer OutputQuads {
+layout(std430, binding = kBindingOutput) buffer OutputQuads {
   vec4 outputQuads[];
 };
-layout(std430, binding = 2) buffer EnvelopeQuads {
+layout(std430, binding = kBindingEnvelope) buffer EnvelopeQuads {
   vec4 envelopeQuads[];
 };
 // Input, output and envelope once more as RGBA32F texels, one a quad: reads go through these in
 // the channel layout, since llvmpipe gathers texels in straight-line code where a storage-buffer
-// read costs a loop over the lanes (a y = a * x + b kernel 2.3x faster, docs/performance.md).
-layout(binding = 6) uniform samplerBuffer inputTexels;
-layout(binding = 7) uniform samplerBuffer outputTexels;
-layout(binding = 8) uniform samplerBuffer envelopeTexels;
+// read costs a loop over the lanes (docs/vulkan.md, "Texel reads").
+layout(binding = kBindingInputTexels) uniform samplerBuffer inputTexels;
+layout(binding = kBindingOutputTexels) uniform samplerBuffer outputTexels;
+layout(binding = kBindingEnvelopeTexels) uniform samplerBuffer envelopeTexels;
 
 // The JobDescs as words (loadJob), six uvec4 each.
-layout(std430, binding = 3) readonly buffer Jobs {
+layout(std430, binding = kBindingJobs) readonly buffer Jobs {
   uvec4 jobWords[];
 };
-layout(std430, binding = 4) buffer Stats {
+layout(std430, binding = kBindingStats) buffer Stats {
   ChannelStats stats[];
 };
-layout(std430, binding = 5) readonly buffer Model {
+layout(std430, binding = kBindingModel) readonly buffer Model {
   ModelTables model;
 };
 
@@ -55,7 +56,7 @@ struct Lane {
 };
 
 // Job part i, in six vec4 reads rather than 24 word reads: lavapipe pays per buffer access
-// (host/modifier_layout.cpp asserts the word offsets).
+// (modifier_layout.h asserts the word offsets).
 JobDesc loadJob(uint i) {
   uvec4 w0 = jobWords[i * 6u], w1 = jobWords[i * 6u + 1u], w2 = jobWords[i * 6u + 2u];
   uvec4 w3 = jobWords[i * 6u + 3u], w4 = jobWords[i * 6u + 4u], w5 = jobWords[i * 6u + 5u];
@@ -77,8 +78,8 @@ JobDesc loadJob(uint i) {
   d.repeats = f3.y;
   d.cyclesHi = float[3](f3.z, f3.w, f4.x);
   d.cyclesLo = float[3](f4.y, f4.z, f4.w);
-  d.fused = w5.x;
-  d.sustainFrom = w5.y;
+  d.route = w5.x;
+  d.sustainGroups = w5.y;
   d.pad0 = 0u;
   d.pad1 = 0u;
   return d;
@@ -96,6 +97,11 @@ bool invocation(out Lane lane, out JobDesc d) {
   d = loadJob(lane.job);
   lane.ch = d.firstChannel + lane.local;
   return lane.local < d.channels;
+}
+
+// Whether the host routed the part through `flag` (a kRoute* flag).
+bool routed(JobDesc d, uint flag) {
+  return (d.route & flag) != 0u;
 }
 
 // The frames [begin, end) of this dispatch's window that lie in the part's clip.
@@ -159,13 +165,11 @@ void storeQuad(bool toEnvelope, JobDesc d, uint local, uint q, vec4 y) {
   }
 }
 
-// Step T's Sustained repeats as whole passes and the last one's fraction, and the sustain.comp
-// groups (dispatches of kSustainFuse passes) they take.
-void sustainPasses(JobDesc d, out uint whole, out float fraction, out uint groups) {
+// Step T's Sustained repeats as whole box passes and the last one's fraction (the host counts
+// the groups of passes they take: JobDesc::sustainGroups).
+void sustainPasses(JobDesc d, out uint whole, out float fraction) {
   whole = uint(floor(d.repeats));
   fraction = d.repeats - float(whole);
-  uint passes = whole + (fraction > 0.0 ? 1u : 0u);
-  groups = (passes + kSustainFuse - 1u) / kSustainFuse;
 }
 
 // Whether channel ch of a part gets Free movements (step F).
@@ -173,14 +177,16 @@ bool freeChannel(JobDesc d, uint ch) {
   return d.flow < 0.0 && model.region[ch] != kRegionNone;
 }
 
-// A fused part's channel whose y is a * x + b alone (no envelope: no Quick, no Free) and which
-// Sustained then filters: sustain.comp's first group modulates it as it reads the input, and
-// fused.comp leaves it alone (saving a write and a read of it).
+// Whether channel ch needs step A's envelope: for Quick, or for its Free movement.
+bool needsEnvelope(JobDesc d, uint ch) {
+  return d.time > 0.0 || freeChannel(d, ch);
+}
+
+// A fused part's channel whose y is a * x + b alone and which Sustained then filters:
+// sustain.comp's first group modulates it as it reads the input, and fused.comp leaves it alone
+// (saving a write and a read of it). (A Sustained part has no Quick: only Free needs an envelope.)
 bool modulatedBySustain(JobDesc d, uint ch) {
-  uint whole, groups;
-  float fraction;
-  sustainPasses(d, whole, fraction, groups);
-  return d.fused != 0u && d.time < 0.0 && groups > 0u && !freeChannel(d, ch);
+  return routed(d, kRouteSustainModulates) && !freeChannel(d, ch);
 }
 
 // Strength in [0, 1] of Effort element k (docs/algorithm.md, "Effort elements").
@@ -251,9 +257,15 @@ float sineCycles(JobDesc d, uint f, float phase) {
   return c >= 0.5 ? c - 1.0 : c;
 }
 
-// Step F's movement at frame f for envelope value e (strength = -flow * the Free amplitude).
-float freeMovement(JobDesc d, uint f, float e, float epsI, float strength, float phase) {
-  return strength * e * gate(e, epsI) * sin(kTwoPi * sineCycles(d, f, phase));
+// Step F: y plus the Free movement for envelope value e, gate g and the sine of the frame's
+// phase (strength = -flow * the Free amplitude).
+float freeMoved(float y, float strength, float e, float g, float sine) {
+  return y + strength * e * g * sine;
+}
+
+// The Free sine at frame f.
+float freeSine(JobDesc d, uint f, float phase) {
+  return sin(kTwoPi * sineCycles(d, f, phase));
 }
 
 // The Free sine's turn over j = 1, 2, 3 frames, as cos and sin of 2 pi j (nu / fps).

@@ -1,10 +1,13 @@
 // Buffer layout shared by the modifier's compute shaders and the C++ host (zeux/niagara's
-// pattern): the same text declares the std430 structs on both sides; host/modifier_layout.cpp
-// static_asserts the C++ sizes. docs/algorithm.md defines every quantity named here.
+// pattern): the same text declares the bindings, the route flags and the std430 structs on both
+// sides; static_asserts beside the structs keep the C++ sizes equal to std430's, which puts these
+// scalar-only structs at 4-byte alignment with no padding. docs/algorithm.md defines every
+// quantity named here.
 #ifndef FACEMOTE_MODIFIER_LAYOUT_H
 #define FACEMOTE_MODIFIER_LAYOUT_H
 
 #ifdef __cplusplus
+#include <cstddef>
 #include <cstdint>
 namespace facemote::gpu {
 using uint = std::uint32_t;
@@ -21,6 +24,42 @@ FM_CONST uint kRegionNone = 0;
 FM_CONST uint kRegionBrows = 1;
 FM_CONST uint kRegionCornerLips = 2;
 FM_CONST uint kRegionCheeks = 3;
+
+// The descriptor set every modifier pass binds (modifier_common.glsl; the host's
+// ChunkBuffers::makeSet): storage buffers first, then the data buffers again as RGBA32F uniform
+// texel buffers, one texel a quad.
+FM_CONST uint kBindingInput = 0;
+FM_CONST uint kBindingOutput = 1;
+FM_CONST uint kBindingEnvelope = 2;
+FM_CONST uint kBindingJobs = 3;   // JobDesc per part
+FM_CONST uint kBindingStats = 4;  // ChannelStats per part and channel
+FM_CONST uint kBindingModel = 5;  // ModelTables
+FM_CONST uint kStorageBindings = 6;
+FM_CONST uint kBindingInputTexels = 6;
+FM_CONST uint kBindingOutputTexels = 7;
+FM_CONST uint kBindingEnvelopeTexels = 8;
+FM_CONST uint kTexelBindings = 3;
+
+// Route flags (JobDesc::route): which passes serve a job part, decided once on the host (routeJob,
+// host/job_route.cpp) and read by every pass, which runs only for the parts that name it
+// (docs/vulkan.md, "Routes"). A part is fused (one of the first two) or takes the separate
+// passes (modulate and, as it needs, analyze, free, quick); Sustained follows either.
+FM_CONST uint kRouteFused = 1u;      // fused.comp at reach kFusedReach: steps M, A, F, Quick
+FM_CONST uint kRouteFusedWide = 2u;  // fused.comp at reach kFusedReachWide
+FM_CONST uint kRouteModulate = 4u;   // modulate.comp: step M and the peak (not fused)
+FM_CONST uint kRouteAnalyze = 8u;    // analyze.comp: step A's envelope (not fused; Quick or Free)
+FM_CONST uint kRouteFree = 16u;      // free.comp: step F (not fused; flow < 0)
+FM_CONST uint kRouteQuick = 32u;     // quick.comp: step T, Quick (not fused; time > 0)
+FM_CONST uint kRouteSustain = 64u;   // sustain.comp: step T, Sustained (time < 0)
+// sustain.comp's first group applies step M to a fused part's channels without an envelope step
+// (no Quick, no Free movement) as it reads the input; fused.comp leaves those channels alone.
+FM_CONST uint kRouteSustainModulates = 128u;
+// y is in the envelope buffer when Sustained starts (fused.comp writes it there), so that an odd
+// number of groups ends in the output.
+FM_CONST uint kRouteSustainFromEnvelope = 256u;
+// An odd number of groups that started in the output ended in the envelope: sustain.comp's step
+// sustainGroups copies it back.
+FM_CONST uint kRouteCopyBack = 512u;
 
 // Frames per quad: the streaming passes (fused.comp, sustain.comp) move a channel's frames four at
 // a time, and a part's rows are padded to whole quads (the padding holds zeros in the input).
@@ -54,20 +93,25 @@ struct JobDesc {
   // phase stays exact to ~1e-7 cycles for clips of any length (docs/conformance.md).
   float cyclesHi[3];
   float cyclesLo[3];
-  uint fused;  // 1, 2: fused.comp (reach kFusedReach, ...Wide) serves the part (steps M, A, F,
-               // Quick); 0: the separate passes
-  // Where y is when Sustained starts: 0 the output, 1 the envelope. Fused parts with an odd
-  // number of sustain.comp groups start in the envelope, so that the last group ends in the output.
-  uint sustainFrom;
+  uint route;          // kRoute* flags: the passes that serve the part
+  uint sustainGroups;  // sustain.comp dispatches of kSustainFuse box passes: ceil(repeats / F)
   uint pad0;
   uint pad1;
 };
+#ifdef __cplusplus
+static_assert(sizeof(JobDesc) == 24 * 4);
+// modifier_common.glsl's loadJob reads a JobDesc as six uvec4s, by these word offsets.
+static_assert(offsetof(JobDesc, firstChannel) == 4 * 4 && offsetof(JobDesc, space) == 8 * 4);
+static_assert(offsetof(JobDesc, radius) == 12 * 4 && offsetof(JobDesc, cyclesHi) == 14 * 4);
+static_assert(offsetof(JobDesc, cyclesLo) == 17 * 4 && offsetof(JobDesc, route) == 20 * 4);
+static_assert(offsetof(JobDesc, sustainGroups) == 21 * 4);
+#endif
 
 // The widest half-windows fused.comp's envelope reaches, in frames (multiples of kQuad): it keeps
 // |y| of frames f - reach .. f + reach in registers, and is built twice (specialization
-// constant 2). A part is fused (JobDesc::fused 1) when it needs no envelope or r0 + 1 <= 8,
-// which covers every Time at 25 fps (r <= 7.5); else fused wide (2) when r0 + 1 <= 24, which
-// covers every Time below 76 fps (r <= 0.3 fps) and Quick below 115 fps (r <= 0.2 fps).
+// constant 2). A part is fused (kRouteFused) when it needs no envelope or r0 + 1 <= 8, which
+// covers every Time at 25 fps (r <= 7.5); else fused wide (kRouteFusedWide) when r0 + 1 <= 24,
+// which covers every Time below 76 fps (r <= 0.3 fps) and Quick below 115 fps (r <= 0.2 fps).
 FM_CONST uint kFusedReach = 8;
 FM_CONST uint kFusedReachWide = 24;
 
@@ -85,6 +129,9 @@ struct ChannelStats {
   float xmax;  // max of the input
   float pad0;
 };
+#ifdef __cplusplus
+static_assert(sizeof(ChannelStats) == 4 * 4);
+#endif
 
 // The model: each channel's function at each element's extreme, constants and movement ranges.
 // (tau0, k_beta and K25 enter only through JobDesc::radius and ::repeats.)
@@ -106,6 +153,9 @@ struct ModelTables {
   float phaseCornerLips;
   float phaseCheeks;
 };
+#ifdef __cplusplus
+static_assert(sizeof(ModelTables) == 4 * (2 * kChannels * kElements + 4 * kChannels + 7));
+#endif
 
 // Push constants of every modifier pass. A dispatch covers frames [frameBegin, frameEnd) of every
 // part (clipped to its own frames): lavapipe stops any invocation after 65535 loop iterations in
@@ -117,6 +167,10 @@ struct PassConstants {
   uint frameEnd;
   uint step;  // sustain.comp: the group of kSustainFuse box passes it runs (0-based); else 0
 };
+#ifdef __cplusplus
+static_assert(sizeof(PassConstants) == 4 * 4);
+static_assert(sizeof(PassConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+#endif
 
 #ifdef __cplusplus
 }  // namespace facemote::gpu

@@ -8,7 +8,7 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  if (d.fused != 0u) return;  // fused.comp serves it
+  if (!routed(d, kRouteModulate)) return;  // a fused part: fused.comp serves it
   uint begin, end;
   frameWindow(d, begin, end);
   if (begin >= end) return;

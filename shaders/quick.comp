@@ -7,7 +7,7 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  if (d.fused != 0u || d.time <= 0.0) return;
+  if (!routed(d, kRouteQuick)) return;
   float epsI = intensityThreshold(d, stats[d.statsBase + l.local].peak);
   float gain = d.time * (model.nMax - 1.0);
   uint begin, end;

@@ -7,9 +7,10 @@
 // weight 0, which passes its input through exactly (with the stage's lag), so the cascade's lag
 // is the same for every part.
 // Dispatches go from one buffer into the other, so a step's frame windows are independent. A part
-// starts where JobDesc::sustainFrom says (a channel modulatedBySustain starts in the input, a * x +
-// b applied on load); one that starts in the output with an odd group count G has its result in the
-// envelope after step G - 1 and copies it back at step G.
+// starts where its route says (kRouteSustainFromEnvelope; a channel modulatedBySustain starts in
+// the input, a * x + b applied on load); one routed kRouteCopyBack (it starts in the output, with
+// an odd group count G) has its result in the envelope after step G - 1 and copies it back at step
+// G.
 //
 // Edges: a stage treats the first and last frame it streams as the clip's edges (taps clamped,
 // docs/algorithm.md). At the clip's own first and last frame that is the definition; inside a
@@ -146,18 +147,18 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  if (d.time >= 0.0) return;
+  if (!routed(d, kRouteSustain)) return;
   uint begin, end;
   frameWindow(d, begin, end);
   if (begin >= end) return;
   uint qBegin = begin / kQuad;  // the host starts every window on a quad
   uint qEnd = (end + kQuad - 1u) / kQuad;
-  uint whole, groups;
+  uint whole;
   float fraction;
-  sustainPasses(d, whole, fraction, groups);
+  sustainPasses(d, whole, fraction);
   uint g = pass.step;
-  bool fromEnvelope = ((g & 1u) == 1u) != (d.sustainFrom != 0u);
-  if (g < groups) {
+  bool fromEnvelope = ((g & 1u) == 1u) != routed(d, kRouteSustainFromEnvelope);
+  if (g < d.sustainGroups) {
     uint s = begin > kSustainHalo ? begin - kSustainHalo : 0u;
     uint e = min(end + kSustainHalo, d.frames);
     Source src;
@@ -167,7 +168,7 @@ void main() {
     src.b = 0.0;
     if (src.fromInput) channelFunction(l.ch, d, src.a, src.b);
     cascade(d, l.local, src, g * kSustainFuse, whole, fraction, int(s), int(e) - 1, qBegin, qEnd);
-  } else if (g == groups && (groups & 1u) == 1u && d.sustainFrom == 0u) {
+  } else if (g == d.sustainGroups && routed(d, kRouteCopyBack)) {
     for (uint q = qBegin; q < qEnd; ++q)
       storeQuad(false, d, l.local, q, loadQuad(true, d, l.local, q));
   }

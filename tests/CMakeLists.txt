@@ -1,5 +1,5 @@
-# One GoogleTest binary for core_cpu features, one for the Vulkan backend, and CLI tests that run
-# build/facemote as a user does.
+# One GoogleTest binary for core_cpu features, one for the host layers' device-free logic, one for
+# the Vulkan backend on a device, and CLI tests that run build/facemote as a user does.
 include(GoogleTest)
 file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 add_executable(facemote_core_tests ${core_tests} test_data.cpp)
@@ -14,6 +14,12 @@ if(FACEMOTE_SANITIZE)
   set(lsan_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0")
 endif()
 gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+
+# The host layers' logic that needs no device (planning, routes, group counts).
+file(GLOB host_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/host/*_test.cpp")
+add_executable(facemote_host_tests ${host_tests})
+target_link_libraries(facemote_host_tests PRIVATE facemote_vulkan GTest::gtest_main)
+gtest_discover_tests(facemote_host_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
 if(vulkan_tests)

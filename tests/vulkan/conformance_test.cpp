@@ -188,14 +188,20 @@ TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedWindow) {
   const std::vector<Effort> grid{{0, 0, 1, 0}, {0, 0, 0, -1}, {1, -1, 0.5f, -1}, {0, 0, -1, -1}};
   // r = 0.2 fps (1 - time / 2). At 60 fps: 6 for time 1 (narrow), 12, 9 and 18 (wide); at
   // 200 fps: 20 for time 1 (wide), 40, 30 and 60 (the separate passes).
-  const std::vector<std::uint32_t> at60{1, 2, 2, 2};
-  const std::vector<std::uint32_t> at200{2, 0, 0, 0};
+  const std::vector<std::string> at60{"fused", "fused wide", "fused wide", "fused wide"};
+  const std::vector<std::string> at200{"fused wide", "separate", "separate", "separate"};
   const Constants& k = plainModel().tables.constants;
+  const auto path = [&](const Effort& e, double fps) {
+    const std::uint32_t route = describeJob(e, fps, k).route;
+    return std::string((route & gpu::kRouteFused) != 0       ? "fused"
+                       : (route & gpu::kRouteFusedWide) != 0 ? "fused wide"
+                                                             : "separate");
+  };
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const Effort& e = grid[i];
-    EXPECT_EQ(describeJob(e, clips[0].fps, k).fused, at200[i]) << "200 fps, time " << e.time;
-    EXPECT_EQ(describeJob(e, clips[1].fps, k).fused, at60[i]) << "60 fps, time " << e.time;
-    EXPECT_EQ(describeJob(e, clips[2].fps, k).fused, 1u) << "25 fps, time " << e.time;
+    EXPECT_EQ(path(e, clips[0].fps), at200[i]) << "200 fps, time " << e.time;
+    EXPECT_EQ(path(e, clips[1].fps), at60[i]) << "60 fps, time " << e.time;
+    EXPECT_EQ(path(e, clips[2].fps), "fused") << "25 fps, time " << e.time;
   }
   check("beyond the fused window", clips, grid, plainModel());
 }

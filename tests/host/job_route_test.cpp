@@ -1,0 +1,142 @@
+// The route of a job part (host/job_route.h), without a device: which passes serve it, decided in
+// one place, and what a chunk's parts ask of the passes. The conformance test runs every route on
+// the device; this one pins down the decisions themselves.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core_cpu/effort.h"
+#include "core_cpu/tables.h"
+#include "host/job_route.h"
+#include "host/modifier_model.h"
+#include "shaders/modifier_layout.h"
+
+namespace facemote::vk {
+namespace {
+
+using namespace gpu;
+
+bool has(const JobDesc& d, std::uint32_t flag) {
+  return (d.route & flag) != 0;
+}
+
+// A part with the job-level fields routeJob reads.
+JobDesc part(float time, float flow, float radius, float repeats = 0) {
+  JobDesc d{};
+  d.time = time;
+  d.flow = flow;
+  d.radius = radius;
+  d.repeats = repeats;
+  routeJob(d);
+  return d;
+}
+
+std::string describe(const JobDesc& d) {
+  return "time " + std::to_string(d.time) + ", flow " + std::to_string(d.flow) + ", radius " +
+         std::to_string(d.radius) + ", repeats " + std::to_string(d.repeats) + ": route " +
+         std::to_string(d.route);
+}
+
+// Every part takes exactly one of the three paths, the separate passes only on their own path,
+// Sustained only when time < 0 and then its groups' parity decides where it starts and ends.
+void expectConsistent(const JobDesc& d) {
+  SCOPED_TRACE(describe(d));
+  const bool fused = has(d, kRouteFused) || has(d, kRouteFusedWide);
+  EXPECT_EQ(int{has(d, kRouteFused)} + int{has(d, kRouteFusedWide)} + int{has(d, kRouteModulate)},
+            1);
+  EXPECT_EQ(has(d, kRouteAnalyze), !fused && (d.time > 0 || d.flow < 0));
+  EXPECT_EQ(has(d, kRouteFree), !fused && d.flow < 0);
+  EXPECT_EQ(has(d, kRouteQuick), !fused && d.time > 0);
+  EXPECT_EQ(has(d, kRouteSustain), d.time < 0);
+  EXPECT_EQ(d.sustainGroups, sustainGroupCount(d.repeats));
+  const bool sustained = d.time < 0;
+  const bool odd = d.sustainGroups % 2 == 1;
+  EXPECT_EQ(has(d, kRouteSustainModulates), sustained && fused && d.sustainGroups > 0);
+  EXPECT_EQ(has(d, kRouteSustainFromEnvelope), sustained && fused && odd);
+  EXPECT_EQ(has(d, kRouteCopyBack), sustained && !fused && odd);
+}
+
+TEST(JobRouteTest, SustainGroupsCoverEveryPassInGroupsOfTheFuse) {
+  EXPECT_EQ(sustainGroupCount(0.0f), 0u);
+  EXPECT_EQ(sustainGroupCount(0.25f), 1u);
+  EXPECT_EQ(sustainGroupCount(12.0f), 1u);
+  EXPECT_EQ(sustainGroupCount(12.5f), 2u);
+  EXPECT_EQ(sustainGroupCount(24.0f), 2u);
+  for (float repeats = 0; repeats < 200; repeats += 0.37f) {
+    const auto passes = static_cast<std::uint32_t>(std::ceil(repeats));
+    const std::uint32_t groups = sustainGroupCount(repeats);
+    EXPECT_GE(groups * kSustainFuse, passes) << repeats;
+    EXPECT_LT((groups == 0 ? 0 : groups - 1) * kSustainFuse, std::max(passes, 1u)) << repeats;
+  }
+}
+
+TEST(JobRouteTest, TheEnvelopesReachPicksTheNarrowestFusedPass) {
+  // r0 + 1 frames either side: up to kFusedReach (8) narrow, up to kFusedReachWide (24) wide.
+  EXPECT_TRUE(has(part(1, 0, 7.0f), kRouteFused));
+  EXPECT_TRUE(has(part(1, 0, 7.99f), kRouteFused));
+  EXPECT_TRUE(has(part(1, 0, 8.0f), kRouteFusedWide));
+  EXPECT_TRUE(has(part(0, -1, 23.9f), kRouteFusedWide));
+  EXPECT_TRUE(has(part(0, -1, 24.0f), kRouteModulate));
+  EXPECT_TRUE(has(part(0.5f, -0.5f, 60.0f), kRouteModulate));
+  // No Quick and no Free: no envelope, so any radius fuses.
+  EXPECT_TRUE(has(part(0, 1, 1000.0f), kRouteFused));
+  EXPECT_TRUE(has(part(-1, 0, 1000.0f, 30.0f), kRouteFused));
+}
+
+TEST(JobRouteTest, SustainedStartsAndEndsWhereItsGroupsParityNeeds) {
+  const JobDesc fusedOdd = part(-1, 0, 3.0f, 5.0f);  // 1 group, fused: y goes to the envelope
+  EXPECT_TRUE(has(fusedOdd, kRouteSustainFromEnvelope));
+  EXPECT_TRUE(has(fusedOdd, kRouteSustainModulates));
+  EXPECT_FALSE(has(fusedOdd, kRouteCopyBack));
+  const JobDesc fusedEven = part(-1, 0, 3.0f, 13.0f);  // 2 groups: y stays in the output
+  EXPECT_EQ(fusedEven.sustainGroups, 2u);
+  EXPECT_FALSE(has(fusedEven, kRouteSustainFromEnvelope));
+  const JobDesc separateOdd = part(-1, -1, 40.0f, 30.0f);  // 3 groups, separate: copied back
+  EXPECT_TRUE(has(separateOdd, kRouteModulate));
+  EXPECT_TRUE(has(separateOdd, kRouteCopyBack));
+  EXPECT_FALSE(has(separateOdd, kRouteSustainModulates));
+  const JobDesc separateEven = part(-1, -1, 40.0f, 24.0f);
+  EXPECT_FALSE(has(separateEven, kRouteCopyBack));
+}
+
+TEST(JobRouteTest, EveryJobAtEveryFrameRateHasOneConsistentRoute) {
+  const Constants& k = defaultTables().constants;
+  const std::vector<float> values{-1, -0.6f, -0.2f, 0, 0.3f, 1};
+  for (double fps : {1.0, 25.0, 30.0, 60.0, 100.0, 200.0, 1000.0}) {
+    for (float time : values) {
+      for (float flow : values) {
+        const JobDesc d = describeJob(Effort{0.5f, -0.5f, time, flow}, fps, k);
+        expectConsistent(d);
+        if (fps == 25.0) {
+          EXPECT_TRUE(has(d, kRouteFused)) << "every job at 25 fps " << describe(d);
+        }
+      }
+    }
+  }
+}
+
+TEST(JobRouteTest, AChunksWorkIsWhatItsPartsRoutesAsk) {
+  std::vector<JobDesc> parts{part(0, 0, 3.0f), part(0.5f, -1, 40.0f), part(-1, -1, 30.0f, 30.0f)};
+  parts[0].frames = 100;
+  parts[1].frames = 70;  // the analysis window is cut to the clip: 2 * 40 + 1 taps > 70 frames
+  parts[2].frames = 300;
+  const ChunkWork work = chunkWork(parts, true);
+  EXPECT_EQ(work.routes, parts[0].route | parts[1].route | parts[2].route);
+  EXPECT_TRUE(work.clamp);
+  EXPECT_EQ(work.frames, 300u);
+  EXPECT_EQ(work.analyzeTaps, 70u) << "the widest separate part's window, within its clip";
+  EXPECT_EQ(work.sustainSteps, 3u + 1u) << "three groups and the copy back";
+  EXPECT_TRUE(work.runs(kRouteFused) && work.runs(kRouteModulate) && work.runs(kRouteSustain));
+  EXPECT_FALSE(work.runs(kRouteFusedWide));
+  const ChunkWork fusedOnly = chunkWork(std::vector<JobDesc>{parts[0]}, false);
+  EXPECT_EQ(fusedOnly.analyzeTaps, 1u) << "a fused part runs no analyze.comp";
+  EXPECT_EQ(fusedOnly.sustainSteps, 0u);
+  EXPECT_FALSE(fusedOnly.runs(kRouteModulate) || fusedOnly.clamp);
+}
+
+}  // namespace
+}  // namespace facemote::vk
