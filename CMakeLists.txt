@@ -5,37 +5,72 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# What to build besides the libraries: everything when facemote is the project being built, only
+# the libraries when another project adds it with add_subdirectory or FetchContent.
+option(FACEMOTE_BUILD_TESTS "Build the tests (GoogleTest, CLI scripts, the package test)" ${PROJECT_IS_TOP_LEVEL})
+option(FACEMOTE_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(FACEMOTE_BUILD_CLI "Build the facemote command" ${PROJECT_IS_TOP_LEVEL})
+option(FACEMOTE_BUILD_PLOTS "Build the channel plots (cairo); the command needs them" ${PROJECT_IS_TOP_LEVEL})
+option(FACEMOTE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FACEMOTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-add_compile_options(-Wall -Wextra -Wpedantic)
+if(FACEMOTE_BUILD_CLI AND NOT FACEMOTE_BUILD_PLOTS)
+  message(FATAL_ERROR "FACEMOTE_BUILD_CLI needs FACEMOTE_BUILD_PLOTS (facemote plot)")
+endif()
+
+# Our warning flags, linked PRIVATE into each of our targets: third-party code (volk.c) and
+# projects that use facemote do not get them.
+add_library(facemote_warnings INTERFACE)
+target_compile_options(facemote_warnings INTERFACE -Wall -Wextra -Wpedantic
+                                                   $<$<BOOL:${FACEMOTE_WERROR}>:-Werror>)
 if(FACEMOTE_SANITIZE)
+  # Global: every object, tests and their libraries included, must be instrumented alike.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Shared test data lives beside the checkout (../shared); tests read it there, never a copy.
-set(FACEMOTE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data/fap" CACHE PATH "Shared FAP test data")
+set(FACEMOTE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data/fap" CACHE PATH "Shared FAP test data")
 
+# The libraries' dependencies. GLM is not one: the host's arithmetic is scalar (per channel, in
+# double where it matters, as the reference does); vectors live only in the shaders' GLSL.
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(glm REQUIRED)
 find_package(Vulkan REQUIRED)
-find_package(GTest REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_package(PkgConfig REQUIRED)
+# volk, the Vulkan meta-loader, is shipped as source (Debian libvulkan-volk-dev): volk.c is
+# compiled into facemote_vk.
+find_path(VOLK_INCLUDE_DIR volk.h DOC "Directory with volk.h")
+find_file(VOLK_SOURCE volk.c HINTS "${VOLK_INCLUDE_DIR}" DOC "volk.c, compiled into facemote_vk")
+if(NOT VOLK_INCLUDE_DIR OR NOT VOLK_SOURCE)
+  message(FATAL_ERROR "volk.h and volk.c not found: install libvulkan-volk-dev, or set "
+                      "VOLK_INCLUDE_DIR and VOLK_SOURCE")
+endif()
 
 include(cmake/embed.cmake)
-enable_testing()
+if(FACEMOTE_BUILD_TESTS)
+  enable_testing()
+endif()
 
 add_subdirectory(data/tables)
 add_subdirectory(core_cpu)
 add_subdirectory(shaders)
 add_subdirectory(host)
-add_subdirectory(plot)
-add_subdirectory(cli)
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(FACEMOTE_BUILD_PLOTS)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  add_subdirectory(plot)
+endif()
+if(FACEMOTE_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(FACEMOTE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(FACEMOTE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)

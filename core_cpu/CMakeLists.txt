@@ -1,5 +1,11 @@
 # The definition of the product: FAP model, FAP I/O, the scalar reference modifier. No Vulkan.
 file(GLOB core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(facemote_core STATIC ${core_sources})
-target_include_directories(facemote_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(facemote_core PUBLIC nlohmann_json::nlohmann_json facemote_default_tables)
+add_library(facemote::core ALIAS facemote_core)
+set_target_properties(facemote_core PROPERTIES EXPORT_NAME core)
+# Includes name their path from the repository root ("core_cpu/clip.h"), here and installed.
+target_include_directories(facemote_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
+target_compile_features(facemote_core PUBLIC cxx_std_20)
+target_link_libraries(facemote_core
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:facemote_default_tables> $<BUILD_INTERFACE:facemote_warnings>)

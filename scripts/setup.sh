@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ ninja-build pkg-config
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
-  glslang-tools glslang-dev libvulkan-volk-dev libglm-dev googletest libgtest-dev
+  glslang-tools glslang-dev libvulkan-volk-dev googletest libgtest-dev
   libcli11-dev nlohmann-json3-dev libcairo2-dev libxxhash-dev xxhash libbenchmark-dev
 )
 missing=()

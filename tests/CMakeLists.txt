@@ -1,11 +1,33 @@
 # One GoogleTest binary for core_cpu features, one for the host layers' device-free logic, one for
-# the Vulkan backend on a device, and CLI tests that run build/facemote as a user does.
+# the Vulkan backend on a device, CLI tests that run build/facemote as a user does, and a project
+# that uses the installed package. Labels: core, vulkan, cli, bench, package say what a test is
+# about; nodevice marks those that need no Vulkan device (ctest --preset cpu runs just them).
+find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Gives every test gtest_discover_tests found in `target` the labels that follow (its PROPERTIES
+# cannot carry a list): a script ctest reads after the discovered tests.
+function(facemote_label_tests target)
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+  file(WRITE "${script}" "if(${target}_TESTS)\n"
+             "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${ARGN}\")\n"
+             "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+endfunction()
+
+# test_data.cpp: the shared FAP files, read where they are (../shared/data/fap).
+add_library(facemote_test_data STATIC test_data.cpp)
+target_compile_definitions(facemote_test_data PUBLIC FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
+target_link_libraries(facemote_test_data PUBLIC facemote::core PRIVATE facemote_warnings)
+
 file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
-add_executable(facemote_core_tests ${core_tests} test_data.cpp)
-target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
-target_compile_definitions(facemote_core_tests PRIVATE
-  FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+if(NOT FACEMOTE_BUILD_PLOTS)
+  list(FILTER core_tests EXCLUDE REGEX "/plot_test\\.cpp$")
+endif()
+add_executable(facemote_core_tests ${core_tests})
+target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
+                      facemote_default_tables GTest::gtest_main facemote_warnings
+                      $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote_plot>)
 # Under ASan, the core tests (which draw with cairo) suppress fontconfig's process-lifetime caches
 # (tests/lsan.supp). Matching a library needs full unwinding on malloc, which can deadlock
 # lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.
@@ -13,29 +35,40 @@ set(lsan_env "")
 if(FACEMOTE_SANITIZE)
   set(lsan_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0")
 endif()
-gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+if(lsan_env)
+  gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+else()
+  gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60)
+endif()
+facemote_label_tests(facemote_core_tests core nodevice)
 
 # The host layers' logic that needs no device (planning, routes, group counts).
 file(GLOB host_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/host/*_test.cpp")
 add_executable(facemote_host_tests ${host_tests})
-target_link_libraries(facemote_host_tests PRIVATE facemote_vulkan GTest::gtest_main)
+target_link_libraries(facemote_host_tests PRIVATE facemote::vulkan GTest::gtest_main
+                                                  facemote_warnings)
 gtest_discover_tests(facemote_host_tests DISCOVERY_TIMEOUT 60)
+facemote_label_tests(facemote_host_tests vulkan nodevice)
 
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
-if(vulkan_tests)
-  add_executable(facemote_vulkan_tests ${vulkan_tests} test_data.cpp)
-  target_link_libraries(facemote_vulkan_tests PRIVATE facemote_vulkan facemote_core GTest::gtest_main)
-  target_compile_definitions(facemote_vulkan_tests PRIVATE
-    FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
-endif()
+add_executable(facemote_vulkan_tests ${vulkan_tests})
+target_link_libraries(facemote_vulkan_tests PRIVATE facemote::vulkan facemote_test_data
+                                                    GTest::gtest_main facemote_warnings)
+gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
+facemote_label_tests(facemote_vulkan_tests vulkan)
 
 # CLI tests: each tests/cli/*.sh runs build/facemote and checks outputs and exit codes.
-file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
-foreach(script ${cli_tests})
-  get_filename_component(name "${script}" NAME_WE)
-  add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
-endforeach()
-if(FACEMOTE_SANITIZE AND TEST cli.plot)
-  set_tests_properties(cli.plot PROPERTIES ENVIRONMENT "${lsan_env}")
+if(FACEMOTE_BUILD_CLI)
+  file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
+  foreach(script ${cli_tests})
+    get_filename_component(name "${script}" NAME_WE)
+    add_test(NAME cli.${name}
+             COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endforeach()
+  if(FACEMOTE_SANITIZE)
+    set_tests_properties(cli.plot PROPERTIES ENVIRONMENT "${lsan_env}")
+  endif()
 endif()
+
+add_subdirectory(package)

@@ -1,5 +1,5 @@
 # The default modifier tables, embedded into the binary as text; users replace them with --tables.
-set(gen "${CMAKE_BINARY_DIR}/generated/data/tables")
+set(gen "${PROJECT_BINARY_DIR}/generated/data/tables")
 set(headers)
 foreach(table primary secondary constants)
   facemote_embed_text("${gen}/default_${table}_json.h" "kDefault_${table}_json"
@@ -9,4 +9,4 @@ endforeach()
 add_custom_target(facemote_default_tables_gen DEPENDS ${headers})
 add_library(facemote_default_tables INTERFACE)
 add_dependencies(facemote_default_tables facemote_default_tables_gen)
-target_include_directories(facemote_default_tables INTERFACE "${CMAKE_BINARY_DIR}/generated")
+target_include_directories(facemote_default_tables INTERFACE "${PROJECT_BINARY_DIR}/generated")
