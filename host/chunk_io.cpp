@@ -152,7 +152,7 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
 }
 
 // Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
-// writes its column, instead of every channel walking the whole clip (W2 unpack 1.7x faster).
+// writes its column, instead of every channel walking the whole clip (docs/performance.md).
 constexpr int kBlock = 256;
 // Parts of at least this many frames are unpacked by several threads (the device is idle then).
 constexpr int kParallelFrames = 16384;
