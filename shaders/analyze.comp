@@ -51,6 +51,6 @@ void main() {
     float outer = inner;  // max over |g - f| <= r0 + 1
     if (f - r0 - 1 >= 0) outer = max(outer, magnitude(d, l.local, f - r0 - 1));
     if (f + r0 + 1 <= last) outer = max(outer, magnitude(d, l.local, f + r0 + 1));
-    envelope[outIndex(d, l.local, uint(f))] = (1.0 - phi) * inner + phi * outer;
+    envelope[outIndex(d, l.local, uint(f))] = envelopeOf(inner, outer, phi);
   }
 }

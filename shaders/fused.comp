@@ -50,7 +50,7 @@ void push(Stream s, int p) {
   ys[kReachQuads] = y;
 }
 
-// E of frame 4q + j: (1 - phi) * (max |y| within r0) + phi * (max |y| within r0 + 1).
+// E of frame 4q + j from the window: its max |y| within r0 and within r0 + 1 (envelopeOf).
 float envelopeAt(uint j, int r0, float phi) {
   uint c = kReach + j;
   float inner = magnitudes[c];
@@ -60,7 +60,7 @@ float envelopeAt(uint j, int r0, float phi) {
     inner = int(k) <= r0 ? max(inner, m) : inner;
     rim = int(k) == r0 + 1 ? m : rim;
   }
-  return (1.0 - phi) * inner + phi * max(inner, rim);
+  return envelopeOf(inner, max(inner, rim), phi);
 }
 
 // Step M alone, for parts that use no envelope.

@@ -225,6 +225,12 @@ void channelFunction(uint c, JobDesc d, out float a, out float b) {
   b = upB + downB;
 }
 
+// Step A's envelope E of a frame: the max |y| within r0 frames (`inner`) and within r0 + 1
+// (`outer`), blended by the radius' fraction phi.
+float envelopeOf(float inner, float outer, float phi) {
+  return (1.0 - phi) * inner + phi * outer;
+}
+
 // Intensity threshold eps_i of a channel (step A, eq. 1a).
 float intensityThreshold(JobDesc d, float peak) {
   return (1.0 + model.kAlpha * d.flow) * model.epsI0 * peak;
