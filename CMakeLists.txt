@@ -14,11 +14,12 @@ endif()
 option(FACEMOTE_BUILD_TESTS "Build the tests (GoogleTest, CLI scripts, the package test)" ${PROJECT_IS_TOP_LEVEL})
 option(FACEMOTE_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(FACEMOTE_BUILD_CLI "Build the facemote command" ${PROJECT_IS_TOP_LEVEL})
-option(FACEMOTE_BUILD_PLOTS "Build the channel plots (cairo); the command needs them" ${PROJECT_IS_TOP_LEVEL})
+option(FACEMOTE_BUILD_PLOTS "Build the channel plots and the face preview (cairo); the command needs them" ${PROJECT_IS_TOP_LEVEL})
 option(FACEMOTE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FACEMOTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FACEMOTE_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
 if(FACEMOTE_BUILD_CLI AND NOT FACEMOTE_BUILD_PLOTS)
-  message(FATAL_ERROR "FACEMOTE_BUILD_CLI needs FACEMOTE_BUILD_PLOTS (facemote plot)")
+  message(FATAL_ERROR "FACEMOTE_BUILD_CLI needs FACEMOTE_BUILD_PLOTS (facemote plot, preview)")
 endif()
 
 # Our warning flags, linked PRIVATE into each of our targets: third-party code (volk.c) and
@@ -31,12 +32,22 @@ if(FACEMOTE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(FACEMOTE_FUZZ)
+  # libFuzzer targets in tests/fuzz, everything instrumented for them (the fuzz preset).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FACEMOTE_FUZZ needs clang's libFuzzer: configure with --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Shared test data lives beside the checkout (../shared); tests read it there, never a copy.
 set(FACEMOTE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data/fap" CACHE PATH "Shared FAP test data")
 
-# The libraries' dependencies. GLM is not one: the host's arithmetic is scalar (per channel, in
-# double where it matters, as the reference does); vectors live only in the shaders' GLSL.
+# The libraries' dependencies. GLM is not one of the modifier's: the host's arithmetic is scalar
+# (per channel, in double where it matters, as the reference does); vectors live in the shaders'
+# GLSL, and in the face preview's drawing (found below with cairo).
 find_package(nlohmann_json REQUIRED)
 find_package(Vulkan REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
@@ -60,8 +71,12 @@ add_subdirectory(core_cpu)
 add_subdirectory(shaders)
 add_subdirectory(host)
 if(FACEMOTE_BUILD_PLOTS)
+  # cairo draws the channel plots and the face preview; GLM is the preview's vector math.
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  find_package(glm REQUIRED)
+  add_subdirectory(data/face)
   add_subdirectory(plot)
+  add_subdirectory(preview)
 endif()
 if(FACEMOTE_BUILD_CLI)
   add_subdirectory(cli)

@@ -12,9 +12,35 @@ add_executable(facemote_bench_modifier modifier_bench.cpp)
 target_link_libraries(facemote_bench_modifier PRIVATE facemote::vulkan benchmark::benchmark
                                                       facemote_warnings)
 target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
+
+# build/bench/facemote_bench_memory: bytes per frame of reading a clip and of applying to it (CPU
+# and Vulkan), as peak RSS growth over frames, each measurement in a fresh process. It reports,
+# never asserts.
+add_executable(facemote_bench_memory memory_bench.cpp)
+target_link_libraries(facemote_bench_memory PRIVATE facemote::vulkan facemote_warnings)
+
+# build/bench/facemote_bench_preview: `facemote preview -o clip.mp4`'s time, drawing against
+# encoding (ffmpeg).
+if(FACEMOTE_BUILD_PLOTS)
+  add_executable(facemote_bench_preview preview_bench.cpp)
+  target_link_libraries(facemote_bench_preview PRIVATE facemote::preview benchmark::benchmark
+                                                       facemote_warnings)
+endif()
+
 if(FACEMOTE_BUILD_TESTS)
-  # bench.smoke runs it tiny: it checks the Vulkan outputs against the CPU reference and times
-  # nothing it asserts. No skip code: CI has lavapipe, so a missing Vulkan device fails it.
+  # Smoke runs, tiny: bench.smoke checks the Vulkan outputs against the CPU reference,
+  # bench.memory_smoke that the memory bench works, bench.preview_smoke the video with ffprobe;
+  # none asserts a time. No skip code: CI has lavapipe, so a missing Vulkan device fails them.
   add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)
+  add_test(NAME bench.memory_smoke COMMAND facemote_bench_memory --frames 1000,2000)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300 LABELS bench)
+  set_tests_properties(bench.memory_smoke PROPERTIES LABELS bench)
+  if(FACEMOTE_BUILD_PLOTS)
+    add_test(NAME bench.preview_smoke COMMAND facemote_bench_preview --quick)
+    set_tests_properties(bench.preview_smoke PROPERTIES TIMEOUT 300 LABELS "bench;nodevice")
+  endif()
+  if(FACEMOTE_SANITIZE AND TEST bench.preview_smoke)  # cairo's fontconfig caches (tests/lsan.supp)
+    set_tests_properties(bench.preview_smoke PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0")
+  endif()
 endif()

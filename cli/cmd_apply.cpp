@@ -1,14 +1,13 @@
 // `facemote apply IN.fap -o OUT.fap [--space S --weight W --time T --flow F | --preset NAME]
 //  [--tables DIR] [--ranges FILE] [--caricature K] [--backend auto|cpu|vulkan] [--device N]
 //  [--validate] [--layout auto|channel|interleaved]`: one clip, one parameter set.
-#include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "cli/backend_choice.h"
 #include "cli/commands.h"
-#include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
 
 namespace facemote::cli {
 namespace {
@@ -16,38 +15,40 @@ namespace {
 struct ApplyArgs {
   std::string input;
   std::string output;
-  std::optional<float> space, weight, time, flow;
+  // As given: parsed by parseEffortValue, as sweep parses its lists, so both say the same.
+  std::optional<std::string> space, weight, time, flow;
   std::string preset;
   ModelOptions model;
   BackendOptions backend;
 };
 
+// `text` parsed as the value of `option`, or `preset`'s value when the option is not given.
+float valueOr(const std::optional<std::string>& text, const char* option, float preset) {
+  return text ? static_cast<float>(parseEffortValue(*text, option)) : preset;
+}
+
 Effort effortFrom(const ApplyArgs& args) {
   Effort e = args.preset.empty() ? Effort{} : presetByName(args.preset);
-  e.space = args.space.value_or(e.space);
-  e.weight = args.weight.value_or(e.weight);
-  e.time = args.time.value_or(e.time);
-  e.flow = args.flow.value_or(e.flow);
+  e.space = valueOr(args.space, "--space", e.space);
+  e.weight = valueOr(args.weight, "--weight", e.weight);
+  e.time = valueOr(args.time, "--time", e.time);
+  e.flow = valueOr(args.flow, "--flow", e.flow);
   validate(e, "parameters");
   return e;
 }
 
-// Refuses to overwrite the input, whichever name (link, relative path) reaches it.
-void refuseOverwritingInput(const std::string& input, const std::string& output) {
-  std::error_code ec;
-  if (std::filesystem::equivalent(input, output, ec) && !ec) {
-    throw InputError(output, 0, "is the input file; refusing to overwrite it");
-  }
-}
-
 void runApply(const ApplyArgs& args) {
   const Effort effort = effortFrom(args);
+  std::vector<std::string> inputs = modelFiles(args.model);
+  inputs.push_back(args.input);
+  checkOutputFile(args.output, inputs);
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
-  refuseOverwritingInput(args.input, args.output);
   const Model model = modelFromOptions(args.model);
   const std::vector<Clip> clips{readFap(args.input)};
+  validateClip(clips[0], model, args.input);  // validateJobs would name it "clip 0"
   const std::vector<Job> jobs{{0, effort}};
-  backend->run(clips, jobs, model, [&](size_t, const Clip& out) { writeFap(out, args.output); });
+  backend->run(clips, jobs, model,
+               [&](size_t, const Clip& out) { writeOutput(args.output, formatFap(out)); });
 }
 
 }  // namespace
@@ -56,7 +57,9 @@ void addApplyCommand(CLI::App& app) {
   auto args = std::make_shared<ApplyArgs>();
   CLI::App* cmd = app.add_subcommand("apply", "Apply the Effort modifiers to one FAP clip");
   cmd->add_option("input", args->input, "Input FAP file")->required();
-  cmd->add_option("-o,--output", args->output, "Output FAP file (written atomically)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output FAP file (written atomically), or - for standard output")
+      ->required();
   CLI::Option* preset =
       cmd->add_option("--preset", args->preset,
                       "neutral, indirect-sustained, direct-strong or free (paper, Table 2)");

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
 #include "plot/plot.h"
 
 namespace facemote::cli {
@@ -20,6 +21,7 @@ struct PlotArgs {
 
 void runPlot(const PlotArgs& args) {
   const std::vector<int> faps = parseFapList(args.faps);
+  checkOutputFile(args.output, args.files);
   std::vector<Clip> clips;
   clips.reserve(args.files.size());
   for (const std::string& path : args.files) clips.push_back(readFap(path));

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "core_cpu/error.h"
 
@@ -144,17 +146,62 @@ void boxPass(std::span<const double> in, std::span<double> out, int pass) {
   }
 }
 
-void sustain(std::span<double> y, double repeats) {
+SustainLevels sustainLevels(double repeats) {
+  SustainLevels levels{};
+  double rest = repeats;  // in window-4 passes
+  double worth = 1;       // window-4 passes one pass of this level is worth: 16^level
+  for (int level = 0; level < kSustainLevels && rest > 0; ++level) {
+    levels[level] = std::min(rest / worth, static_cast<double>(kSustainLevelPasses));
+    rest -= levels[level] * worth;
+    worth *= 16;
+  }
+  return levels;
+}
+
+int sustainStride(int level) {
+  return 1 << (2 * level);
+}
+
+void spreadBoxPass(std::span<const double> in, std::span<double> out, int stride) {
+  const long last = static_cast<long>(in.size()) - 1;
+  const long h = stride / 2;
+  for (long f = 0; f <= last; ++f) {
+    double sum = 0;
+    for (long t : {-3 * h, -h, h, 3 * h}) sum += in[std::clamp(f + t, 0L, last)];
+    out[f] = sum / kBoxWindow;
+  }
+}
+
+namespace {
+
+// floor(repeats) passes of `pass` (called with the pass's 0-based number), then the fractional
+// one blended in.
+template <typename Pass>
+void repeatPasses(std::span<double> y, double repeats, std::vector<double>& scratch, Pass pass) {
   const int whole = static_cast<int>(std::floor(repeats));
   const double phi = repeats - whole;
-  std::vector<double> scratch(y.size());
-  for (int pass = 0; pass < whole; ++pass) {
-    boxPass(y, scratch, pass);
+  for (int k = 0; k < whole; ++k) {
+    pass(y, scratch, k);
     std::copy(scratch.begin(), scratch.end(), y.begin());
   }
   if (phi > 0) {
-    boxPass(y, scratch, whole);
+    pass(y, scratch, whole);
     for (size_t f = 0; f < y.size(); ++f) y[f] = (1.0 - phi) * y[f] + phi * scratch[f];
+  }
+}
+
+}  // namespace
+
+void sustain(std::span<double> y, double repeats) {
+  const SustainLevels levels = sustainLevels(repeats);
+  std::vector<double> scratch(y.size());
+  repeatPasses(y, levels[0], scratch, boxPass);
+  for (int level = 1; level < kSustainLevels && levels[level] > 0; ++level) {
+    const int stride = sustainStride(level);
+    repeatPasses(y, levels[level], scratch,
+                 [stride](std::span<const double> in, std::span<double> out, int) {
+                   spreadBoxPass(in, out, stride);
+                 });
   }
 }
 
@@ -196,9 +243,60 @@ void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const 
   }
 }
 
+double modifiedBound(const Tables& tables, double x) {
+  // A secondary's slopes and offsets blend the primaries' with weights summing to 1 (or none),
+  // and a and b of any parameters lie between the identity and those (docs/algorithm.md).
+  double slope = 1, offset = 0;
+  for (int i = 0; i < kPrimaryCount; ++i) {
+    for (int k = 0; k < kElementCount; ++k) {
+      slope = std::max(slope, std::abs(tables.a[i][k]));
+      offset = std::max(offset, std::abs(tables.b[i][k]));
+    }
+  }
+  return (1 + tables.constants.freeAmplitude) * (slope * x + offset);
+}
+
+namespace {
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
+void validateClip(const Clip& clip, const Model& model, const std::string& source) {
+  if (!acceptedFps(clip.fps)) throw InputError(source, 0, refusedFpsText(clip.fps));
+  double largest = 0;
+  int largestFrame = 0, largestFap = 0;
+  for (int f = 0; f < clip.frames; ++f) {
+    for (const FapInfo& info : fapTable()) {
+      if (!info.affected) continue;
+      const double x = std::abs(clip.value(f, info.number));
+      if (!std::isfinite(x)) {
+        throw InputError(source, 0,
+                         "frame " + std::to_string(f) + ", " + std::string(info.name) +
+                             ": the value is not a finite number");
+      }
+      if (x > largest) std::tie(largest, largestFrame, largestFap) = std::tuple{x, f, info.number};
+    }
+  }
+  const double bound = modifiedBound(model.tables, largest);
+  if (bound > kMaxModifiedMagnitude) {
+    throw InputError(
+        source, 0,
+        "frame " + std::to_string(largestFrame) + ", " + std::string(fapInfo(largestFap).name) +
+            ": the value " + shortNumber(largest) + " could become " + shortNumber(bound) +
+            " under " + model.tables.source + ", beyond the " + shortNumber(kMaxModifiedMagnitude) +
+            " facemote computes in float (docs/algorithm.md, \"Bounds\")");
+  }
+}
+
 Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
   validate(effort, "effort");
   if (model.ranges) validateCaricature(model.ranges->caricature);
+  validateClip(clip, model, "clip '" + clip.name + "'");
   Clip out = clip;
   if (effort.neutral()) return out;  // every stage is the identity (docs/algorithm.md)
   std::vector<double> y(static_cast<size_t>(clip.frames));
@@ -211,7 +309,7 @@ Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
       const auto v = static_cast<float>(y[f]);
       if (!std::isfinite(v)) {
         throw InputError("frame " + std::to_string(f) + ", " + std::string(info.name) +
-                         ": modified value does not fit a float");
+                         ": modified value does not fit a float, under " + model.tables.source);
       }
       if (clip.masked(f, info.number)) held = v;
       out.value(f, info.number) = held;

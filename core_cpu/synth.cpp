@@ -252,9 +252,9 @@ void storeFap(Curves& c, Clip& clip, int fap, const Limit& limit,
   for (int f = 0; f < c.frames(); ++f) {
     const double v = std::round(std::clamp(c.at(f, fap), limit.lo, limit.hi)) + 0.0;
     clip.value(f, fap) = static_cast<float>(v);
-    clip.mask[Clip::index(f, fap)] = maskedFrames.empty() ? 1 : 0;
+    clip.setMasked(f, fap, maskedFrames.empty());
   }
-  for (int f : maskedFrames) clip.mask[Clip::index(f, fap)] = 1;
+  for (int f : maskedFrames) clip.setMasked(f, fap, true);
 }
 
 // Stores every animated FAP and its partner; eyelids are masked in only on blink frames when
@@ -277,7 +277,7 @@ void fillClip(Curves& c, Clip& clip, bool eyes, bool blinkOnlyEyelids,
 
 Clip synthesizeClip(const SynthOptions& options) {
   if (options.frames < 1) throw InputError("synth: frames must be at least 1");
-  if (!(options.fps > 0.0)) throw InputError("synth: fps must be positive");
+  if (!acceptedFps(options.fps)) throw InputError("synth", 0, refusedFpsText(options.fps));
   Rng rng(options.seed);
   Curves curves(options.frames, options.fps);
   const bool eyes = rng.chance(0.75);

@@ -11,6 +11,17 @@
 namespace facemote {
 
 using ElementRow = std::array<double, kElementCount>;  // one value per Effort element k
+
+// What a tables file may hold (docs/tables.md): each bound keeps a value meaningful and the work
+// and the values it sets bounded. Slopes A in [0, kMaxSlope], offsets B in [-kMaxOffset,
+// kMaxOffset] FAP units, Free phases in [-2, 2] (multiples of pi).
+inline constexpr double kMaxSlope = 10;
+inline constexpr double kMaxOffset = 1e5;
+inline constexpr double kMaxTau0S = 1;
+inline constexpr double kMaxSustainedK25 = 1000;
+inline constexpr double kMaxQuickNMax = 100;
+inline constexpr double kMaxFreeAmplitude = 4;
+inline constexpr double kMaxFreeFrequencyHz = 25;
 using PrimaryWeights = std::array<double, kPrimaryCount>;
 
 // constants.json. Names as in the file.
@@ -35,6 +46,8 @@ struct Tables {
   // secondaries only (a right FAP uses its left partner's row); all zero for "no weights".
   std::array<PrimaryWeights, kFapCount> weights{};
   Constants constants;
+  // Where they came from, for messages: "the default tables", "the tables in DIR".
+  std::string source = "tables made in memory";
 };
 
 // The defaults embedded in the binary (data/tables/*.json).
@@ -42,6 +55,8 @@ Tables defaultTables();
 // DIR/primary.json, DIR/secondary.json and DIR/constants.json; all three are required (a partial
 // directory would silently mix with defaults). Throws InputError naming the file and JSON path.
 Tables loadTables(const std::string& dir);
+// The three files loadTables(dir) reads: DIR/primary.json, DIR/secondary.json, DIR/constants.json.
+std::array<std::string, 3> tableFiles(const std::string& dir);
 // Parses the three documents; `*Source` name them in errors.
 Tables parseTables(const std::string& primaryText, const std::string& primarySource,
                    const std::string& secondaryText, const std::string& secondarySource,

@@ -11,6 +11,11 @@ std::uint32_t sustainGroupCount(float repeats) {
   return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
 }
 
+std::uint32_t sustainSpreadSteps(const gpu::JobDesc& d) {
+  const std::uint32_t passes = d.spreadWhole + (d.spreadFraction > 0 ? 1 : 0);
+  return passes + passes % 2;
+}
+
 void routeJob(gpu::JobDesc& d) {
   // fused.comp's envelope reaches r0 + 1 frames either side.
   const bool envelope = d.time > 0 || d.flow < 0;
@@ -49,7 +54,8 @@ ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp) {
       work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
     }
     const std::uint32_t copyBack = (d.route & gpu::kRouteCopyBack) != 0 ? 1 : 0;
-    work.sustainSteps = std::max(work.sustainSteps, d.sustainGroups + copyBack);
+    work.sustainSteps =
+        std::max(work.sustainSteps, d.sustainGroups + copyBack + sustainSpreadSteps(d));
   }
   return work;
 }

@@ -14,6 +14,11 @@ namespace facemote::vk {
 // fractional.
 std::uint32_t sustainGroupCount(float repeats);
 
+// The sustain.comp dispatches of Sustained's passes past level 0 (high rates; spreadWhole and
+// spreadFraction), one a pass, rounded up to even so that they end in the output, where they
+// start (modifier_common.glsl's spreadSteps counts the same).
+std::uint32_t sustainSpreadSteps(const gpu::JobDesc& d);
+
 // Sets d.route and d.sustainGroups from the part's job-level fields (time, flow, radius,
 // repeats): fused at the narrowest reach that holds its envelope (kFusedReach, then
 // kFusedReachWide), else the separate passes; then Sustained, reading y where an odd group count
@@ -26,7 +31,7 @@ struct ChunkWork {
   bool clamp = false;              // the model has ranges: clamp.comp runs
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
-  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups of box passes + copy back
+  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups, copy back, spread passes
 
   bool runs(std::uint32_t route) const { return (routes & route) != 0; }
 };

@@ -9,6 +9,10 @@
 #include "host/job_route.h"
 
 namespace facemote::vk {
+
+// describeJob splits Sustained's passes into levels as the reference does (sustainLevels).
+static_assert(gpu::kSustainLevelPasses == static_cast<gpu::uint>(facemote::kSustainLevelPasses));
+
 namespace {
 
 std::array<int, gpu::kChannels> listChannels() {
@@ -84,8 +88,13 @@ gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& cons
   d.time = effort.time;
   d.flow = effort.flow;
   d.radius = static_cast<float>(timeRadius(constants, fps, effort.time));
-  d.repeats =
-      static_cast<float>(sustainedRepeats(constants, elementStrength(effort, kSustained), fps));
+  const SustainLevels levels =
+      sustainLevels(sustainedRepeats(constants, elementStrength(effort, kSustained), fps));
+  d.repeats = static_cast<float>(levels[0]);
+  double spread = 0;  // levels 1, 2, ...: all but the last are whole
+  for (int level = 1; level < kSustainLevels; ++level) spread += levels[level];
+  d.spreadWhole = static_cast<gpu::uint>(std::floor(spread));
+  d.spreadFraction = static_cast<float>(spread - std::floor(spread));
   for (int j = 0; j < 3; ++j) {
     // fract(nu * 2^(10j) / fps): fmod is exact, so only the division rounds.
     const double perStep = std::fmod(std::ldexp(constants.freeFrequencyHz, 10 * j), fps) / fps;

@@ -18,8 +18,8 @@ const std::array<int, gpu::kChannels>& channelFaps();
 gpu::ModelTables packModel(const Model& model);
 
 // The job-level fields of a JobDesc for `effort` on a clip at `fps`: the parameters, Step A's
-// radius and Step T's Sustained repeats (computed in double as the reference does), the Free
-// sine's split phase constants, and its route (routeJob). Buffer bases, strides, frames and
+// radius, Step T's Sustained passes per level (computed in double as the reference does), the
+// Free sine's split phase constants, and its route (routeJob). Buffer bases, strides, frames and
 // channels are left 0.
 gpu::JobDesc describeJob(const Effort& effort, double fps, const Constants& constants);
 

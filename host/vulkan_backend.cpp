@@ -200,8 +200,13 @@ class VulkanBackend::Engine::Run {
         output_.emplace(clips_[clip]);
         outputClip_ = clip;
       }
-      readPart(part, engine_.layout_, buffers_->outputs(), masks_[clip], *output_,
-               engine_.hostThreads_);
+      try {
+        readPart(part, engine_.layout_, buffers_->outputs(), masks_[clip], *output_,
+                 engine_.hostThreads_);
+      } catch (const InputError& e) {  // what validateJobs cannot see: name the job
+        throw InputError("job " + std::to_string(part.job) + " (clip " + std::to_string(clip) +
+                         "): " + e.what());
+      }
       unpackNs += nsSince(start);
       if (part.lastOfJob) sink(part.job, *output_);
     }

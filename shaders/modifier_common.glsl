@@ -80,8 +80,8 @@ JobDesc loadJob(uint i) {
   d.cyclesLo = float[3](f4.y, f4.z, f4.w);
   d.route = w5.x;
   d.sustainGroups = w5.y;
-  d.pad0 = 0u;
-  d.pad1 = 0u;
+  d.spreadWhole = w5.z;
+  d.spreadFraction = uintBitsToFloat(w5.w);
   return d;
 }
 
@@ -165,11 +165,18 @@ void storeQuad(bool toEnvelope, JobDesc d, uint local, uint q, vec4 y) {
   }
 }
 
-// Step T's Sustained repeats as whole box passes and the last one's fraction (the host counts
-// the groups of passes they take: JobDesc::sustainGroups).
+// Step T's Sustained passes at level 0 as whole box passes and the last one's fraction (the host
+// counts the groups of passes they take: JobDesc::sustainGroups).
 void sustainPasses(JobDesc d, out uint whole, out float fraction) {
   whole = uint(floor(d.repeats));
   fraction = d.repeats - float(whole);
+}
+
+// sustain.comp's dispatches for the passes past level 0: one a pass, rounded up to even so that
+// they end where they start, in the output (the host's sustainSpreadSteps counts the same).
+uint spreadSteps(JobDesc d) {
+  uint passes = d.spreadWhole + (d.spreadFraction > 0.0 ? 1u : 0u);
+  return passes + (passes & 1u);
 }
 
 // Whether channel ch of a part gets Free movements (step F).

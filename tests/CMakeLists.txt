@@ -1,7 +1,8 @@
 # One GoogleTest binary for core_cpu features, one for the host layers' device-free logic, one for
-# the Vulkan backend on a device, CLI tests that run build/facemote as a user does, and a project
-# that uses the installed package. Labels: core, vulkan, cli, bench, package say what a test is
-# about; nodevice marks those that need no Vulkan device (ctest --preset cpu runs just them).
+# the face preview, one for the Vulkan backend on a device, CLI tests that run build/facemote as a
+# user does, a project that uses the installed package, and (fuzz preset) the fuzz targets' seed
+# runs. Labels: core, preview, vulkan, cli, bench, package, fuzz say what a test is about;
+# nodevice marks those that need no Vulkan device (ctest --preset cpu runs just them).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -20,6 +21,9 @@ add_library(facemote_test_data STATIC test_data.cpp)
 target_compile_definitions(facemote_test_data PUBLIC FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
 target_link_libraries(facemote_test_data PUBLIC facemote::core PRIVATE facemote_warnings)
 
+# The interpreter the core tests check outputs with (its numpy reads the .npy files): Debian's,
+# which scripts/setup.sh gives python3-numpy, not whichever python3 comes first on PATH.
+set(FACEMOTE_PYTHON3 "/usr/bin/python3" CACHE FILEPATH "python3 with numpy, for the core tests")
 file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 if(NOT FACEMOTE_BUILD_PLOTS)
   list(FILTER core_tests EXCLUDE REGEX "/plot_test\\.cpp$")
@@ -27,7 +31,9 @@ endif()
 add_executable(facemote_core_tests ${core_tests})
 target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
                       facemote_default_tables GTest::gtest_main facemote_warnings
-                      $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote_plot>)
+                      $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote::plot>)
+target_compile_definitions(facemote_core_tests PRIVATE
+  FACEMOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FACEMOTE_PYTHON3="${FACEMOTE_PYTHON3}")
 # Under ASan, the core tests (which draw with cairo) suppress fontconfig's process-lifetime caches
 # (tests/lsan.supp). Matching a library needs full unwinding on malloc, which can deadlock
 # lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.
@@ -50,12 +56,31 @@ target_link_libraries(facemote_host_tests PRIVATE facemote::vulkan GTest::gtest_
 gtest_discover_tests(facemote_host_tests DISCOVERY_TIMEOUT 60)
 facemote_label_tests(facemote_host_tests vulkan nodevice)
 
+# The face preview (preview/): geometry against the FAP table, drawing, sheets, video via ffmpeg.
+if(FACEMOTE_BUILD_PLOTS)
+  file(GLOB preview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/preview/*_test.cpp")
+  add_executable(facemote_preview_tests ${preview_tests})
+  target_link_libraries(facemote_preview_tests PRIVATE facemote::preview facemote_test_data
+                        facemote_default_face GTest::gtest_main facemote_warnings)
+  if(lsan_env)
+    gtest_discover_tests(facemote_preview_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${lsan_env}")
+  else()
+    gtest_discover_tests(facemote_preview_tests DISCOVERY_TIMEOUT 60)
+  endif()
+  facemote_label_tests(facemote_preview_tests preview nodevice)
+endif()
+
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
 add_executable(facemote_vulkan_tests ${vulkan_tests})
 target_link_libraries(facemote_vulkan_tests PRIVATE facemote::vulkan facemote_test_data
                                                     GTest::gtest_main facemote_warnings)
 gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
 facemote_label_tests(facemote_vulkan_tests vulkan)
+
+if(FACEMOTE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # CLI tests: each tests/cli/*.sh runs build/facemote and checks outputs and exit codes.
 if(FACEMOTE_BUILD_CLI)
@@ -66,8 +91,8 @@ if(FACEMOTE_BUILD_CLI)
              COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
     set_tests_properties(cli.${name} PROPERTIES LABELS cli)
   endforeach()
-  if(FACEMOTE_SANITIZE)
-    set_tests_properties(cli.plot PROPERTIES ENVIRONMENT "${lsan_env}")
+  if(FACEMOTE_SANITIZE)  # the commands that draw with cairo
+    set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
   endif()
 endif()
 

@@ -47,10 +47,10 @@ void expectSameClip(const Clip& original, const Clip& reread) {
       }
     }
     for (int i = 0; i < kVisemeFields && original.masked(f, 1); ++i) {
-      EXPECT_EQ(reread.viseme[f][i], std::round(original.viseme[f][i])) << "frame " << f;
+      EXPECT_EQ(reread.viseme(f)[i], std::round(original.viseme(f)[i])) << "frame " << f;
     }
     for (int i = 0; i < kExpressionFields && original.masked(f, 2); ++i) {
-      EXPECT_EQ(reread.expression[f][i], std::round(original.expression[f][i])) << "frame " << f;
+      EXPECT_EQ(reread.expression(f)[i], std::round(original.expression(f)[i])) << "frame " << f;
     }
   }
 }
@@ -138,9 +138,9 @@ TEST(FapDialect, CommentsAndCrlfAndHighLevelFapFieldsAreRead) {
   EXPECT_TRUE(clip.dialect.crlf);
   EXPECT_EQ(clip.frames, 50);
   ASSERT_TRUE(clip.masked(10, 1));
-  EXPECT_EQ(clip.viseme[10], (std::array<float, kVisemeFields>{3, 7, 40, 0}));
+  EXPECT_EQ(clip.viseme(10), (VisemeFields{3, 7, 40, 0}));
   ASSERT_TRUE(clip.masked(30, 2));
-  EXPECT_EQ(clip.expression[30], (std::array<float, kExpressionFields>{2, 40, 5, 10, 0, 0}));
+  EXPECT_EQ(clip.expression(30), (ExpressionFields{2, 40, 5, 10, 0, 0}));
   EXPECT_FALSE(clip.masked(0, 1));
   EXPECT_FALSE(clip.masked(0, 2));
 }
@@ -198,12 +198,9 @@ TEST(FapContent, HoldingUsesTheLastMaskedInValueNotZero) {
 Clip smallClip() {
   Clip clip;
   clip.resize(2);
-  clip.mask[Clip::index(0, 1)] = 1;
-  clip.mask[Clip::index(0, 2)] = 1;
-  clip.mask[Clip::index(0, 3)] = 1;
-  clip.mask[Clip::index(0, 4)] = 1;
-  clip.viseme[0] = {2.5f, -2.5f, 0.5f, -0.4f};
-  clip.expression[0] = {1, 2, 3, 4, 5, 6};
+  for (int fap = 1; fap <= 4; ++fap) clip.setMasked(0, fap, true);
+  clip.setViseme(0, {2.5f, -2.5f, 0.5f, -0.4f});
+  clip.setExpression(0, {1, 2, 3, 4, 5, 6});
   clip.value(0, 3) = 2.5f;
   clip.value(0, 4) = 0.0f;  // a masked-in zero must stay masked in
   return clip;
@@ -229,7 +226,7 @@ TEST(FapWrite, KeepsEveryMaskBitIncludingMaskedInZeros) {
 TEST(FapWrite, HeaderNameIsOneTokenAndFpsReadsBackExactly) {
   Clip clip = smallClip();
   clip.name = "a b\tc";
-  clip.fps = 1.0 / 3.0;
+  clip.fps = 1000.0 / 3.0;  // no short decimal form
   Clip reread = parseFap(formatFap(clip), "written");
   EXPECT_EQ(reread.name, "a_b_c");
   EXPECT_EQ(reread.fps, clip.fps);
@@ -237,13 +234,45 @@ TEST(FapWrite, HeaderNameIsOneTokenAndFpsReadsBackExactly) {
   EXPECT_EQ(parseFap(formatFap(clip), "written").name, "facemote");
 }
 
+// UTF-8, a Windows code page byte and whitespace other than spaces in the header: the version
+// and every byte of the name but whitespace come back as read, and writing again changes nothing.
+TEST(FapRoundTrip, OddBytesInNamesAndVersionsSurvive) {
+  const std::string text =
+      "\xC3\xA9t\xE9 caf\xC3\xA9\tn\x0bo\x0c\xFF\xFE 25 1\n" + maskWithFap3(true) + "0 5\n";
+  const Clip clip = parseFap(text, "odd.fap");
+  EXPECT_EQ(clip.version, "\xC3\xA9t\xE9");
+  EXPECT_EQ(clip.name, "caf\xC3\xA9\tn\x0bo\x0c\xFF\xFE");
+  const std::string written = formatFap(clip);
+  const Clip reread = parseFap(written, "written");
+  EXPECT_EQ(reread.version, clip.version);
+  EXPECT_EQ(reread.name, "caf\xC3\xA9_n_o_\xFF\xFE");
+  EXPECT_EQ(formatFap(reread), written);
+}
+
+// A clip made in memory may hold what the reader refuses (a byte-order mark, a version starting
+// with '#', which would make the header a comment): the writer still writes a readable file.
+TEST(FapWrite, NamesAndVersionsTheReaderWouldRefuseAreWrittenReadably) {
+  Clip clip = smallClip();
+  clip.version = "#2";
+  clip.name =
+      "a\xEF\xBB\xBF"
+      "b\xEF\xBB";
+  const Clip reread = parseFap(formatFap(clip), "written");
+  EXPECT_EQ(reread.version, "_2");
+  EXPECT_EQ(reread.name, "a_b\xEF\xBB");
+  clip.name = std::string(kMaxFapNameBytes + 1, 'n');
+  EXPECT_THROW(formatFap(clip), std::invalid_argument);
+}
+
 TEST(FapWrite, RefusesAClipItCannotWriteFaithfully) {
   Clip clip = smallClip();
   clip.value(0, 3) = std::nanf("");
   EXPECT_THROW(formatFap(clip), std::invalid_argument);
-  clip = smallClip();
-  clip.fps = 0;
-  EXPECT_THROW(formatFap(clip), std::invalid_argument);
+  for (double fps : {0.0, 0.5, 1001.0}) {  // rates the reader refuses
+    clip = smallClip();
+    clip.fps = fps;
+    EXPECT_THROW(formatFap(clip), std::invalid_argument) << fps;
+  }
   clip = smallClip();
   clip.values.pop_back();
   EXPECT_THROW(formatFap(clip), std::invalid_argument);
