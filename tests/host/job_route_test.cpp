@@ -58,6 +58,12 @@ void expectConsistent(const JobDesc& d) {
   EXPECT_EQ(has(d, kRouteSustainModulates), sustained && fused && d.sustainGroups > 0);
   EXPECT_EQ(has(d, kRouteSustainFromEnvelope), sustained && fused && odd);
   EXPECT_EQ(has(d, kRouteCopyBack), sustained && !fused && odd);
+  // Passes past level 0 only once level 0 is full (sustainLevels), and then in whole groups.
+  EXPECT_LE(d.repeats, static_cast<float>(kSustainLevelPasses));
+  if (sustainSpreadSteps(d) > 0) {
+    EXPECT_EQ(d.repeats, static_cast<float>(kSustainLevelPasses));
+    EXPECT_EQ(d.sustainGroups * kSustainFuse, kSustainLevelPasses);
+  }
 }
 
 TEST(JobRouteTest, SustainGroupsCoverEveryPassInGroupsOfTheFuse) {
@@ -72,6 +78,19 @@ TEST(JobRouteTest, SustainGroupsCoverEveryPassInGroupsOfTheFuse) {
     EXPECT_GE(groups * kSustainFuse, passes) << repeats;
     EXPECT_LT((groups == 0 ? 0 : groups - 1) * kSustainFuse, std::max(passes, 1u)) << repeats;
   }
+}
+
+TEST(JobRouteTest, SpreadPassesTakeOneStepEachEndingInTheOutput) {
+  JobDesc d{};
+  EXPECT_EQ(sustainSpreadSteps(d), 0u) << "no passes past level 0";
+  d.spreadWhole = 5;
+  EXPECT_EQ(sustainSpreadSteps(d), 6u) << "5 passes, rounded up to even";
+  d.spreadFraction = 0.25f;
+  EXPECT_EQ(sustainSpreadSteps(d), 6u) << "5 whole and a fractional one";
+  d.spreadWhole = 6;
+  EXPECT_EQ(sustainSpreadSteps(d), 8u) << "6 whole and a fractional one, rounded up to even";
+  d.spreadWhole = 0;
+  EXPECT_EQ(sustainSpreadSteps(d), 2u) << "a fractional one alone";
 }
 
 TEST(JobRouteTest, TheEnvelopesReachPicksTheNarrowestFusedPass) {
@@ -132,6 +151,11 @@ TEST(JobRouteTest, AChunksWorkIsWhatItsPartsRoutesAsk) {
   EXPECT_EQ(work.sustainSteps, 3u + 1u) << "three groups and the copy back";
   EXPECT_TRUE(work.runs(kRouteFused) && work.runs(kRouteModulate) && work.runs(kRouteSustain));
   EXPECT_FALSE(work.runs(kRouteFusedWide));
+  JobDesc highRate = part(-1, 0, 3.0f, static_cast<float>(kSustainLevelPasses));
+  highRate.spreadWhole = 3;  // level 0 full (6 groups, even), then 3 passes: 4 spread steps
+  parts.push_back(highRate);
+  EXPECT_EQ(chunkWork(parts, true).sustainSteps, 6u + 4u);
+  parts.pop_back();
   const ChunkWork fusedOnly = chunkWork(std::vector<JobDesc>{parts[0]}, false);
   EXPECT_EQ(fusedOnly.analyzeTaps, 1u) << "a fused part runs no analyze.comp";
   EXPECT_EQ(fusedOnly.sustainSteps, 0u);
