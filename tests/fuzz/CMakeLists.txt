@@ -7,3 +7,11 @@ foreach(target fap_roundtrip json)
 endforeach()
 # The JSON target starts from the embedded default tables.
 target_link_libraries(facemote_fuzz_json PRIVATE facemote_default_tables)
+
+# fuzz.*_seeds: each target runs once on each of its seeds, given as files (libFuzzer then runs
+# them and writes nothing), so a seed that breaks a target fails the suite without fuzz.sh.
+file(GLOB_RECURSE fap_seeds "${FACEMOTE_SHARED_DATA}/*")
+file(GLOB json_seeds "${PROJECT_SOURCE_DIR}/data/tables/*.json")
+add_test(NAME fuzz.fap_roundtrip_seeds COMMAND facemote_fuzz_fap_roundtrip ${fap_seeds})
+add_test(NAME fuzz.json_seeds COMMAND facemote_fuzz_json ${json_seeds})
+set_tests_properties(fuzz.fap_roundtrip_seeds fuzz.json_seeds PROPERTIES LABELS "fuzz;nodevice")
