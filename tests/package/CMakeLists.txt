@@ -2,7 +2,7 @@
 # from this build tree, found with find_package(facemote), then run on two shared clips; with the
 # command built, its outputs must be the bytes `facemote apply` writes for the same jobs.
 set(consumer_flags "")
-if(FACEMOTE_SANITIZE)
+if(FACEMOTE_SANITIZE OR FACEMOTE_FUZZ)
   # The installed libraries are instrumented; the consumer must link the sanitizer runtimes.
   set(consumer_flags "-fsanitize=address,undefined")
 endif()
