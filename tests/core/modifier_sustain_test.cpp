@@ -57,7 +57,9 @@ TEST(ModifierSustain, LevelsFillInTurnAndCoverEveryAcceptedInput) {
     double worth = 0, passes = 0;
     for (int j = 0; j < kSustainLevels; ++j) {
       EXPECT_LE(levels[j], kSustainLevelPasses) << rho;
-      if (j > 0 && levels[j] > 0) EXPECT_EQ(levels[j - 1], kSustainLevelPasses) << rho;
+      if (j > 0 && levels[j] > 0) {
+        EXPECT_EQ(levels[j - 1], kSustainLevelPasses) << rho;
+      }
       worth += levels[j] * std::pow(16.0, j);
       passes += std::ceil(levels[j]);
     }
