@@ -59,10 +59,10 @@ void expectConsistent(const JobDesc& d) {
   EXPECT_EQ(has(d, kRouteSustainFromEnvelope), sustained && fused && odd);
   EXPECT_EQ(has(d, kRouteCopyBack), sustained && !fused && odd);
   // Passes past level 0 only once level 0 is full (sustainLevels), and then in whole groups.
-  EXPECT_LE(d.repeats, static_cast<float>(kSustainLevelPasses));
+  EXPECT_LE(d.repeats, static_cast<float>(gpu::kSustainLevelPasses));
   if (sustainSpreadSteps(d) > 0) {
-    EXPECT_EQ(d.repeats, static_cast<float>(kSustainLevelPasses));
-    EXPECT_EQ(d.sustainGroups * kSustainFuse, kSustainLevelPasses);
+    EXPECT_EQ(d.repeats, static_cast<float>(gpu::kSustainLevelPasses));
+    EXPECT_EQ(d.sustainGroups * kSustainFuse, gpu::kSustainLevelPasses);
   }
 }
 
@@ -151,7 +151,7 @@ TEST(JobRouteTest, AChunksWorkIsWhatItsPartsRoutesAsk) {
   EXPECT_EQ(work.sustainSteps, 3u + 1u) << "three groups and the copy back";
   EXPECT_TRUE(work.runs(kRouteFused) && work.runs(kRouteModulate) && work.runs(kRouteSustain));
   EXPECT_FALSE(work.runs(kRouteFusedWide));
-  JobDesc highRate = part(-1, 0, 3.0f, static_cast<float>(kSustainLevelPasses));
+  JobDesc highRate = part(-1, 0, 3.0f, static_cast<float>(gpu::kSustainLevelPasses));
   highRate.spreadWhole = 3;  // level 0 full (6 groups, even), then 3 passes: 4 spread steps
   parts.push_back(highRate);
   EXPECT_EQ(chunkWork(parts, true).sustainSteps, 6u + 4u);
