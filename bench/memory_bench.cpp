@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
-#include "backend_choice.h"
-#include "batch.h"
-#include "fap_io.h"
-#include "synth.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/synth.h"
+#include "host/vulkan_backend.h"
 
 namespace facemote::bench {
 namespace {
@@ -45,11 +45,13 @@ int runChild(const std::string& workload, const std::string& input, const std::s
     const Clip clip = readFap(input);
     return clip.frames > 0 ? 0 : 1;
   }
-  cli::BackendOptions options;
-  options.name = workload == "apply/cpu" ? "cpu" : "vulkan";
   std::unique_ptr<Backend> backend;
-  try {
-    backend = cli::makeBackend(options);
+  try {  // as `facemote apply --backend cpu|vulkan` makes them (the default options)
+    if (workload == "apply/cpu") {
+      backend = std::make_unique<CpuBackend>();
+    } else {
+      backend = std::make_unique<vk::VulkanBackend>(vk::VulkanOptions{});
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", workload.c_str(), e.what());
     return kNoDevice;

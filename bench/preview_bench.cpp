@@ -28,11 +28,11 @@
 
 #include <unistd.h>
 
-#include "cairo_output.h"
-#include "modifier.h"
-#include "synth.h"
-#include "tables.h"
-#include "video.h"
+#include "core_cpu/modifier.h"
+#include "core_cpu/synth.h"
+#include "core_cpu/tables.h"
+#include "plot/cairo_output.h"
+#include "preview/video.h"
 
 namespace facemote::bench {
 namespace {

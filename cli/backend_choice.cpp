@@ -1,4 +1,4 @@
-#include "backend_choice.h"
+#include "cli/backend_choice.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,10 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <utility>
 
-#include "error.h"
-#include "fault_injection.h"
-#include "vk_check.h"
-#include "vulkan_backend.h"
+#include "core_cpu/error.h"
+#include "host/vk/context.h"
+#include "host/vk/vk_check.h"
+#include "host/vulkan_backend.h"
 
 namespace facemote::cli {
 namespace {
@@ -66,7 +66,7 @@ std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
   if (options.device) return makeVulkan(options);  // a named device is not optional
   try {
     return makeVulkan(options);
-  } catch (const vk::VulkanError& e) {
+  } catch (const vk::DeviceError& e) {
     const std::string line =
         std::string("Vulkan is unavailable (") + e.what() + "); using the CPU reference";
     if (options.notice) {
@@ -118,10 +118,7 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
 }
 
 vk::DataLayout parseLayout(const std::string& name) {
-  for (vk::DataLayout l :
-       {vk::DataLayout::kAuto, vk::DataLayout::kChannel, vk::DataLayout::kInterleaved}) {
-    if (name == vk::layoutName(l)) return l;
-  }
+  if (const std::optional<vk::DataLayout> layout = vk::layoutFromName(name)) return *layout;
   throw InputError("unknown layout '" + name + "'; expected one of: auto, channel, interleaved");
 }
 

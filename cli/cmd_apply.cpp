@@ -4,10 +4,10 @@
 #include <memory>
 #include <optional>
 
-#include "backend_choice.h"
-#include "commands.h"
-#include "fap_io.h"
-#include "output_guard.h"
+#include "cli/backend_choice.h"
+#include "cli/commands.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
 
 namespace facemote::cli {
 namespace {

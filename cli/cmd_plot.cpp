@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "fap_io.h"
-#include "output_guard.h"
-#include "plot.h"
+#include "cli/commands.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+#include "plot/plot.h"
 
 namespace facemote::cli {
 namespace {

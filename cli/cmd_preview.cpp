@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "contact_sheet.h"
-#include "error.h"
-#include "fap_io.h"
-#include "output_guard.h"
-#include "sweep_rows.h"
-#include "video.h"
+#include "cli/commands.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+#include "preview/contact_sheet.h"
+#include "preview/sweep_rows.h"
+#include "preview/video.h"
 
 namespace facemote::cli {
 namespace {

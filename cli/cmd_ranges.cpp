@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.h"
-#include "fap_io.h"
-#include "output_guard.h"
-#include "ranges.h"
-#include "sweep_plan.h"
+#include "cli/commands.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+#include "core_cpu/ranges.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
 namespace {

@@ -15,16 +15,16 @@
 #include <utility>
 #include <vector>
 
-#include "append_file.h"
-#include "atomic_batch.h"
-#include "backend_choice.h"
-#include "commands.h"
-#include "directory.h"
-#include "error.h"
-#include "fap_io.h"
-#include "output_guard.h"
-#include "sweep_manifest.h"
-#include "sweep_plan.h"
+#include "cli/backend_choice.h"
+#include "cli/commands.h"
+#include "cli/sweep_manifest.h"
+#include "core_cpu/append_file.h"
+#include "core_cpu/atomic_batch.h"
+#include "core_cpu/directory.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
 namespace {

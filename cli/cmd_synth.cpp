@@ -5,11 +5,11 @@
 #include <system_error>
 #include <vector>
 
-#include "commands.h"
-#include "error.h"
-#include "fap_io.h"
-#include "output_guard.h"
-#include "synth.h"
+#include "cli/commands.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+#include "core_cpu/synth.h"
 
 namespace facemote::cli {
 namespace {

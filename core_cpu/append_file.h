@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "directory.h"
+#include "core_cpu/directory.h"
 
 namespace facemote {
 

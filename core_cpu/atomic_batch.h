@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "directory.h"
+#include "core_cpu/directory.h"
 
 namespace facemote {
 

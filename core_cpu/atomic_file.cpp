@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <set>
 
-#include "atomic_batch.h"
-#include "error.h"
-#include "fap_io.h"
-#include "output_guard.h"
+#include "core_cpu/atomic_batch.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
 
 namespace facemote {
 namespace {

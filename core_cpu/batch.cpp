@@ -1,8 +1,8 @@
-#include "batch.h"
+#include "core_cpu/batch.h"
 
 #include <optional>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "fap_table.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote {
 

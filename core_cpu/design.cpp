@@ -1,5 +1,5 @@
 // Drawing the designs of design.h; docs/datasets.md gives the same construction in prose.
-#include "design.h"
+#include "core_cpu/design.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "counter_hash.h"
-#include "error.h"
-#include "sobol.h"
-#include "sweep_plan.h"
+#include "core_cpu/counter_hash.h"
+#include "core_cpu/error.h"
+#include "core_cpu/sobol.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote {
 namespace {

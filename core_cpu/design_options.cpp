@@ -3,10 +3,10 @@
 #include <cmath>
 #include <string>
 
-#include "design.h"
-#include "effort.h"
-#include "error.h"
-#include "sweep_plan.h"
+#include "core_cpu/design.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/error.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote {
 namespace {

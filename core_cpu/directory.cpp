@@ -1,4 +1,4 @@
-#include "directory.h"
+#include "core_cpu/directory.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,8 +7,8 @@
 #include <cerrno>
 #include <system_error>
 
-#include "error.h"
-#include "output_guard.h"
+#include "core_cpu/error.h"
+#include "core_cpu/output_guard.h"
 
 namespace facemote {
 namespace {

@@ -1,11 +1,11 @@
-#include "effort.h"
+#include "core_cpu/effort.h"
 
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote {
 

@@ -1,5 +1,5 @@
 // The lines of a FAP text, in memory or read from a file through a bounded buffer.
-#include "fap_lines.h"
+#include "core_cpu/fap_lines.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,8 +10,8 @@
 #include <cstring>
 #include <system_error>
 
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote::fap_text {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 namespace facemote::fap_text {
 

@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "error.h"
-#include "fap_io.h"
-#include "fap_lines.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/fap_lines.h"
 
 namespace facemote {
 namespace {

@@ -1,4 +1,4 @@
-#include "json_file.h"
+#include "core_cpu/json_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

@@ -1,4 +1,4 @@
-#include "modifier.h"
+#include "core_cpu/modifier.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <tuple>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "npy_file.h"
+#include "core_cpu/npy_file.h"
 
 namespace facemote {
 namespace {

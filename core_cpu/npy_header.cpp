@@ -6,8 +6,8 @@
 #include <fstream>
 #include <system_error>
 
-#include "error.h"
-#include "npy_file.h"
+#include "core_cpu/error.h"
+#include "core_cpu/npy_file.h"
 
 namespace facemote {
 namespace {

@@ -1,4 +1,4 @@
-#include "output_guard.h"
+#include "core_cpu/output_guard.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <system_error>
 
-#include "directory.h"
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/directory.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
 
 namespace facemote {
 namespace {

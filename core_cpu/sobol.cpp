@@ -1,4 +1,4 @@
-#include "sobol.h"
+#include "core_cpu/sobol.h"
 
 #include <array>
 

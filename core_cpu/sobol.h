@@ -3,7 +3,7 @@
 // scrambling with its random bits taken from a counter hash (docs/datasets.md).
 #include <cstdint>
 
-#include "counter_hash.h"
+#include "core_cpu/counter_hash.h"
 
 namespace facemote {
 

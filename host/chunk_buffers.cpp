@@ -1,4 +1,6 @@
-#include "chunk_buffers.h"
+#include "host/chunk_buffers.h"
+
+#include <algorithm>
 
 namespace facemote::vk {
 namespace {
@@ -22,6 +24,19 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 }
 
 }  // namespace
+
+PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options) {
+  std::uint64_t binding =
+      std::min<std::uint64_t>(options.maxChunkBytes, info.maxStorageBufferRange);
+  if (info.maxMemoryAllocationSize != 0) {
+    binding = std::min<std::uint64_t>(binding, info.maxMemoryAllocationSize);
+  }
+  binding = std::min<std::uint64_t>(binding, std::uint64_t{info.maxTexelBufferElements} * kTexel);
+  const std::uint64_t perPart = gpu::kChannels * sizeof(gpu::ChannelStats);  // the stats binding
+  const std::uint64_t parts = std::max<std::uint64_t>(1, binding / perPart);
+  return {binding,
+          static_cast<std::uint32_t>(std::min<std::uint64_t>(options.maxPartsPerChunk, parts))};
+}
 
 ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity,
                            const gpu::ModelTables& model, bool staging)
@@ -101,15 +116,15 @@ void ChunkBuffers::invalidateOutputs(std::uint64_t outputFloats) const {
 
 DescriptorSet ChunkBuffers::makeSet(const DescriptorLayout& layout) const {
   DescriptorSet set(*context_, layout);
-  set.bind(0, input_);
-  set.bind(1, output_);
-  set.bind(2, envelope_);
-  set.bind(3, jobs_);
-  set.bind(4, stats_);
-  set.bind(5, model_);
-  set.bindTexels(6, inputTexels_);
-  set.bindTexels(7, outputTexels_);
-  set.bindTexels(8, envelopeTexels_);
+  set.bind(gpu::kBindingInput, input_);
+  set.bind(gpu::kBindingOutput, output_);
+  set.bind(gpu::kBindingEnvelope, envelope_);
+  set.bind(gpu::kBindingJobs, jobs_);
+  set.bind(gpu::kBindingStats, stats_);
+  set.bind(gpu::kBindingModel, model_);
+  set.bindTexels(gpu::kBindingInputTexels, inputTexels_);
+  set.bindTexels(gpu::kBindingOutputTexels, outputTexels_);
+  set.bindTexels(gpu::kBindingEnvelopeTexels, envelopeTexels_);
   return set;
 }
 

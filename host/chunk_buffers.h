@@ -6,14 +6,22 @@
 #include <optional>
 #include <span>
 
-#include "buffer.h"
-#include "buffer_view.h"
-#include "command.h"
-#include "context.h"
-#include "descriptor.h"
-#include "modifier_layout.h"
+#include "host/batch_planner.h"
+#include "host/vk/buffer.h"
+#include "host/vk/buffer_view.h"
+#include "host/vk/command.h"
+#include "host/vk/context.h"
+#include "host/vk/descriptor.h"
+#include "host/vulkan_options.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
+
+// The chunk limits the options and the device allow: a binding within maxChunkBytes,
+// maxStorageBufferRange, maxMemoryAllocationSize and maxTexelBufferElements texels (the passes
+// read the data buffers as RGBA32F texels too); as many parts as maxPartsPerChunk and the stats
+// binding allow.
+PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options);
 
 // What the buffers must hold: the largest chunk of a BatchPlan.
 struct ChunkCapacity {
@@ -51,8 +59,8 @@ class ChunkBuffers {
   // Invalidates the outputs' host view; call after the wait, before outputs().
   void invalidateOutputs(std::uint64_t outputFloats) const;
 
-  // A set binding input, output, envelope, jobs, stats, model to bindings 0..5, and input,
-  // output, envelope as texels to 6..8.
+  // A set binding every buffer to its gpu::kBinding* (input, output and envelope twice: as
+  // storage and as texels).
   DescriptorSet makeSet(const DescriptorLayout& layout) const;
 
  private:

@@ -1,4 +1,4 @@
-#include "chunk_io.h"
+#include "host/chunk_io.h"
 
 #include <algorithm>
 #include <bit>
@@ -7,9 +7,9 @@
 #include <string>
 #include <thread>
 
-#include "error.h"
-#include "fap_table.h"
-#include "modifier_model.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_table.h"
+#include "host/modifier_model.h"
 
 namespace facemote::vk {
 namespace {
@@ -27,17 +27,6 @@ Strides stridesOf(DataLayout layout, std::uint64_t frames, std::uint32_t channel
 
 }  // namespace
 
-const char* layoutName(DataLayout layout) {
-  switch (layout) {
-    case DataLayout::kChannel:
-      return "channel";
-    case DataLayout::kInterleaved:
-      return "interleaved";
-    default:
-      return "auto";
-  }
-}
-
 void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
                  std::span<float> inputs) {
   for (const InputSlice& slice : chunk.inputs) {
@@ -54,8 +43,9 @@ void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout lay
   }
 }
 
-void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-               const Model& model, DataLayout layout, std::span<gpu::JobDesc> descs) {
+void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+                   const Model& model, DataLayout layout, std::vector<gpu::JobDesc>& descs) {
+  descs.resize(chunk.parts.size());
   for (std::size_t p = 0; p < chunk.parts.size(); ++p) {
     const JobPart& part = chunk.parts[p];
     const Job& job = jobs[part.job];
@@ -72,36 +62,6 @@ void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const 
     d.frameStride = static_cast<gpu::uint>(s.frame);
     descs[p] = d;
   }
-}
-
-ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-                    const Model& model) {
-  ChunkWork work;
-  PassMask& mask = work.mask;
-  mask.clamp = model.ranges.has_value();
-  const Constants& k = model.tables.constants;
-  for (const JobPart& part : chunk.parts) {
-    const Effort& e = jobs[part.job].effort;
-    const Clip& clip = clips[jobs[part.job].clip];
-    const auto frames = static_cast<std::uint32_t>(clip.frames);
-    work.frames = std::max(work.frames, frames);
-    // The same float values the shaders see (JobDesc::radius, ::repeats).
-    const gpu::JobDesc d = describeJob(e, clip.fps, k);
-    const bool fused = d.fused != 0;
-    mask.fused = mask.fused || d.fused == 1;
-    mask.fusedWide = mask.fusedWide || d.fused == 2;
-    mask.modulate = mask.modulate || !fused;
-    mask.free = mask.free || (!fused && e.flow < 0);
-    mask.quick = mask.quick || (!fused && e.time > 0);
-    mask.sustain = mask.sustain || e.time < 0;
-    if (!fused && (e.flow < 0 || e.time > 0)) {
-      const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, frames);
-      work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
-    }
-    work.sustainSteps = std::max(work.sustainSteps, sustainSteps(d));
-  }
-  mask.analyze = mask.free || mask.quick;
-  return work;
 }
 
 // Frame by frame, each clip row once (a clip is frame-major: a channel at a time would walk
@@ -192,7 +152,7 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
 }
 
 // Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
-// writes its column, instead of every channel walking the whole clip (W2 unpack 1.7x faster).
+// writes its column, instead of every channel walking the whole clip (docs/performance.md).
 constexpr int kBlock = 256;
 // Parts of at least this many frames are unpacked by several threads (the device is idle then).
 constexpr int kParallelFrames = 16384;

@@ -6,35 +6,22 @@
 #include <span>
 #include <vector>
 
-#include "batch.h"
-#include "batch_planner.h"
-#include "clip.h"
-#include "modifier_kernels.h"
-#include "modifier_layout.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/clip.h"
+#include "host/batch_planner.h"
+#include "host/vulkan_options.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
-
-// How a part's samples lie in the buffers. kChannel: each channel's frames contiguous
-// (chStride = frames, frameStride = 1), for one invocation streaming a channel on CPU devices.
-// kInterleaved: a frame's channels contiguous (chStride = 1, frameStride = channels), so that
-// neighbouring invocations read neighbouring addresses on GPUs. kAuto picks by device.
-enum class DataLayout { kAuto, kChannel, kInterleaved };
-
-// "auto", "channel" or "interleaved".
-const char* layoutName(DataLayout layout);
 
 // Writes every input slice of `chunk` (the held input values of its channels) into `inputs`.
 void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
                  std::span<float> inputs);
 
-// One JobDesc per part of `chunk`, into `descs`.
-void writeJobs(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-               const Model& model, DataLayout layout, std::span<gpu::JobDesc> descs);
-
-// The passes some part of `chunk` needs, its longest clip, the widest analysis window and the
-// most Sustained box passes.
-ChunkWork chunkWork(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
-                    const Model& model);
+// One routed JobDesc per part of `chunk` into `descs` (resized to the parts): what the passes
+// read, and what chunkWork (host/job_route.h) derives the chunk's passes from.
+void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
+                   const Model& model, DataLayout layout, std::vector<gpu::JobDesc>& descs);
 
 // Each clip's 51 affected channels' input range (ChannelStats::xmin, ::xmax; peak 0), once a run.
 using ClipRanges = std::array<gpu::ChannelStats, gpu::kChannels>;

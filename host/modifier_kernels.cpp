@@ -1,25 +1,22 @@
-#include "modifier_kernels.h"
+#include "host/modifier_kernels.h"
 
 #include <algorithm>
 #include <string>
 
-#include "analyze_spv.h"
-#include "clamp_spv.h"
-#include "error.h"
-#include "free_spv.h"
-#include "fused_spv.h"
-#include "group_count.h"
-#include "modifier_layout.h"
-#include "modulate_spv.h"
-#include "quick_spv.h"
-#include "sustain_spv.h"
-#include "vk_check.h"
+#include "core_cpu/error.h"
+#include "host/vk/group_count.h"
+#include "host/vk/vk_check.h"
+#include "shaders/analyze_spv.h"
+#include "shaders/clamp_spv.h"
+#include "shaders/free_spv.h"
+#include "shaders/fused_spv.h"
+#include "shaders/modifier_layout.h"
+#include "shaders/modulate_spv.h"
+#include "shaders/quick_spv.h"
+#include "shaders/sustain_spv.h"
 
 namespace facemote::vk {
 namespace {
-
-constexpr std::uint32_t kBindings = 6;
-constexpr std::uint32_t kTexelBindings = 3;  // input, output, envelope again, as RGBA32F texels
 
 // sustain.comp's cascade lags by 3 frames per 2 stages and waits kDelay = a whole quad's rest
 // more, which it keeps in an array: one of 0 would not compile.
@@ -36,11 +33,11 @@ ComputePipeline makePass(const Context& context, PassKind pass,
   const std::uint32_t layout = channelLayout ? 1u : 0u;
   try {
     return ComputePipeline(context, KernelSpec{spirv,
-                                               kBindings,
+                                               gpu::kStorageBindings,
                                                workgroupSize,
                                                {layout, reach},
                                                sizeof(gpu::PassConstants),
-                                               kTexelBindings});
+                                               gpu::kTexelBindings});
   } catch (const VulkanError& e) {
     throw VulkanError(e.result(), std::string("cannot create the modifier's ") +
                                       passName(static_cast<int>(pass)) + " pipeline: " + e.what());
@@ -72,12 +69,6 @@ std::uint32_t windowFrames(bool fused, bool sustain, bool analyze, std::uint32_t
 }
 
 }  // namespace
-
-const char* passName(int pass) {
-  static constexpr const char* kNames[kPassKinds] = {"fused", "modulate", "analyze", "free",
-                                                     "quick", "sustain",  "clamp"};
-  return pass >= 0 && pass < kPassKinds ? kNames[pass] : "?";
-}
 
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize,
                                  bool channelLayout, std::uint32_t maxWindowFrames)
@@ -114,9 +105,15 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
                              const ChunkWork& work, const TimestampPool* marks) const {
-  const PassMask& m = work.mask;
-  const std::array<bool, kPassCount> run{
-      m.fused || m.fusedWide, m.modulate, m.analyze, m.free, m.quick, m.sustain, m.clamp};
+  const bool fused = work.runs(gpu::kRouteFused);
+  const bool fusedWide = work.runs(gpu::kRouteFusedWide);
+  const std::array<bool, kPassCount> run{fused || fusedWide,
+                                         work.runs(gpu::kRouteModulate),
+                                         work.runs(gpu::kRouteAnalyze),
+                                         work.runs(gpu::kRouteFree),
+                                         work.runs(gpu::kRouteQuick),
+                                         work.runs(gpu::kRouteSustain),
+                                         work.clamp};
   if (marks) {
     commands.resetTimestamps(*marks, 0, kPassMarks);
     commands.writeTimestamp(*marks, 0);
@@ -134,10 +131,10 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       if (!first) commands.computeToCompute();
       first = false;
       // The two fused pipelines serve disjoint parts and both read only the input: no barrier.
-      if (pass != kFused || m.fused) {
+      if (pass != kFused || fused) {
         recordWindows(commands, set, pipelines_[p], pass, parts, step, work);
       }
-      if (pass == kFused && m.fusedWide) {
+      if (pass == kFused && fusedWide) {
         recordWindows(commands, set, fusedWide_, pass, parts, step, work);
       }
     }

@@ -1,4 +1,4 @@
-#include "cairo_output.h"
+#include "plot/cairo_output.h"
 
 #include <cairo-svg.h>
 

@@ -1,4 +1,4 @@
-#include "plot.h"
+#include "plot/plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <numbers>
 #include <optional>
 
-#include "cairo_output.h"
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "plot/cairo_output.h"
 
 namespace facemote {
 namespace {

@@ -1,8 +1,8 @@
-#include "contact_sheet.h"
+#include "preview/contact_sheet.h"
 
-#include "cairo_output.h"
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "plot/cairo_output.h"
 
 namespace facemote::preview {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "face_draw.h"
-#include "face_model.h"
-#include "preview_rows.h"
+#include "preview/face_draw.h"
+#include "preview/face_model.h"
+#include "preview/preview_rows.h"
 
 namespace facemote::preview {
 

@@ -1,11 +1,11 @@
-#include "face_draw.h"
+#include "preview/face_draw.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "smooth_path.h"
+#include "preview/smooth_path.h"
 
 namespace facemote::preview {
 namespace {

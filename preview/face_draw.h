@@ -5,8 +5,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "face_model.h"
-#include "face_pose.h"
+#include "preview/face_model.h"
+#include "preview/face_pose.h"
 
 namespace facemote::preview {
 

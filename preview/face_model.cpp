@@ -1,14 +1,14 @@
-#include "face_model.h"
+#include "preview/face_model.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
 
-#include "default_face_json.h"
-#include "error.h"
-#include "fap_motion.h"
-#include "json_file.h"
+#include "core_cpu/error.h"
+#include "core_cpu/json_file.h"
+#include "data/face/default_face_json.h"
+#include "preview/fap_motion.h"
 
 namespace facemote::preview {
 namespace {

@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
-#include "fap_table.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote::preview {
 

@@ -1,9 +1,9 @@
-#include "face_pose.h"
+#include "preview/face_pose.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "fap_motion.h"
+#include "preview/fap_motion.h"
 
 namespace facemote::preview {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "clip.h"
-#include "face_model.h"
+#include "core_cpu/clip.h"
+#include "preview/face_model.h"
 
 namespace facemote::preview {
 

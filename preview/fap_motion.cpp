@@ -1,4 +1,4 @@
-#include "fap_motion.h"
+#include "preview/fap_motion.h"
 
 #include <stdexcept>
 

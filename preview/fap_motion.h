@@ -5,7 +5,7 @@
 #include <array>
 #include <string_view>
 
-#include "fap_table.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote::preview {
 

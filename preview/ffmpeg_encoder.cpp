@@ -1,4 +1,4 @@
-#include "ffmpeg_encoder.h"
+#include "preview/ffmpeg_encoder.h"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,12 +1,12 @@
-#include "preview_rows.h"
+#include "preview/preview_rows.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-#include "error.h"
-#include "fap_motion.h"
+#include "core_cpu/error.h"
+#include "preview/fap_motion.h"
 
 namespace facemote::preview {
 namespace {

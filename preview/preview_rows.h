@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "clip.h"
-#include "effort.h"
+#include "core_cpu/clip.h"
+#include "core_cpu/effort.h"
 
 namespace facemote::preview {
 

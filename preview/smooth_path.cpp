@@ -1,4 +1,4 @@
-#include "smooth_path.h"
+#include "preview/smooth_path.h"
 
 #include <cstddef>
 

@@ -1,4 +1,4 @@
-#include "sweep_rows.h"
+#include "preview/sweep_rows.h"
 
 #include <algorithm>
 #include <array>
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <map>
 
-#include "effort.h"
-#include "error.h"
-#include "json_file.h"
-#include "sweep_plan.h"
+#include "core_cpu/effort.h"
+#include "core_cpu/error.h"
+#include "core_cpu/json_file.h"
+#include "core_cpu/sweep_plan.h"
 
 namespace facemote::preview {
 namespace {

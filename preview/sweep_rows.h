@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "effort.h"
-#include "preview_rows.h"
+#include "core_cpu/effort.h"
+#include "preview/preview_rows.h"
 
 namespace facemote::preview {
 

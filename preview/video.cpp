@@ -1,11 +1,11 @@
-#include "video.h"
+#include "preview/video.h"
 
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
-#include "cairo_output.h"
-#include "error.h"
+#include "core_cpu/error.h"
+#include "plot/cairo_output.h"
 
 namespace facemote::preview {
 namespace {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "face_draw.h"
-#include "face_model.h"
-#include "ffmpeg_encoder.h"
-#include "preview_rows.h"
+#include "preview/face_draw.h"
+#include "preview/face_model.h"
+#include "preview/ffmpeg_encoder.h"
+#include "preview/preview_rows.h"
 
 namespace facemote::preview {
 

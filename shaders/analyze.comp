@@ -27,9 +27,7 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  bool quick = d.time > 0.0;
-  bool free = d.flow < 0.0 && model.region[l.ch] != kRegionNone;
-  if (d.fused != 0u || (!quick && !free)) return;
+  if (!routed(d, kRouteAnalyze) || !needsEnvelope(d, l.ch)) return;
   int r0 = int(floor(d.radius));
   float phi = d.radius - float(r0);
   int last = int(d.frames) - 1;
@@ -53,6 +51,6 @@ void main() {
     float outer = inner;  // max over |g - f| <= r0 + 1
     if (f - r0 - 1 >= 0) outer = max(outer, magnitude(d, l.local, f - r0 - 1));
     if (f + r0 + 1 <= last) outer = max(outer, magnitude(d, l.local, f + r0 + 1));
-    envelope[outIndex(d, l.local, uint(f))] = (1.0 - phi) * inner + phi * outer;
+    envelope[outIndex(d, l.local, uint(f))] = envelopeOf(inner, outer, phi);
   }
 }

@@ -8,9 +8,10 @@
 // weight 0, which passes its input through exactly (with the stage's lag), so the cascade's lag
 // is the same for every part.
 // Dispatches go from one buffer into the other, so a step's frame windows are independent. A part
-// starts where JobDesc::sustainFrom says (a channel modulatedBySustain starts in the input, a * x +
-// b applied on load); one that starts in the output with an odd group count G has its result in the
-// envelope after step G - 1 and copies it back at step G.
+// starts where its route says (kRouteSustainFromEnvelope; a channel modulatedBySustain starts in
+// the input, a * x + b applied on load); one routed kRouteCopyBack (it starts in the output, with
+// an odd group count G) has its result in the envelope after step G - 1 and copies it back at step
+// G.
 //
 // The passes past level 0 (high rates, docs/algorithm.md) follow, one a dispatch, each from one
 // buffer into the other, reading its 4 taps 4^level frames apart from the whole channel.
@@ -183,18 +184,18 @@ void main() {
   Lane l;
   JobDesc d;
   if (!invocation(l, d)) return;
-  if (d.time >= 0.0) return;
+  if (!routed(d, kRouteSustain)) return;
   uint begin, end;
   frameWindow(d, begin, end);
   if (begin >= end) return;
   uint qBegin = begin / kQuad;  // the host starts every window on a quad
   uint qEnd = (end + kQuad - 1u) / kQuad;
-  uint whole, groups;
+  uint whole;
   float fraction;
-  sustainPasses(d, whole, fraction, groups);
+  sustainPasses(d, whole, fraction);
   uint g = pass.step;
-  bool fromEnvelope = ((g & 1u) == 1u) != (d.sustainFrom != 0u);
-  if (g < groups) {
+  bool fromEnvelope = ((g & 1u) == 1u) != routed(d, kRouteSustainFromEnvelope);
+  if (g < d.sustainGroups) {
     uint s = begin > kSustainHalo ? begin - kSustainHalo : 0u;
     uint e = min(end + kSustainHalo, d.frames);
     Source src;
@@ -206,12 +207,12 @@ void main() {
     cascade(d, l.local, src, g * kSustainFuse, whole, fraction, int(s), int(e) - 1, qBegin, qEnd);
     return;
   }
-  bool copyBack = (groups & 1u) == 1u && d.sustainFrom == 0u;
-  if (g == groups && copyBack) {
+  bool copyBack = routed(d, kRouteCopyBack);
+  if (g == d.sustainGroups && copyBack) {
     for (uint q = qBegin; q < qEnd; ++q)
       storeQuad(false, d, l.local, q, loadQuad(true, d, l.local, q));
     return;
   }
-  uint s = g - groups - (copyBack ? 1u : 0u);  // y is in the output from here on
+  uint s = g - d.sustainGroups - (copyBack ? 1u : 0u);  // y is in the output from here on
   if (s < spreadSteps(d)) spreadPass(d, l.local, s, qBegin, qEnd);
 }

@@ -1,15 +1,39 @@
-# One GoogleTest binary for core_cpu features, one for the Vulkan backend, and CLI tests that run
-# build/facemote as a user does.
+# One GoogleTest binary for core_cpu features, one for the host layers' device-free logic, one for
+# the face preview, one for the Vulkan backend on a device, CLI tests that run build/facemote as a
+# user does, a project that uses the installed package, and (fuzz preset) the fuzz targets' seed
+# runs. Labels: core, preview, vulkan, cli, bench, package, fuzz say what a test is about;
+# nodevice marks those that need no Vulkan device (ctest --preset cpu runs just them).
+find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Gives every test gtest_discover_tests found in `target` the labels that follow (its PROPERTIES
+# cannot carry a list): a script ctest reads after the discovered tests.
+function(facemote_label_tests target)
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+  file(WRITE "${script}" "if(${target}_TESTS)\n"
+             "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${ARGN}\")\n"
+             "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+endfunction()
+
+# test_data.cpp: the shared FAP files, read where they are (../shared/data/fap).
+add_library(facemote_test_data STATIC test_data.cpp)
+target_compile_definitions(facemote_test_data PUBLIC FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
+target_link_libraries(facemote_test_data PUBLIC facemote::core PRIVATE facemote_warnings)
+
 # The interpreter the core tests check outputs with (its numpy reads the .npy files): Debian's,
 # which scripts/setup.sh gives python3-numpy, not whichever python3 comes first on PATH.
 set(FACEMOTE_PYTHON3 "/usr/bin/python3" CACHE FILEPATH "python3 with numpy, for the core tests")
 file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
-add_executable(facemote_core_tests ${core_tests} test_data.cpp)
-target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
+if(NOT FACEMOTE_BUILD_PLOTS)
+  list(FILTER core_tests EXCLUDE REGEX "/plot_test\\.cpp$")
+endif()
+add_executable(facemote_core_tests ${core_tests})
+target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
+                      facemote_default_tables GTest::gtest_main facemote_warnings
+                      $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote::plot>)
 target_compile_definitions(facemote_core_tests PRIVATE
-  FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  FACEMOTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FACEMOTE_PYTHON3="${FACEMOTE_PYTHON3}")
+  FACEMOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FACEMOTE_PYTHON3="${FACEMOTE_PYTHON3}")
 # Under ASan, the core tests (which draw with cairo) suppress fontconfig's process-lifetime caches
 # (tests/lsan.supp). Matching a library needs full unwinding on malloc, which can deadlock
 # lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.
@@ -17,34 +41,59 @@ set(lsan_env "")
 if(FACEMOTE_SANITIZE)
   set(lsan_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0")
 endif()
-gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+if(lsan_env)
+  gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+else()
+  gtest_discover_tests(facemote_core_tests DISCOVERY_TIMEOUT 60)
+endif()
+facemote_label_tests(facemote_core_tests core nodevice)
+
+# The host layers' logic that needs no device (planning, routes, group counts).
+file(GLOB host_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/host/*_test.cpp")
+add_executable(facemote_host_tests ${host_tests})
+target_link_libraries(facemote_host_tests PRIVATE facemote::vulkan GTest::gtest_main
+                                                  facemote_warnings)
+gtest_discover_tests(facemote_host_tests DISCOVERY_TIMEOUT 60)
+facemote_label_tests(facemote_host_tests vulkan nodevice)
 
 # The face preview (preview/): geometry against the FAP table, drawing, sheets, video via ffmpeg.
-file(GLOB preview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/preview/*_test.cpp")
-add_executable(facemote_preview_tests ${preview_tests} test_data.cpp)
-target_link_libraries(facemote_preview_tests PRIVATE facemote_preview facemote_default_face GTest::gtest_main)
-target_compile_definitions(facemote_preview_tests PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
-gtest_discover_tests(facemote_preview_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${lsan_env}")
+if(FACEMOTE_BUILD_PLOTS)
+  file(GLOB preview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/preview/*_test.cpp")
+  add_executable(facemote_preview_tests ${preview_tests})
+  target_link_libraries(facemote_preview_tests PRIVATE facemote::preview facemote_test_data
+                        facemote_default_face GTest::gtest_main facemote_warnings)
+  if(lsan_env)
+    gtest_discover_tests(facemote_preview_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${lsan_env}")
+  else()
+    gtest_discover_tests(facemote_preview_tests DISCOVERY_TIMEOUT 60)
+  endif()
+  facemote_label_tests(facemote_preview_tests preview nodevice)
+endif()
 
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
-if(vulkan_tests)
-  add_executable(facemote_vulkan_tests ${vulkan_tests} test_data.cpp)
-  target_link_libraries(facemote_vulkan_tests PRIVATE facemote_vulkan facemote_core GTest::gtest_main)
-  target_compile_definitions(facemote_vulkan_tests PRIVATE
-    FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
-endif()
+add_executable(facemote_vulkan_tests ${vulkan_tests})
+target_link_libraries(facemote_vulkan_tests PRIVATE facemote::vulkan facemote_test_data
+                                                    GTest::gtest_main facemote_warnings)
+gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
+facemote_label_tests(facemote_vulkan_tests vulkan)
 
 if(FACEMOTE_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
 # CLI tests: each tests/cli/*.sh runs build/facemote and checks outputs and exit codes.
-file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
-foreach(script ${cli_tests})
-  get_filename_component(name "${script}" NAME_WE)
-  add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
-endforeach()
-if(FACEMOTE_SANITIZE AND TEST cli.plot)
-  set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
+if(FACEMOTE_BUILD_CLI)
+  file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
+  foreach(script ${cli_tests})
+    get_filename_component(name "${script}" NAME_WE)
+    add_test(NAME cli.${name}
+             COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endforeach()
+  if(FACEMOTE_SANITIZE)  # the commands that draw with cairo
+    set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
+  endif()
 endif()
+
+add_subdirectory(package)

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "append_file.h"
-#include "directory.h"
+#include "core_cpu/append_file.h"
+#include "core_cpu/directory.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

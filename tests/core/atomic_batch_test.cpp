@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "atomic_batch.h"
-#include "error.h"
+#include "core_cpu/atomic_batch.h"
+#include "core_cpu/error.h"
 
 namespace facemote {
 namespace {

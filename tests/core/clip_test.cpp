@@ -1,11 +1,11 @@
 // The compact clip: masks as bits and FAP 1/2 fields only where set behave as the plain arrays
 // they replace (what is set reads back, resizing keeps frames, equality means equal content).
-#include "clip.h"
+#include "core_cpu/clip.h"
 
 #include <gtest/gtest.h>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "fap_io.h"
+#include "core_cpu/fap_io.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

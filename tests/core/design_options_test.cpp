@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "design.h"
-#include "error_support.h"
+#include "core_cpu/design.h"
+#include "tests/core/error_support.h"
 
 namespace facemote {
 namespace {

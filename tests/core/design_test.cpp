@@ -1,7 +1,7 @@
 // Parameter-set designs: the generator's published test vectors, the Sobol' construction, the
 // stratification and discrepancy a user relies on, ranges, per-clip independence, and fingerprints
 // that pin every value bit for bit.
-#include "design.h"
+#include "core_cpu/design.h"
 
 #include <gtest/gtest.h>
 
@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "counter_hash.h"
-#include "python_support.h"
-#include "sobol.h"
+#include "core_cpu/counter_hash.h"
+#include "core_cpu/sobol.h"
+#include "tests/core/python_support.h"
 
 namespace facemote {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <system_error>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "directory.h"
-#include "error.h"
+#include "core_cpu/directory.h"
+#include "core_cpu/error.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

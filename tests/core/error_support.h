@@ -3,7 +3,7 @@
 #include <functional>
 #include <string>
 
-#include "error.h"
+#include "core_cpu/error.h"
 
 namespace facemote::test {
 

@@ -1,14 +1,14 @@
 // Hostile JSON input (docs/tables.md, "What a file may hold"): deep nesting, duplicate keys and
 // huge keys or strings are refused with short messages naming the file and the JSON path, and
 // nothing recurses through the document.
-#include "json_file.h"
+#include "core_cpu/json_file.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "error.h"
-#include "ranges.h"
+#include "core_cpu/error.h"
+#include "core_cpu/ranges.h"
 
 namespace facemote {
 namespace {

@@ -1,6 +1,6 @@
 // .npy arrays: the header as NumPy lays it out, slices written from many threads out of order,
 // the temporary-and-rename guarantees, shape limits, and numpy itself reading every file.
-#include "npy_file.h"
+#include "core_cpu/npy_file.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "error_support.h"
-#include "npy_test_support.h"
+#include "tests/core/error_support.h"
+#include "tests/core/npy_test_support.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <functional>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "npy_file.h"
-#include "npy_test_support.h"
-#include "python_support.h"
+#include "core_cpu/npy_file.h"
+#include "tests/core/npy_test_support.h"
+#include "tests/core/python_support.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

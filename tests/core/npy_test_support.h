@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "npy_file.h"
+#include "core_cpu/npy_file.h"
 
 namespace facemote::test {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "../test_data.h"  // tests/ is not on the include path
-#include "error.h"
-#include "fap_io.h"
-#include "output_guard.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "error.h"
-#include "fap_io.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
 
 namespace {
 

@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "default_constants_json.h"
-#include "default_primary_json.h"
-#include "default_secondary_json.h"
-#include "error.h"
-#include "ranges.h"
-#include "tables.h"
+#include "core_cpu/error.h"
+#include "core_cpu/ranges.h"
+#include "core_cpu/tables.h"
+#include "data/tables/default_constants_json.h"
+#include "data/tables/default_primary_json.h"
+#include "data/tables/default_secondary_json.h"
 
 namespace {
 

@@ -1,16 +1,16 @@
 // Contact sheets: the layout, each cell drawn as a lone face would be, the times of the columns,
 // and the undrawn FAPs listed; bad requests refused before anything is written.
-#include "contact_sheet.h"
+#include "preview/contact_sheet.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "../core/error_support.h"
-#include "../test_data.h"
-#include "fap_io.h"
-#include "preview_test_support.h"
+#include "core_cpu/fap_io.h"
+#include "tests/core/error_support.h"
+#include "tests/preview/preview_test_support.h"
+#include "tests/test_data.h"
 
 namespace facemote::preview {
 namespace {

@@ -1,15 +1,15 @@
 // Pixels agree with the geometry: the neutral face is drawn where its points are, the jaw opens
 // by one MNS, a closed eye shows no eye, and a symmetric clip draws a mirror-symmetric face.
-#include "face_draw.h"
+#include "preview/face_draw.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "../test_data.h"
-#include "fap_io.h"
-#include "preview_test_support.h"
+#include "core_cpu/fap_io.h"
+#include "tests/preview/preview_test_support.h"
+#include "tests/test_data.h"
 
 namespace facemote::preview {
 namespace {

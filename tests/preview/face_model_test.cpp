@@ -1,15 +1,15 @@
 // Face models: the default one and its FAPUs; bad models refused with the file, the JSON path and
 // what was expected.
-#include "face_model.h"
+#include "preview/face_model.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "../core/error_support.h"
-#include "../test_data.h"
-#include "default_face_json.h"
-#include "json_file.h"
+#include "core_cpu/json_file.h"
+#include "data/face/default_face_json.h"
+#include "tests/core/error_support.h"
+#include "tests/test_data.h"
 
 namespace facemote::preview {
 namespace {

@@ -1,7 +1,7 @@
 // Geometry: every FAP the preview draws moves its feature point as the FAP table says, by
 // value x FAPU, and nothing else; the jaw, the eyelids, the eyes and the head, in the drawing's
 // own pixels.
-#include "face_pose.h"
+#include "preview/face_pose.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "face_draw.h"
-#include "fap_motion.h"
-#include "preview_test_support.h"
+#include "preview/face_draw.h"
+#include "preview/fap_motion.h"
+#include "tests/preview/preview_test_support.h"
 
 namespace facemote::preview {
 namespace {

@@ -1,12 +1,12 @@
 // The preview's FAP table against a second, independent transcription of ISO/IEC 14496-2
 // Annex C (feature point and positive motion of every FAP), and its left/right consistency.
-#include "fap_motion.h"
+#include "preview/fap_motion.h"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "face_model.h"
+#include "preview/face_model.h"
 
 namespace facemote::preview {
 namespace {

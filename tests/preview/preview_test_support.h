@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "face_draw.h"
-#include "face_model.h"
-#include "face_pose.h"
+#include "preview/face_draw.h"
+#include "preview/face_model.h"
+#include "preview/face_pose.h"
 
 namespace facemote::preview::support {
 

@@ -1,13 +1,13 @@
 // Rows from a sweep directory's manifest: jobs by index or by parameter values, input clips
 // first, and every bad pick or malformed line refused with the manifest's line.
-#include "sweep_rows.h"
+#include "preview/sweep_rows.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "../core/error_support.h"
-#include "../test_data.h"
+#include "tests/core/error_support.h"
+#include "tests/test_data.h"
 
 namespace facemote::preview {
 namespace {

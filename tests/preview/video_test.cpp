@@ -1,6 +1,6 @@
 // Video through ffmpeg: what ffprobe reads back is what was asked, the first frame is the contact
 // sheet's first cell, and a missing or failing ffmpeg is a clear error that leaves no file.
-#include "video.h"
+#include "preview/video.h"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <fstream>
 #include <map>
 
-#include "../core/error_support.h"
-#include "../test_data.h"
-#include "contact_sheet.h"
-#include "fap_io.h"
-#include "preview_test_support.h"
+#include "core_cpu/fap_io.h"
+#include "preview/contact_sheet.h"
+#include "tests/core/error_support.h"
+#include "tests/preview/preview_test_support.h"
+#include "tests/test_data.h"
 
 namespace facemote::preview {
 namespace {

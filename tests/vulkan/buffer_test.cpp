@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "buffer.h"
-#include "transfer.h"
-#include "vk_check.h"
-#include "vk_test_env.h"
+#include "host/vk/buffer.h"
+#include "host/vk/transfer.h"
+#include "host/vk/vk_check.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {
@@ -63,7 +63,7 @@ TEST_F(VulkanBufferTest, RangesAndSizesAreChecked) {
   EXPECT_THROW(buffer.write(std::span<const std::byte>(big).first(8), 60), std::out_of_range);
   EXPECT_THROW(Buffer(context(), 0), std::invalid_argument);
   const VkDeviceSize tooBig = context().info().maxMemoryAllocationSize + 1;
-  EXPECT_THROW(Buffer(context(), tooBig), VulkanError);
+  EXPECT_THROW(Buffer(context(), tooBig), DeviceError) << "a limit, not a failed call";
 }
 
 TEST_F(VulkanBufferTest, MoveTransfersOwnership) {

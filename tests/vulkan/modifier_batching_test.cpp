@@ -11,15 +11,16 @@
 #include <utility>
 #include <vector>
 
-#include "batch.h"
-#include "batch_planner.h"
-#include "chunk_io.h"
-#include "error.h"
-#include "fap_table.h"
-#include "modifier.h"
-#include "synth.h"
-#include "vk_test_env.h"
-#include "vulkan_backend.h"
+#include "core_cpu/batch.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/modifier.h"
+#include "core_cpu/synth.h"
+#include "host/batch_planner.h"
+#include "host/chunk_buffers.h"
+#include "host/chunk_io.h"
+#include "host/vulkan_backend.h"
+#include "tests/vulkan/vk_test_env.h"
 
 namespace facemote::vk::test {
 namespace {
@@ -212,6 +213,19 @@ TEST_F(VulkanBackendErrorTest, AClipThatCouldLeaveFloatRangeIsRefusedBeforeAnyOu
   }
 }
 
+// `--device N` beyond the devices is the user's mistake (exit 2 in the CLI), not a device failure.
+TEST(VulkanBackendDeviceTest, ADeviceIndexOutOfRangeIsBadInput) {
+  VulkanOptions options;
+  options.context.deviceIndex = 1000;
+  try {
+    VulkanBackend backend(options);
+    ADD_FAILURE() << "--device 1000 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--device 1000 is out of range"), std::string::npos)
+        << e.what();
+  }
+}
+
 // The backstop behind it: an output the device left non-finite is refused as it is read back,
 // naming the frame and FAP, in both layouts, on one thread and on several (a long clip, the bad
 // frame in the second thread's half).
@@ -241,7 +255,8 @@ TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
   const VulkanBackend backend(context(), VulkanOptions{});
   const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
   EXPECT_EQ(backend.layout(), cpu ? DataLayout::kChannel : DataLayout::kInterleaved);
-  EXPECT_LE(backend.limits().bindingBytes, context().info().maxStorageBufferRange);
+  EXPECT_LE(planLimits(context().info(), VulkanOptions{}).bindingBytes,
+            context().info().maxStorageBufferRange);
 }
 
 }  // namespace
