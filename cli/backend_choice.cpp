@@ -98,8 +98,13 @@ std::vector<std::string> backendNames() {
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
   std::string known;
   for (const auto& [candidate, factory] : factories()) {
-    if (candidate == options.name) return factory(options);
-    known += (known.empty() ? "" : ", ") + candidate;
+    if (candidate != options.name) {
+      known += (known.empty() ? "" : ", ") + candidate;
+      continue;
+    }
+    std::unique_ptr<Backend> backend = factory(options);
+    if (options.masks == MaskPolicy::kKeep) return backend;
+    return std::make_unique<WidenedMasksBackend>(std::move(backend));
   }
   throw InputError("unknown backend '" + options.name + "'; expected one of: " + known);
 }
@@ -115,6 +120,11 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
   cmd.add_option_function<std::string>(
       "--layout", [&options](const std::string& name) { options.layout = parseLayout(name); },
       "Vulkan data layout: auto (default), channel or interleaved");
+  cmd.add_option_function<std::string>(
+      "--masks",
+      [&options](const std::string& text) { options.masks = parseMaskPolicy(text, "--masks"); },
+      "widen (default: mask in every frame the output changes, so every player shows the same) "
+      "or keep (the input's masks)");
 }
 
 vk::DataLayout parseLayout(const std::string& name) {

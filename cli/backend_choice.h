@@ -11,6 +11,7 @@
 
 #include "batch.h"
 #include "chunk_io.h"
+#include "core_cpu/mask_widening.h"
 
 namespace CLI {
 class App;
@@ -27,13 +28,16 @@ struct BackendOptions {
   bool validate = false;                           // validation layer; any message fails
   vk::DataLayout layout = vk::DataLayout::kAuto;   // `--layout` (vulkan)
   std::function<void(const std::string&)> notice;  // default: a line on stderr
+  // `--masks`: widen each output's masks (WidenedMasksBackend, docs/algorithm.md) or keep them.
+  MaskPolicy masks = MaskPolicy::kWiden;
 };
 
 // Names makeBackend accepts, in the order `--help` lists them.
 std::vector<std::string> backendNames();
-// The backend `options` name; throws InputError for an unknown name or a bad `--device`, and
-// VulkanError when "vulkan" was asked for and no device can be made. With `validate`, a run
-// throws (before handing over any further output) once the layer has reported anything.
+// The backend `options` name, wrapped in WidenedMasksBackend unless `masks` is kKeep; throws
+// InputError for an unknown name or a bad `--device`, and VulkanError when "vulkan" was asked for
+// and no device can be made. With `validate`, a run throws (before handing over any further output)
+// once the layer has reported anything.
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
 // What the model options name: `--tables DIR`, `--ranges FILE`, `--caricature K`.
 struct ModelOptions {
@@ -50,8 +54,8 @@ std::vector<std::string> modelFiles(const ModelOptions& options);
 // The model `options` name. Throws InputError for bad files, a caricature below 1, or a
 // caricature without ranges.
 Model modelFromOptions(const ModelOptions& options);
-// Adds --backend, --device, --validate and --layout to `cmd`, filling `options` (which must
-// outlive the parse); every command that runs jobs uses the same flags.
+// Adds --backend, --device, --validate, --layout and --masks to `cmd`, filling `options` (which
+// must outlive the parse); every command that runs jobs uses the same flags.
 void addBackendOptions(CLI::App& cmd, BackendOptions& options);
 // Parses `--layout` ("auto", "channel", "interleaved"); throws InputError otherwise.
 vk::DataLayout parseLayout(const std::string& name);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "backend_choice.h"
+#include "cli/output_options.h"
 #include "commands.h"
 #include "fap_io.h"
 #include "output_guard.h"
@@ -20,6 +21,8 @@ struct ApplyArgs {
   std::string preset;
   ModelOptions model;
   BackendOptions backend;
+  WriteDialect dialect = WriteDialect::kStandard;
+  std::optional<double> fps;  // --fps: resample first
 };
 
 // `text` parsed as the value of `option`, or `preset`'s value when the option is not given.
@@ -44,11 +47,14 @@ void runApply(const ApplyArgs& args) {
   checkOutputFile(args.output, inputs);
   std::unique_ptr<Backend> backend = makeBackend(args.backend);
   const Model model = modelFromOptions(args.model);
-  const std::vector<Clip> clips{readFap(args.input)};
+  const std::vector<Clip> clips{readClipAt(args.input, args.fps)};
   validateClip(clips[0], model, args.input);  // validateJobs would name it "clip 0"
+  checkDialect(clips[0], args.dialect, args.input);
   const std::vector<Job> jobs{{0, effort}};
-  backend->run(clips, jobs, model,
-               [&](size_t, const Clip& out) { writeOutput(args.output, formatFap(out)); });
+  FapFormatter formatter(args.dialect);
+  backend->run(clips, jobs, model, [&](size_t, const Clip& out) {
+    writeOutput(args.output, formatter.format(out, args.input));
+  });
 }
 
 }  // namespace
@@ -71,6 +77,8 @@ void addApplyCommand(CLI::App& app) {
   }
   addModelOptions(*cmd, args->model);
   addBackendOptions(*cmd, args->backend);
+  addDialectOption(*cmd, args->dialect);
+  addFpsOption(*cmd, args->fps);
   cmd->callback([args] { runApply(*args); });
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.h"
+#include "core_cpu/text_format.h"
 #include "device_info.h"
 #include "instance.h"
 #include "vk_check.h"
@@ -68,7 +69,7 @@ void runDevices(bool validate) {
   }
   if (validate) {
     const std::vector<std::string> messages = instance.validationLog()->messages();
-    std::printf("validation: %zu message(s)\n", messages.size());
+    std::printf("validation: %s\n", countText(messages.size(), "message").c_str());
     for (const std::string& m : messages) {
       std::printf("  %s\n", m.c_str());
     }

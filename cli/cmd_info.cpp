@@ -1,4 +1,5 @@
-// `facemote info FILE...`: timing, dialect and per-FAP ranges of FAP files.
+// `facemote info FILE|DIR...`: timing, dialect and per-FAP ranges of FAP files; a directory
+// stands for its .fap files, as in `sweep`.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -7,6 +8,7 @@
 #include "clip_summary.h"
 #include "commands.h"
 #include "fap_io.h"
+#include "sweep_plan.h"
 
 namespace facemote::cli {
 
@@ -14,10 +16,12 @@ void addInfoCommand(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
       "info", "Show frames, fps, dialect and the animated FAPs (unit, min, max) of FAP files");
-  cmd->add_option("files", *files, "FAP files")->required();
+  cmd->add_option("files", *files, "FAP files, or directories of .fap files (not recursive)")
+      ->required();
   cmd->callback([files] {
-    for (size_t i = 0; i < files->size(); ++i) {
-      const std::string& path = (*files)[i];
+    const std::vector<std::string> paths = expandClipArguments(*files);
+    for (size_t i = 0; i < paths.size(); ++i) {
+      const std::string& path = paths[i];
       // A bad file throws InputError: main prints it and exits 2 after the good ones shown.
       const std::string report = formatSummary(summarizeClip(readFap(path), path));
       std::printf("%s%s", i > 0 ? "\n" : "", report.c_str());

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "core_cpu/text_format.h"
 #include "fap_io.h"
 #include "output_guard.h"
 #include "ranges.h"
@@ -29,8 +30,9 @@ void runRanges(const RangesArgs& args) {
                                   [](const auto& r) { return r.has_value(); });
   // The summary stays out of the way of the ranges when they go to standard output.
   std::FILE* summary = args.output == kStandardOutput ? stderr : stdout;
-  std::fprintf(summary, "%s: ranges of %ld FAPs from %zu clips\n", args.output.c_str(),
-               static_cast<long>(faps), clips.size());
+  std::fprintf(summary, "%s: ranges of %s from %s\n", args.output.c_str(),
+               countText(static_cast<std::size_t>(faps), "FAP").c_str(),
+               countText(clips.size(), "clip").c_str());
 }
 
 }  // namespace

@@ -18,7 +18,10 @@
 #include "append_file.h"
 #include "atomic_batch.h"
 #include "backend_choice.h"
+#include "cli/output_options.h"
+#include "cli/parameter_options.h"
 #include "commands.h"
+#include "core_cpu/text_format.h"
 #include "directory.h"
 #include "error.h"
 #include "fap_io.h"
@@ -38,6 +41,8 @@ struct SweepArgs {
   std::vector<std::string> presets;
   ModelOptions model;
   BackendOptions backend;
+  WriteDialect dialect = WriteDialect::kStandard;
+  std::optional<double> fps;  // --fps: resample first
 };
 
 // Everything a sweep runs, decided and validated before anything is written.
@@ -49,22 +54,6 @@ struct SweepPlan {
   std::optional<ParameterNamer> namer;
   std::vector<Job> jobs;  // clip-major: job = clip * sets.size() + set
 };
-
-// The product of the lists given, then each preset; presets alone sweep just the presets.
-std::vector<Effort> parameterSets(const SweepArgs& args) {
-  SweepAxes axes;
-  bool anyList = false;
-  for (std::size_t p = 0; p < 4; ++p) {
-    axes[p] =
-        args.lists[p] ? parseValueList(*args.lists[p], kSweepOptions[p]) : std::vector<float>{0.0f};
-    anyList = anyList || args.lists[p].has_value();
-  }
-  std::vector<Effort> sets;
-  if (anyList || args.presets.empty()) sets = cartesianProduct(axes);
-  for (const std::string& name : args.presets)
-    appendDistinct(sets, presetByName(name), "--preset " + name);
-  return sets;
-}
 
 // DIR is new, or a directory without a manifest (one sweep per directory), without inputs in it
 // (so no output can replace an input) and without links where the clip directories go.
@@ -82,7 +71,7 @@ void checkOutputs(const SweepArgs& args, const SweepPlan& plan) {
 
 SweepPlan makePlan(const SweepArgs& args) {
   SweepPlan plan;
-  plan.sets = parameterSets(args);
+  plan.sets = parameterSets(args.lists, args.presets);
   plan.namer.emplace(plan.sets);
   plan.paths = expandClipArguments(args.clips);
   if (plan.paths.size() * plan.sets.size() > kMaxSweepJobs) {
@@ -90,7 +79,10 @@ SweepPlan makePlan(const SweepArgs& args) {
   }
   plan.clipDirs = clipDirectoryNames(plan.paths);
   checkOutputs(args, plan);
-  for (const std::string& path : plan.paths) plan.clips.push_back(readFap(path));
+  for (const std::string& path : plan.paths) {
+    plan.clips.push_back(readClipAt(path, args.fps));
+    checkDialect(plan.clips.back(), args.dialect, path);
+  }
   plan.jobs.reserve(plan.paths.size() * plan.sets.size());
   for (uint32_t c = 0; c < plan.paths.size(); ++c)
     for (const Effort& e : plan.sets) plan.jobs.push_back({c, e});
@@ -128,8 +120,9 @@ int affectedFapCount() {
 class OutputWriter {
  public:
   // Creates DIR, its clip directories and the manifest; throws IoError or InputError.
-  OutputWriter(const std::string& dir, const SweepPlan& plan)
+  OutputWriter(const std::string& dir, const SweepPlan& plan, WriteDialect dialect)
       : plan_(plan),
+        formatter_(dialect),
         root_(createDirectories(dir, plan)),
         manifest_(AppendFile::create(root_, "manifest.jsonl")),
         batch_(root_) {}
@@ -138,7 +131,7 @@ class OutputWriter {
     const std::size_t c = job / plan_.sets.size();
     const Effort& effort = plan_.sets[job % plan_.sets.size()];
     const std::string relative = plan_.clipDirs[c] + "/" + plan_.namer->name(effort) + ".fap";
-    const std::string text = formatFap(out);
+    const std::string text = formatter_.format(out, plan_.paths[c]);
     std::string line =
         manifestLine({job, plan_.paths[c], effort, relative, contentHash(text), out.frames});
     manifest_.reserve(line.size());  // the line will fit, however full the disk gets
@@ -189,6 +182,7 @@ class OutputWriter {
   static constexpr std::size_t kBatch = 256;
   const int kAffected = affectedFapCount();
   const SweepPlan& plan_;
+  FapFormatter formatter_;
   Directory root_;
   AppendFile manifest_;
   AtomicBatch batch_;
@@ -203,7 +197,7 @@ class OutputWriter {
                              std::size_t finished, std::size_t jobs) {
   throw std::runtime_error(
       "sweep stopped" + (diskFull ? ", the disk holding " + args.output + " is full" : "") + ": " +
-      std::to_string(finished) + " of " + std::to_string(jobs) + " jobs finished, listed in " +
+      std::to_string(finished) + " of " + countText(jobs, "job") + " finished, listed in " +
       (fs::path(args.output) / "manifest.jsonl").string() + ": " + reason);
 }
 
@@ -217,7 +211,7 @@ void runSweep(const SweepArgs& args) {
   validateJobs(plan.clips, plan.jobs, model);
   std::optional<OutputWriter> writer;
   try {
-    writer.emplace(args.output, plan);
+    writer.emplace(args.output, plan, args.dialect);
   } catch (const IoError& e) {
     if (!e.diskFull()) throw;
     throw std::runtime_error("the disk holding " + args.output + " is full: " + e.what());
@@ -241,8 +235,8 @@ void runSweep(const SweepArgs& args) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "sweep: %zu jobs, %.0f samples, %.3f s, %.3g samples/s, backend %s\n",
-               plan.jobs.size(), writer->samples(), seconds,
+  std::fprintf(stderr, "sweep: %s, %.0f samples, %.3f s, %.3g samples/s, backend %s\n",
+               countText(plan.jobs.size(), "job").c_str(), writer->samples(), seconds,
                seconds > 0 ? writer->samples() / seconds : 0.0, backend->name().c_str());
 }
 
@@ -256,21 +250,11 @@ void addSweepCommand(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", args->output, "Output directory (new, or without a manifest)")
       ->required();
-  const std::array<const char*, 4> help{"-1 Indirect .. +1 Direct", "-1 Light .. +1 Strong",
-                                        "-1 Sustained .. +1 Quick", "-1 Free .. +1 Bound"};
-  for (std::size_t p = 0; p < 4; ++p) {
-    cmd->add_option(std::string(kSweepOptions[p]), args->lists[p],
-                    std::string("Values a,b,c or start:stop:count; ") + help[p] + "; default 0");
-  }
-  cmd->add_option("--preset", args->presets,
-                  "Add a preset parameter set (repeatable, or a,b): neutral, indirect-sustained, "
-                  "direct-strong, free")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->delimiter(',');
+  addParameterListOptions(*cmd, args->lists, args->presets);
   addModelOptions(*cmd, args->model);
   addBackendOptions(*cmd, args->backend);
+  addDialectOption(*cmd, args->dialect);
+  addFpsOption(*cmd, args->fps);
   cmd->callback([args] { runSweep(*args); });
 }
 

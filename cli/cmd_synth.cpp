@@ -5,6 +5,7 @@
 #include <system_error>
 #include <vector>
 
+#include "cli/output_options.h"
 #include "commands.h"
 #include "error.h"
 #include "fap_io.h"
@@ -19,6 +20,7 @@ struct SynthArgs {
   int count = 8;
   uint64_t seed = 1;
   int frames = 250;
+  WriteDialect dialect = WriteDialect::kStandard;
 };
 
 // DIR/synth_000.fap, DIR/synth_001.fap, ...
@@ -41,8 +43,9 @@ void runSynth(const SynthArgs& args) {
   std::filesystem::create_directories(args.dir, ec);
   if (ec) throw InputError(args.dir, 0, "cannot create directory: " + ec.message());
   const std::vector<Clip> clips = synthesizeCorpus(args.count, args.seed, args.frames);
+  FapFormatter formatter(args.dialect);
   for (size_t i = 0; i < clips.size(); ++i) {
-    writeFap(clips[i], paths[i]);
+    writeFileAtomic(paths[i], formatter.format(clips[i], paths[i]));
     std::printf("%s  %s\n", paths[i].c_str(), clips[i].name.c_str());
   }
 }
@@ -62,6 +65,7 @@ void addSynthCommand(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "Frames per clip")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  addDialectOption(*cmd, args->dialect);
   cmd->callback([args] { runSynth(*args); });
 }
 

@@ -12,5 +12,10 @@ void addApplyCommand(CLI::App& app);
 void addRangesCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addPreviewCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
+void addConformCommand(CLI::App& app);
+
+// Ends `facemote compare` with exit 1 once its report is printed: the clips differ.
+struct ClipsDiffer {};
 
 }  // namespace facemote::cli

@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/suggest.h"
 #include "commands.h"
 #include "error.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{"facemote: apply the FacEMOTE Effort modifiers to MPEG-4 FAP animation streams"};
-  app.require_subcommand(1);
+namespace {
+
+void addCommands(CLI::App& app) {
   facemote::cli::addInfoCommand(app);
   facemote::cli::addSynthCommand(app);
   facemote::cli::addPlotCommand(app);
@@ -17,10 +18,32 @@ int main(int argc, char** argv) {
   facemote::cli::addRangesCommand(app);
   facemote::cli::addSweepCommand(app);
   facemote::cli::addPreviewCommand(app);
+  facemote::cli::addCompareCommand(app);
+  facemote::cli::addConformCommand(app);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"facemote: apply the FacEMOTE Effort modifiers to MPEG-4 FAP animation streams"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "facemote " FACEMOTE_VERSION " (commit " FACEMOTE_COMMIT ")");
+  addCommands(app);
+  if (argc > 1) {
+    if (const auto message = facemote::cli::unknownCommandMessage(app, argv[1])) {
+      std::fprintf(stderr, "facemote: %s\n", message->c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
+  } catch (const facemote::cli::ClipsDiffer&) {
+    return 1;  // compare's report is printed; the clips differ
   } catch (const CLI::Success& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError&) {
+    std::fprintf(stderr, "%s\n", facemote::cli::unknownArgumentsMessage(app).c_str());
+    return 2;
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;

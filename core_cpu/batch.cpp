@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "core_cpu/text_format.h"
 #include "error.h"
 
 namespace facemote {
@@ -14,7 +15,7 @@ void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const 
     const std::string what = "job " + std::to_string(j);
     if (jobs[j].clip >= clips.size()) {
       throw InputError(what + ": clip index " + std::to_string(jobs[j].clip) +
-                       ", but the batch has " + std::to_string(clips.size()) + " clips");
+                       ", but the batch has " + countText(clips.size(), "clip"));
     }
     validate(jobs[j].effort, what);
   }

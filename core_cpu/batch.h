@@ -33,7 +33,7 @@ class Backend {
 };
 
 // Throws InputError naming the first bad job ("job 3: clip index 7, but the batch has 2 clips";
-// "job 3: time = 2.000000 is outside [-1, 1]"), a clip validateClip refuses ("clip 1: fps ..."),
+// "job 3: time = 2 is outside [-1, 1]"), a clip validateClip refuses ("clip 1: fps ..."),
 // or a bad caricature factor.
 void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model);
 

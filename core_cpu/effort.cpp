@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core_cpu/text_format.h"
 #include "error.h"
 
 namespace facemote {
@@ -33,7 +34,7 @@ void validate(const Effort& e, const std::string& what) {
       {{"space", e.space}, {"weight", e.weight}, {"time", e.time}, {"flow", e.flow}}};
   for (auto [name, v] : fields) {
     if (!std::isfinite(v) || v < -1.0f || v > 1.0f) {
-      throw InputError(what + ": " + name + " = " + std::to_string(v) + " is outside [-1, 1]");
+      throw InputError(what + ": " + name + " = " + numberText(v) + " is outside [-1, 1]");
     }
   }
 }

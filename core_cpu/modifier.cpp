@@ -6,6 +6,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "core_cpu/text_format.h"
 #include "error.h"
 
 namespace facemote {
@@ -256,16 +257,6 @@ double modifiedBound(const Tables& tables, double x) {
   return (1 + tables.constants.freeAmplitude) * (slope * x + offset);
 }
 
-namespace {
-
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
-
-}  // namespace
-
 void validateClip(const Clip& clip, const Model& model, const std::string& source) {
   if (!acceptedFps(clip.fps)) throw InputError(source, 0, refusedFpsText(clip.fps));
   double largest = 0;
@@ -284,12 +275,13 @@ void validateClip(const Clip& clip, const Model& model, const std::string& sourc
   }
   const double bound = modifiedBound(model.tables, largest);
   if (bound > kMaxModifiedMagnitude) {
-    throw InputError(
-        source, 0,
-        "frame " + std::to_string(largestFrame) + ", " + std::string(fapInfo(largestFap).name) +
-            ": the value " + shortNumber(largest) + " could become " + shortNumber(bound) +
-            " under " + model.tables.source + ", beyond the " + shortNumber(kMaxModifiedMagnitude) +
-            " facemote computes in float (docs/algorithm.md, \"Bounds\")");
+    throw InputError(source, 0,
+                     "frame " + std::to_string(largestFrame) + ", " +
+                         std::string(fapInfo(largestFap).name) + ": the value " +
+                         numberText(largest, 3) + " could become " + numberText(bound, 3) +
+                         " under " + model.tables.source + ", beyond the " +
+                         numberText(kMaxModifiedMagnitude, 3) +
+                         " facemote computes in float (docs/algorithm.md, \"Bounds\")");
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core_cpu/text_format.h"
 #include "error.h"
 #include "fap_io.h"
 #include "json_file.h"
@@ -17,7 +18,7 @@ std::pair<double, double> parseRange(const json& value, const JsonPath& at) {
   if (!value.is_array() || value.size() != 2) at.fail("expected [lo, hi], found " + excerpt(value));
   const double lo = (at / "0").number(value[0]);
   const double hi = (at / "1").number(value[1]);
-  if (lo > hi) at.fail("lo " + std::to_string(lo) + " is above hi " + std::to_string(hi));
+  if (lo > hi) at.fail("lo " + numberText(lo) + " is above hi " + numberText(hi));
   return {lo, hi};
 }
 
@@ -87,7 +88,7 @@ std::optional<std::pair<double, double>> caricatureBounds(const Ranges& ranges, 
 
 void validateCaricature(double caricature) {
   if (!std::isfinite(caricature) || caricature < 1) {
-    throw InputError("caricature factor " + std::to_string(caricature) + " must be >= 1");
+    throw InputError("caricature factor " + numberText(caricature) + " must be >= 1");
   }
 }
 

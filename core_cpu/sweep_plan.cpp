@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "core_cpu/text_format.h"
 #include "error.h"
 
 namespace facemote {
@@ -77,6 +78,14 @@ float component(const Effort& e, std::size_t p) {
   return v[p];
 }
 
+// Why a directory gave no clips; a user who keeps clips in subfolders is told they are not read.
+std::string noFapFilesText(std::size_t subdirectories) {
+  if (subdirectories == 0) return "contains no .fap files";
+  return "contains no .fap files, only " +
+         countText(subdirectories, "subdirectory", "subdirectories") +
+         ": directories are not searched recursively; give the subdirectories themselves (DIR/*/)";
+}
+
 }  // namespace
 
 std::vector<float> parseValueList(std::string_view text, std::string_view option) {
@@ -94,7 +103,7 @@ std::vector<float> parseValueList(std::string_view text, std::string_view option
   std::set<float> seen;
   for (float v : values) {
     if (!seen.insert(v + 0.0f).second) {
-      throw InputError(std::string(option) + ": " + formatFixed(v, 6) + " appears twice in " +
+      throw InputError(std::string(option) + ": " + numberText(v) + " appears twice in " +
                        quoted(text) + "; each value is swept once");
     }
   }
@@ -129,6 +138,21 @@ void appendDistinct(std::vector<Effort>& sets, const Effort& effort, const std::
     throw InputError(what + " repeats a parameter set already in the sweep");
   }
   sets.push_back(effort);
+}
+
+std::vector<Effort> parameterSets(const std::array<std::optional<std::string>, 4>& lists,
+                                  const std::vector<std::string>& presets) {
+  SweepAxes axes;
+  bool anyList = false;
+  for (std::size_t p = 0; p < 4; ++p) {
+    axes[p] = lists[p] ? parseValueList(*lists[p], kSweepOptions[p]) : std::vector<float>{0.0f};
+    anyList = anyList || lists[p].has_value();
+  }
+  std::vector<Effort> sets;
+  if (anyList || presets.empty()) sets = cartesianProduct(axes);
+  for (const std::string& name : presets)
+    appendDistinct(sets, presetByName(name), "--preset " + name);
+  return sets;
 }
 
 ParameterNamer::ParameterNamer(std::span<const Effort> sets) {
@@ -172,12 +196,14 @@ std::vector<std::string> expandClipArguments(std::span<const std::string> argume
       continue;
     }
     std::vector<std::string> names;
+    std::size_t subdirectories = 0;
     for (const fs::directory_entry& entry : fs::directory_iterator(argument, ec)) {
       const fs::path name = entry.path().filename();
       if (name.extension() == ".fap" && entry.is_regular_file(ec)) names.push_back(name.string());
+      if (entry.is_directory(ec)) ++subdirectories;
     }
     if (ec) throw InputError(argument, 0, "cannot list the directory: " + ec.message());
-    if (names.empty()) throw InputError(argument, 0, "contains no .fap files");
+    if (names.empty()) throw InputError(argument, 0, noFapFilesText(subdirectories));
     std::sort(names.begin(), names.end());
     for (const std::string& name : names) files.push_back((fs::path(argument) / name).string());
   }

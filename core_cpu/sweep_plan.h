@@ -3,6 +3,7 @@
 // parameters, their cartesian product, the clips, and the names of the outputs (docs/sweep.md).
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -31,6 +32,12 @@ using SweepAxes = std::array<std::vector<float>, 4>;
 // Every combination, space varying slowest and flow fastest. Throws InputError when it would hold
 // more than kMaxSweepJobs sets.
 std::vector<Effort> cartesianProduct(const SweepAxes& axes);
+
+// The parameter lists as given (`--space LIST` ..., in Effort order; absent: not swept) and the
+// presets (`--preset NAME`): the product of the lists, then each preset; presets alone give just
+// the presets, nothing at all the one neutral set. Throws InputError for a bad list or a repeat.
+std::vector<Effort> parameterSets(const std::array<std::optional<std::string>, 4>& lists,
+                                  const std::vector<std::string>& presets);
 
 // Appends `effort` to `sets` unless it is already there, then throws InputError naming `what`
 // (two equal sets would write the same file twice).

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "core_cpu/text_format.h"
 #include "default_constants_json.h"
 #include "default_primary_json.h"
 #include "default_secondary_json.h"
@@ -80,7 +81,7 @@ PrimaryWeights parseWeights(const json& row, const JsonPath& at) {
     sum += w[i];
   }
   if (!row.empty() && std::abs(sum - 1.0) > kWeightSumTolerance) {
-    at.fail("weights sum to " + std::to_string(sum) + ", expected 1 (or no weights)");
+    at.fail("weights sum to " + numberText(sum, 9) + ", expected 1 (or no weights)");
   }
   return w;
 }

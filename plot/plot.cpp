@@ -7,8 +7,10 @@
 #include <optional>
 
 #include "cairo_output.h"
+#include "core_cpu/text_format.h"
 #include "error.h"
 #include "fap_io.h"
+#include "plot/envelope.h"
 
 namespace facemote {
 namespace {
@@ -106,26 +108,59 @@ void setColour(cairo_t* cr, int index) {
   cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 }
 
+// The band's fill: the first colour, light.
+void setBandColour(cairo_t* cr) {
+  const double* c = kColours[0];
+  cairo_set_source_rgba(cr, c[0], c[1], c[2], 0.28);
+}
+
+// One legend entry: a line swatch in colour `colour`, or the band's filled swatch.
+struct LegendEntry {
+  std::string label;
+  int colour;
+  bool band;
+};
+
+std::vector<LegendEntry> legendEntries(const std::vector<PlotSeries>& series, PlotStyle style) {
+  if (style == PlotStyle::kEnvelope) {
+    return {{"min-max of " + countText(series.size(), "clip"), 0, true}, {"mean", 0, false}};
+  }
+  std::vector<LegendEntry> entries;
+  for (size_t i = 0; i < series.size(); ++i)
+    entries.push_back({series[i].label, static_cast<int>(i), false});
+  return entries;
+}
+
+void drawSwatch(cairo_t* cr, const LegendEntry& entry, double x, double y, double swatch) {
+  if (entry.band) {
+    setBandColour(cr);
+    cairo_rectangle(cr, x, y - 6, swatch, 12);
+    cairo_fill(cr);
+    return;
+  }
+  setColour(cr, entry.colour);
+  cairo_set_line_width(cr, 2.5);
+  cairo_move_to(cr, x, y);
+  cairo_line_to(cr, x + swatch, y);
+  cairo_stroke(cr);
+}
+
 // Legend entries flow left to right and wrap; returns the number of rows. Draws when `draw`.
-int layoutLegend(cairo_t* cr, const std::vector<PlotSeries>& series, double top, bool draw) {
+int layoutLegend(cairo_t* cr, const std::vector<LegendEntry>& entries, double top, bool draw) {
   const double swatch = 24, pad = 8, spacing = 24;
   double x = kLeft;
   int row = 0;
-  for (size_t i = 0; i < series.size(); ++i) {
-    const double w = swatch + pad + textWidth(cr, series[i].label);
+  for (const LegendEntry& entry : entries) {
+    const double w = swatch + pad + textWidth(cr, entry.label);
     if (x > kLeft && x + w > kWidth - kRight) {
       x = kLeft;
       ++row;
     }
     if (draw) {
       const double y = top + row * kLegendRowHeight + kLegendRowHeight / 2;
-      setColour(cr, static_cast<int>(i));
-      cairo_set_line_width(cr, 2.5);
-      cairo_move_to(cr, x, y);
-      cairo_line_to(cr, x + swatch, y);
-      cairo_stroke(cr);
+      drawSwatch(cr, entry, x, y, swatch);
       cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      drawText(cr, series[i].label, x + swatch + pad, y, 0.0, 0.5);
+      drawText(cr, entry.label, x + swatch + pad, y, 0.0, 0.5);
     }
     x += w + spacing;
   }
@@ -134,11 +169,11 @@ int layoutLegend(cairo_t* cr, const std::vector<PlotSeries>& series, double top,
 
 // Legend rows need text measurement, so they are counted on a scratch surface before the page
 // size is fixed.
-int legendRows(const std::vector<PlotSeries>& series) {
+int legendRows(const std::vector<LegendEntry>& entries) {
   SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1), cairo_surface_destroy);
   CairoPtr cr(cairo_create(scratch.get()), cairo_destroy);
   setFont(cr.get(), kFontSize, false);
-  return layoutLegend(cr.get(), series, 0.0, false);
+  return layoutLegend(cr.get(), entries, 0.0, false);
 }
 
 // Horizontal grid and y tick labels; vertical grid at the time ticks, labelled on the last panel.
@@ -208,15 +243,54 @@ void drawCurve(cairo_t* cr, const Rect& r, const Range& x, const Range& y, const
   cairo_restore(cr);
 }
 
+// The band (min to max) and the mean line of every clip, bin by bin; a bin without values breaks
+// both.
+void drawEnvelope(cairo_t* cr, const Rect& r, const Range& x, const Range& y,
+                  const std::vector<PlotSeries>& series, int fap) {
+  std::vector<const Clip*> clips;
+  for (const PlotSeries& s : series) clips.push_back(s.clip);
+  const std::vector<EnvelopeBin> bins = envelopeBins(clips, fap, x.hi, 2 * kWidth);
+  const double width = x.hi / static_cast<double>(bins.size());
+  cairo_save(cr);
+  cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+  cairo_clip(cr);
+  setBandColour(cr);
+  for (const EnvelopeBin& b : bins) {
+    if (b.count == 0) continue;
+    const double x0 = mapX(r, x, b.start), x1 = mapX(r, x, b.start + width);
+    const double top = mapY(r, y, b.hi), bottom = mapY(r, y, b.lo);
+    cairo_rectangle(cr, x0, top - 0.5, x1 - x0, bottom - top + 1.0);  // a flat bin stays visible
+  }
+  cairo_fill(cr);
+  setColour(cr, 0);
+  cairo_set_line_width(cr, 1.5);
+  bool open = false;
+  for (const EnvelopeBin& b : bins) {
+    if (b.count == 0) {
+      open = false;
+      continue;
+    }
+    const double px = mapX(r, x, b.start + width / 2), py = mapY(r, y, b.mean);
+    open ? cairo_line_to(cr, px, py) : cairo_move_to(cr, px, py);
+    open = true;
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
 struct Page {
   double height;
   double panelsTop;
   int legendRows;
+  std::vector<LegendEntry> legend;
+  PlotStyle style;
 };
 
-Page pageFor(const std::vector<PlotSeries>& series, size_t panels) {
+Page pageFor(const std::vector<PlotSeries>& series, size_t panels, PlotStyle style) {
   Page p;
-  p.legendRows = legendRows(series);
+  p.style = style;
+  p.legend = legendEntries(series, style);
+  p.legendRows = legendRows(p.legend);
   p.panelsTop = kTitleHeight + p.legendRows * kLegendRowHeight + 12;
   p.height = p.panelsTop + panels * kPanelHeight + (panels - 1) * kPanelGap + kBottom;
   return p;
@@ -230,7 +304,7 @@ void render(cairo_t* cr, const Page& page, const std::vector<PlotSeries>& series
   cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
   drawText(cr, title, kWidth / 2, 12, 0.5, 0.0);
   setFont(cr, kFontSize, false);
-  layoutLegend(cr, series, kTitleHeight, true);
+  layoutLegend(cr, page.legend, kTitleHeight, true);
   const Range x = timeRange(series);
   for (size_t i = 0; i < faps.size(); ++i) {
     const Rect r{kLeft, page.panelsTop + i * (kPanelHeight + kPanelGap), kWidth - kLeft - kRight,
@@ -239,7 +313,8 @@ void render(cairo_t* cr, const Page& page, const std::vector<PlotSeries>& series
     const bool last = i + 1 == faps.size();
     drawAxes(cr, r, x, y, last);
     drawYLabel(cr, r, faps[i]);
-    for (size_t s = 0; s < series.size(); ++s) {
+    if (page.style == PlotStyle::kEnvelope) drawEnvelope(cr, r, x, y, series, faps[i]);
+    for (size_t s = 0; page.style == PlotStyle::kCurves && s < series.size(); ++s) {
       setColour(cr, static_cast<int>(s));
       drawCurve(cr, r, x, y, *series[s].clip, faps[i]);
     }
@@ -253,7 +328,7 @@ void render(cairo_t* cr, const Page& page, const std::vector<PlotSeries>& series
 }  // namespace
 
 void plotChannels(const std::vector<PlotSeries>& series, const std::vector<int>& faps,
-                  const std::string& outPath, const std::string& title) {
+                  const std::string& outPath, const std::string& title, PlotStyle style) {
   const PageFormat format = formatFor(outPath);
   if (series.empty()) throw InputError("plot: no clips to plot");
   if (faps.empty()) throw InputError("plot: no FAPs to plot");
@@ -263,7 +338,7 @@ void plotChannels(const std::vector<PlotSeries>& series, const std::vector<int>&
                        " cannot be plotted; choose low-level FAPs 3..68");
     }
   }
-  const Page page = pageFor(series, faps.size());
+  const Page page = pageFor(series, faps.size(), style);
   const int height = static_cast<int>(std::ceil(page.height));
   writeFileAtomic(outPath, renderPage(format, kWidth, height, outPath,
                                       [&](cairo_t* cr) { render(cr, page, series, faps, title); }));

@@ -5,20 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core_cpu/text_format.h"
 #include "error.h"
 #include "fap_motion.h"
 
 namespace facemote::preview {
-namespace {
-
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v == 0 ? 0.0 : v);  // no "-0"
-  return text;
-}
-
-}  // namespace
-
 std::string secondsText(double t) {
   char text[40];
   std::snprintf(text, sizeof text, "%.3f", t);
@@ -65,8 +56,8 @@ double lastFrameTime(const std::vector<PreviewRow>& rows) {
 }
 
 std::vector<std::string> effortLines(const Effort& e) {
-  return {"space " + shortNumber(e.space) + "  weight " + shortNumber(e.weight),
-          "time " + shortNumber(e.time) + "  flow " + shortNumber(e.flow)};
+  return {"space " + numberText(e.space) + "  weight " + numberText(e.weight),
+          "time " + numberText(e.time) + "  flow " + numberText(e.flow)};
 }
 
 std::vector<int> undrawnFaps(const std::vector<PreviewRow>& rows) {
@@ -94,11 +85,11 @@ std::string undrawnMessage(const std::vector<int>& faps) {
 
 std::vector<double> everyTimes(double every, double last) {
   if (!std::isfinite(every) || every <= 0) {
-    throw InputError("--every: expected seconds > 0, found " + shortNumber(every));
+    throw InputError("--every: expected seconds > 0, found " + numberText(every));
   }
   const double columns = std::floor(last / every + 1e-9) + 1;
   if (columns > kMaxColumns) {
-    throw InputError("--every " + shortNumber(every) + " gives " + shortNumber(columns) +
+    throw InputError("--every " + numberText(every) + " gives " + numberText(columns) +
                      " columns over " + secondsText(last) + "; at most 64: choose a longer step");
   }
   std::vector<double> times;

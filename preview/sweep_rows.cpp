@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "core_cpu/text_format.h"
 #include "effort.h"
 #include "error.h"
 #include "json_file.h"
@@ -130,9 +131,9 @@ std::vector<Entry> pickEntries(const std::string& manifest, const std::optional<
   std::vector<Entry> picked;
   for (std::size_t job : wanted) {
     if (!found.count(job)) {
-      throw InputError(manifest, 0,
-                       "lists no job " + std::to_string(job) + " (it lists " +
-                           std::to_string(listed) + " jobs)");
+      throw InputError(
+          manifest, 0,
+          "lists no job " + std::to_string(job) + " (it lists " + countText(listed, "job") + ")");
     }
     picked.push_back(found.at(job));
   }

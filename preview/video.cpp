@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cairo_output.h"
+#include "core_cpu/text_format.h"
 #include "error.h"
 
 namespace facemote::preview {
@@ -41,8 +42,8 @@ VideoLayout videoLayout(int inputs, int cell) {
     throw InputError("--size: a video needs an even cell size, found " + std::to_string(cell));
   const long long width = static_cast<long long>(inputs) * cell;
   if (inputs < 1 || width > kMaxWidth) {
-    throw InputError("preview: " + std::to_string(inputs) + " inputs of " + std::to_string(cell) +
-                     " px make a video " + std::to_string(width) +
+    throw InputError("preview: " + countText(static_cast<std::size_t>(inputs), "input") + " of " +
+                     std::to_string(cell) + " px make a video " + std::to_string(width) +
                      " px wide; at most 8192: use a smaller --size or fewer inputs");
   }
   return {cell, inputs, static_cast<int>(width),

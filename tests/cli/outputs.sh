@@ -61,7 +61,7 @@ expect_exit 2 "synth/synth_001.fap: is a FIFO" "$bin" synth -o synth --count 2
 cmp -s free.fap stdout.fap || fail "apply -o - differs from apply -o FILE"
 "$bin" ranges in.fap -o - >stdout.json 2>err || fail "ranges -o -"
 cmp -s r.json stdout.json || fail "ranges -o - differs from ranges -o FILE"
-grep -q "^-: ranges of [0-9]* FAPs from 1 clips$" err || fail "ranges -o - summary: $(cat err)"
+grep -q "^-: ranges of [0-9]* FAPs from 1 clip$" err || fail "ranges -o - summary: $(cat err)"
 expect_exit 2 "standard output is the input in.fap" sh -c "'$bin' apply in.fap -o - --backend cpu >>in.fap"
 unchanged "apply -o - onto the input"
 

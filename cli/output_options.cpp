@@ -1,0 +1,42 @@
+#include "cli/output_options.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <utility>
+
+#include "core_cpu/fap_io.h"
+#include "core_cpu/resample.h"
+
+namespace facemote::cli {
+
+std::string FapFormatter::format(const Clip& clip, const std::string& source) {
+  if (dialect_ == WriteDialect::kStandard) {
+    for (const Misreading& m : misreadings(clip)) {
+      if (std::exchange(said_[m.kind], true)) continue;
+      std::fprintf(stderr, "facemote: note: %s: %s; --dialect mpeg4 silences this\n",
+                   source.c_str(), m.text.c_str());
+    }
+  }
+  return formatFap(clipForDialect(clip, dialect_, source));
+}
+
+void addDialectOption(CLI::App& cmd, WriteDialect& dialect) {
+  cmd.add_option_function<std::string>(
+      "--dialect",
+      [&dialect](const std::string& text) { dialect = parseWriteDialect(text, "--dialect"); },
+      "FAP files for mpeg4 (the standard), xface (integer fps) or greta (no FAP 1/2, 25 fps); "
+      "default: mpeg4, saying on stderr what Xface or Greta would misread");
+}
+
+void addFpsOption(CLI::App& cmd, std::optional<double>& fps) {
+  cmd.add_option("--fps", fps,
+                 "Resample every input to this frame rate (1 to 1000) before modifying it; masks "
+                 "follow the frames they come from");
+}
+
+Clip readClipAt(const std::string& path, const std::optional<double>& fps) {
+  Clip clip = readFap(path);
+  return fps ? resampleClip(clip, *fps, path) : clip;
+}
+
+}  // namespace facemote::cli

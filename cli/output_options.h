@@ -1,0 +1,38 @@
+#pragma once
+// What the commands that write FAP files share: `--dialect mpeg4|xface|greta` and the formatter
+// they write through (it adapts each clip to the dialect and, without --dialect, says on stderr,
+// once a command, each thing a known player would misread: docs/fap-format.md, "Dialects
+// written"), and `--fps F` (apply, sweep: the inputs resampled before they are modified).
+#include <array>
+#include <optional>
+#include <string>
+
+#include "core_cpu/clip.h"
+#include "core_cpu/fap_dialect.h"
+
+namespace CLI {
+class App;
+}
+
+namespace facemote::cli {
+
+// Formats clips for one dialect; not thread-safe (one per command).
+class FapFormatter {
+ public:
+  explicit FapFormatter(WriteDialect dialect = WriteDialect::kStandard) : dialect_(dialect) {}
+  // formatFap of clipForDialect(clip); `source` names the clip's input in errors and warnings.
+  std::string format(const Clip& clip, const std::string& source);
+
+ private:
+  WriteDialect dialect_;
+  std::array<bool, 3> said_{};  // per Misreading::Kind
+};
+
+// Adds --dialect to `cmd`, filling `dialect` (which must outlive the parse).
+void addDialectOption(CLI::App& cmd, WriteDialect& dialect);
+// Adds --fps to `cmd`, filling `fps` (which must outlive the parse).
+void addFpsOption(CLI::App& cmd, std::optional<double>& fps);
+// readFap(path), resampled to `fps` when given (resampleClip).
+Clip readClipAt(const std::string& path, const std::optional<double>& fps);
+
+}  // namespace facemote::cli

@@ -1,0 +1,109 @@
+// Widened output masks (core_cpu/mask_widening.h): read back by an emulation of each player's rule
+// for masked-out values (MPEG-4 holds the last masked-in value, Xface shows 0), the default output
+// looks the same in both and shows the whole modified movement; `--masks keep` does not (the
+// artefact the widening removes), and neutral stays the exact identity.
+#include "core_cpu/mask_widening.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core_cpu/error.h"
+#include "modifier_test_support.h"
+
+namespace facemote {
+namespace {
+
+// What a holding player (MPEG-4) shows of `fap`, as written integers.
+std::vector<double> holdingReading(const Clip& clip, int fap) {
+  std::vector<double> shown(clip.frames);
+  double held = 0;
+  for (int f = 0; f < clip.frames; ++f) {
+    if (clip.masked(f, fap)) held = std::round(clip.value(f, fap));
+    shown[f] = held;
+  }
+  return shown;
+}
+
+// What a zero-when-masked-out player (Xface) shows.
+std::vector<double> zeroReading(const Clip& clip, int fap) {
+  std::vector<double> shown(clip.frames);
+  for (int f = 0; f < clip.frames; ++f)
+    shown[f] = clip.masked(f, fap) ? std::round(clip.value(f, fap)) : 0.0;
+  return shown;
+}
+
+std::vector<int> affectedFaps() {
+  std::vector<int> faps;
+  for (const FapInfo& info : fapTable())
+    if (info.affected) faps.push_back(info.number);
+  return faps;
+}
+
+Clip runOne(Backend& backend, const Clip& clip, const Effort& effort) {
+  Clip result;
+  const std::vector<Job> jobs{{0, effort}};
+  backend.run(std::span(&clip, 1), jobs, test::defaultModel(),
+              [&](std::size_t, const Clip& out) { result = out; });
+  return result;
+}
+
+const std::vector<Effort>& spreadingEfforts() {
+  static const std::vector<Effort> efforts{
+      presetByName("indirect-sustained"), presetByName("free"), {0, 0, -0.4f, -0.6f}};
+  return efforts;
+}
+
+TEST(MaskWidening, BothPlayersShowTheWholeModifiedMovement) {
+  WidenedMasksBackend widened(std::make_unique<CpuBackend>());
+  for (const Clip& input : test::realClipData()) {
+    for (const Effort& effort : spreadingEfforts()) {
+      const Clip out = runOne(widened, input, effort);
+      const Clip computed = modifyClip(maskEveryAffectedFrame(input), effort, test::defaultModel());
+      for (int fap : affectedFaps()) {
+        if (holdingReading(input, fap) != zeroReading(input, fap)) continue;  // input ambiguous
+        const std::vector<double> held = holdingReading(out, fap);
+        ASSERT_EQ(held, zeroReading(out, fap)) << input.name << ", " << fapInfo(fap).name;
+        for (int f = 0; f < input.frames; ++f) {
+          ASSERT_EQ(held[f], std::round(computed.value(f, fap)))
+              << input.name << ", " << fapInfo(fap).name << ", frame " << f;
+          if (input.masked(f, fap)) ASSERT_TRUE(out.masked(f, fap));
+        }
+      }
+    }
+  }
+}
+
+TEST(MaskWidening, KeepingTheMasksLeavesTheBlinkHeldOpenInAHoldingPlayer) {
+  const Clip& beg = test::realClipData()[1];
+  CpuBackend keep;
+  const Clip out = runOne(keep, beg, presetByName("indirect-sustained"));
+  const std::vector<double> held = holdingReading(out, test::kCloseTLEyelid);
+  EXPECT_NE(held, zeroReading(out, test::kCloseTLEyelid));
+  EXPECT_GT(held.back(), 100);  // the smoothed blink's last written value, kept to the end
+  WidenedMasksBackend widened(std::make_unique<CpuBackend>());
+  const Clip fixed = runOne(widened, beg, presetByName("indirect-sustained"));
+  EXPECT_EQ(holdingReading(fixed, test::kCloseTLEyelid).back(), 0);
+  int masked = 0;
+  for (int f = 0; f < beg.frames; ++f) masked += fixed.masked(f, test::kCloseTLEyelid);
+  EXPECT_LT(masked, beg.frames) << "the mask should return to the input's once the blink ends";
+}
+
+TEST(MaskWidening, NeutralAndUnchangedOutputsKeepTheInputExactly) {
+  WidenedMasksBackend widened(std::make_unique<CpuBackend>());
+  for (const Clip& input : test::realClipData()) {
+    const Clip out = runOne(widened, input, {});
+    EXPECT_EQ(out.mask, input.mask) << input.name;
+    EXPECT_EQ(out.values, input.values) << input.name;
+  }
+}
+
+TEST(MaskWidening, ThePolicyIsNamed) {
+  EXPECT_EQ(parseMaskPolicy("widen", "--masks"), MaskPolicy::kWiden);
+  EXPECT_EQ(parseMaskPolicy("keep", "--masks"), MaskPolicy::kKeep);
+  EXPECT_THROW(parseMaskPolicy("wide", "--masks"), InputError);
+}
+
+}  // namespace
+}  // namespace facemote
