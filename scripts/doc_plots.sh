@@ -9,11 +9,11 @@ clip=../shared/data/fap/xface/beg.fap
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p docs/img
-faps=open_jaw,raise_b_midlip,raise_l_i_eyebrow,squeeze_l_eyebrow,close_t_l_eyelid
+faps=open_jaw,raise_b_midlip,raise_l_i_eyebrow,squeeze_l_eyebrow,close_t_l_eyelid,yaw_l_eyeball
 for preset in neutral indirect-sustained direct-strong free; do
   "$bin" apply "$clip" -o "$tmp/beg-$preset.fap" --preset "$preset" --backend cpu
 done
 for preset in indirect-sustained direct-strong free; do
-  "$bin" plot "$tmp/beg-neutral.fap" "$tmp/beg-$preset.fap" --fap "$faps" \
+  "$bin" plot "$tmp/beg-neutral.fap" "$tmp/beg-$preset.fap" --fap "$faps" --label input --label "$preset" \
     --title "beg.fap: neutral (the input) and $preset" -o "docs/img/beg-$preset.png"
 done

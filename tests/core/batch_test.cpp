@@ -78,8 +78,12 @@ TEST(Batch, ClipAtARefusedRateIsRejectedBeforeAnyRuns) {
 // accepted clip is ever beyond the bound.
 TEST(Batch, AClipThatCouldLeaveFloatRangeIsRejectedBeforeAnyRuns) {
   const Model model = test::defaultModel();
-  EXPECT_DOUBLE_EQ(modifiedBound(model.tables, 1000), (1 + 0.3) * (1.35 * 1000));
-  const double limit = kMaxModifiedMagnitude / modifiedBound(model.tables, 1);
+  // (1 + A_free) (max A x + max |B|): the largest slope is Strong's 1.35, the largest offset
+  // Direct's 128 on the eyelid.
+  EXPECT_DOUBLE_EQ(modifiedBound(model.tables, 1000), (1 + 0.3) * (1.35 * 1000 + 128));
+  // The bound is affine in x: the largest value it accepts.
+  const double atZero = modifiedBound(model.tables, 0);
+  const double limit = (kMaxModifiedMagnitude - atZero) / (modifiedBound(model.tables, 1) - atZero);
   std::vector<Clip> clips{test::realClipData()[0], test::realClipData()[1]};
   const std::vector<Job> jobs{{0, {}}, {1, {1, 1, -1, -1}}};
   int calls = 0;

@@ -25,8 +25,10 @@ TEST(Tables, DefaultsHoldTheDocumentedValues) {
   const Tables t = defaultTables();
   EXPECT_EQ(t.a[0], (ElementRow{1.00, 1.00, 0.70, 1.35, 1.15, 1.00, 1.20, 0.75}));  // open_jaw
   EXPECT_EQ(t.a[5], (ElementRow{0.80, 1.25, 0.95, 1.10, 1.10, 1.00, 0.85, 0.90}));  // eyelid
+  // The one offset: Direct narrows the eyes at rest (docs/tables.md, "Space and gaze").
+  EXPECT_EQ(t.b[5], (ElementRow{0, 128, 0, 0, 0, 0, 0, 0}));  // eyelid
   for (int i = 0; i < kPrimaryCount; ++i) {
-    EXPECT_EQ(t.b[i], ElementRow{}) << i;
+    if (i != 5) EXPECT_EQ(t.b[i], ElementRow{}) << i;
     EXPECT_EQ(t.a[i][kQuick], 1.0) << i;  // Quick's lowering is eq. 3 itself
   }
   EXPECT_EQ(t.weights[40], (PrimaryWeights{0.4, 0, 0, 0, 0.4, 0, 0.2, 0}));  // lift_l_cheek
@@ -45,7 +47,9 @@ TEST(Tables, ChannelFunctionsMirrorAndBlend) {
   // lift_l_cheek at Strong: 1 + .4 (1.35 - 1) + .4 (1.20 - 1) + .2 (1.10 - 1); the blend of
   // deviations, summed in primary order, within a few ulps of the hand value.
   EXPECT_NEAR(channelSlopes(t, 41)[kStrong], 1.0 + 0.4 * 0.35 + 0.4 * 0.20 + 0.2 * 0.10, 1e-15);
-  EXPECT_EQ(channelSlopes(t, 23), (ElementRow{1, 1, 1, 1, 1, 1, 1, 1}));  // eyeball
+  EXPECT_EQ(channelSlopes(t, 23), t.a[6]);  // yaw_l_eyeball follows the inner brow
+  EXPECT_EQ(channelSlopes(t, 26), t.a[6]);  // pitch_r_eyeball: its left partner's row
+  EXPECT_EQ(channelSlopes(t, 27), (ElementRow{1, 1, 1, 1, 1, 1, 1, 1}));  // thrust: none
   EXPECT_EQ(channelOffsets(t, 41), ElementRow{});
 }
 
