@@ -64,7 +64,8 @@ std::string spansText(const FapDifference& d) {
 }  // namespace
 
 ClipDifference compareClipValues(const Clip& a, const Clip& b) {
-  ClipDifference d{a.frames, b.frames, a.fps, b.fps};
+  ClipDifference d;
+  std::tie(d.framesA, d.framesB, d.fpsA, d.fpsB) = std::tuple{a.frames, b.frames, a.fps, b.fps};
   const int frames = std::min(a.frames, b.frames);
   for (int f = 0; f < frames; ++f) d.fieldFrames += fieldsDiffer(a, b, f);
   for (int fap = 3; fap <= kFapCount; ++fap) {

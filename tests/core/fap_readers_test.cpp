@@ -40,7 +40,7 @@ PlayerView readAsXface(const std::string& text) {
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = words(line);
-  PlayerView view{static_cast<double>(static_cast<int>(std::atof(header.at(2).c_str())))};
+  PlayerView view{static_cast<double>(static_cast<int>(std::atof(header.at(2).c_str()))), {}};
   while (std::getline(in, line)) {
     const std::vector<std::string> mask = words(line);
     std::getline(in, line);
@@ -63,7 +63,7 @@ PlayerView readAsGreta(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);
-  PlayerView view{25};
+  PlayerView view{25, {}};
   while (std::getline(in, line)) {
     const std::vector<std::string> mask = words(line);
     std::getline(in, line);
@@ -83,7 +83,7 @@ PlayerView readAsGreta(const std::string& text) {
 
 // What facemote means by `clip`: its fps, and each masked-in low-level FAP's rounded value.
 PlayerView meant(const Clip& clip) {
-  PlayerView view{clip.fps};
+  PlayerView view{clip.fps, {}};
   for (int f = 0; f < clip.frames; ++f) {
     std::map<int, double> frame;
     for (int fap = 3; fap <= kFapCount; ++fap)
