@@ -11,6 +11,7 @@
 #include "host/vk/device_info.h"
 #include "host/vk/instance.h"
 #include "host/vk/vk_check.h"
+#include "core_cpu/text_format.h"
 
 namespace facemote::cli {
 namespace {
@@ -68,7 +69,7 @@ void runDevices(bool validate) {
   }
   if (validate) {
     const std::vector<std::string> messages = instance.validationLog()->messages();
-    std::printf("validation: %zu message(s)\n", messages.size());
+    std::printf("validation: %s\n", countText(messages.size(), "message").c_str());
     for (const std::string& m : messages) {
       std::printf("  %s\n", m.c_str());
     }

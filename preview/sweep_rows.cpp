@@ -11,6 +11,7 @@
 #include "core_cpu/error.h"
 #include "core_cpu/json_file.h"
 #include "core_cpu/sweep_plan.h"
+#include "core_cpu/text_format.h"
 
 namespace facemote::preview {
 namespace {
@@ -130,9 +131,9 @@ std::vector<Entry> pickEntries(const std::string& manifest, const std::optional<
   std::vector<Entry> picked;
   for (std::size_t job : wanted) {
     if (!found.count(job)) {
-      throw InputError(manifest, 0,
-                       "lists no job " + std::to_string(job) + " (it lists " +
-                           std::to_string(listed) + " jobs)");
+      throw InputError(
+          manifest, 0,
+          "lists no job " + std::to_string(job) + " (it lists " + countText(listed, "job") + ")");
     }
     picked.push_back(found.at(job));
   }

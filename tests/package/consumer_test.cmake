@@ -50,13 +50,14 @@ foreach(job 0 1)
   endif()
 endforeach()
 
-# The installed command, on the same jobs, writes the same bytes.
+# The installed command, on the same jobs, writes the same bytes (with --masks keep: the example
+# writes the backend's masks as they come, the command widens them by default).
 if(CLI)
   set(facemote "${PREFIX}/bin/facemote")
   run("${facemote}" apply "${WORK}/run/beg.fap" -o "${WORK}/run/cli-0.fap" --space -1 --time -1
-      --backend vulkan)
+      --backend vulkan --masks keep)
   run("${facemote}" apply "${WORK}/run/joy.fap" -o "${WORK}/run/cli-1.fap" --space 0.5 --weight 1
-      --backend vulkan)
+      --backend vulkan --masks keep)
   foreach(job 0 1)
     execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${WORK}/run/out-${job}.fap"
                             "${WORK}/run/cli-${job}.fap" RESULT_VARIABLE differ)
