@@ -9,11 +9,11 @@
 #include <string>
 
 #include "core_cpu/clip.h"
+#include "core_cpu/conformance.h"
 #include "core_cpu/effort.h"
 #include "core_cpu/fap_table.h"
 #include "core_cpu/modifier.h"
 #include "host/modifier_model.h"
-#include "core_cpu/conformance.h"
 
 namespace facemote::vk::test {
 
