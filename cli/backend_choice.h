@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core_cpu/batch.h"
-#include "host/vulkan_options.h"
 #include "core_cpu/mask_widening.h"
+#include "host/vulkan_options.h"
 
 namespace CLI {
 class App;

@@ -6,9 +6,9 @@
 
 #include "cli/backend_choice.h"
 #include "cli/commands.h"
+#include "cli/output_options.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/output_guard.h"
-#include "cli/output_options.h"
 
 namespace facemote::cli {
 namespace {

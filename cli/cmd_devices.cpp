@@ -8,10 +8,10 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "core_cpu/text_format.h"
 #include "host/vk/device_info.h"
 #include "host/vk/instance.h"
 #include "host/vk/vk_check.h"
-#include "core_cpu/text_format.h"
 
 namespace facemote::cli {
 namespace {

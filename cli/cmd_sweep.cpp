@@ -17,6 +17,8 @@
 
 #include "cli/backend_choice.h"
 #include "cli/commands.h"
+#include "cli/output_options.h"
+#include "cli/parameter_options.h"
 #include "cli/sweep_manifest.h"
 #include "core_cpu/append_file.h"
 #include "core_cpu/atomic_batch.h"
@@ -25,8 +27,6 @@
 #include "core_cpu/fap_io.h"
 #include "core_cpu/output_guard.h"
 #include "core_cpu/sweep_plan.h"
-#include "cli/output_options.h"
-#include "cli/parameter_options.h"
 #include "core_cpu/text_format.h"
 
 namespace facemote::cli {

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/output_options.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/output_guard.h"
 #include "core_cpu/synth.h"
-#include "cli/output_options.h"
 
 namespace facemote::cli {
 namespace {

@@ -4,8 +4,8 @@
 #include <exception>
 
 #include "cli/commands.h"
-#include "core_cpu/error.h"
 #include "cli/suggest.h"
+#include "core_cpu/error.h"
 
 namespace {
 

@@ -6,10 +6,10 @@
 
 #include "core_cpu/error.h"
 #include "core_cpu/json_file.h"
+#include "core_cpu/text_format.h"
 #include "data/tables/default_constants_json.h"
 #include "data/tables/default_primary_json.h"
 #include "data/tables/default_secondary_json.h"
-#include "core_cpu/text_format.h"
 
 namespace facemote {
 

@@ -8,8 +8,8 @@
 
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
-#include "plot/cairo_output.h"
 #include "core_cpu/text_format.h"
+#include "plot/cairo_output.h"
 #include "plot/envelope.h"
 
 namespace facemote {

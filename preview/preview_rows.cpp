@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "core_cpu/error.h"
-#include "preview/fap_motion.h"
 #include "core_cpu/text_format.h"
+#include "preview/fap_motion.h"
 
 namespace facemote::preview {
 std::string secondsText(double t) {

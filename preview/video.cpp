@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "core_cpu/error.h"
-#include "plot/cairo_output.h"
 #include "core_cpu/text_format.h"
+#include "plot/cairo_output.h"
 
 namespace facemote::preview {
 namespace {
