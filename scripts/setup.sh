@@ -8,6 +8,7 @@ packages=(
   glslang-tools glslang-dev libvulkan-volk-dev libglm-dev googletest libgtest-dev
   libcli11-dev nlohmann-json3-dev libcairo2-dev libxxhash-dev xxhash libbenchmark-dev jq
   python3 python3-numpy ffmpeg
+  slurm-wlm munge  # scripts/slurm_cluster.sh: a one-node Slurm for tests/cli/slurm.sh
   clang libclang-rt-14-dev clang-format  # scripts/fuzz.sh (libFuzzer), the format check
 )
 missing=()
