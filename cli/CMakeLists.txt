@@ -3,6 +3,3 @@ add_executable(facemote ${cli_sources})
 target_link_libraries(facemote PRIVATE facemote_core facemote_plot facemote_preview facemote_vulkan CLI11::CLI11)
 # The binary is build/facemote, as the README says.
 set_target_properties(facemote PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
-# XXH3-128 content hashes in facemote sweep's manifest (Debian libxxhash-dev).
-pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-target_link_libraries(facemote PRIVATE PkgConfig::XXHASH)

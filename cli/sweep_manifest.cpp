@@ -1,7 +1,5 @@
 #include "sweep_manifest.h"
 
-#include <xxhash.h>
-
 #include <charconv>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -18,18 +16,6 @@ double shortestDecimal(float value) {
 }
 
 }  // namespace
-
-std::string contentHash(std::string_view bytes) {
-  XXH128_canonical_t canonical;
-  XXH128_canonicalFromHash(&canonical, XXH3_128bits(bytes.data(), bytes.size()));
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string hash = "xxh3-128:";
-  for (unsigned char byte : canonical.digest) {
-    hash += kHex[byte >> 4];
-    hash += kHex[byte & 15];
-  }
-  return hash;
-}
 
 std::string manifestLine(const ManifestEntry& entry) {
   const nlohmann::ordered_json line{{"job", entry.job},

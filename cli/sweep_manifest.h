@@ -5,12 +5,12 @@
 #include <string>
 #include <string_view>
 
+#include "core_cpu/content_hash.h"
 #include "effort.h"
 
 namespace facemote::cli {
 
-// "xxh3-128:" and the 32 hex digits of XXH3-128 over `bytes`, as `xxhsum -H2` prints them.
-std::string contentHash(std::string_view bytes);
+using facemote::contentHash;  // core_cpu/content_hash.h
 
 // One finished job.
 struct ManifestEntry {

@@ -5,3 +5,6 @@ add_library(facemote_core STATIC ${core_sources})
 # folder itself stays on the path until every include is qualified (issue 9).
 target_include_directories(facemote_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}")
 target_link_libraries(facemote_core PUBLIC nlohmann_json::nlohmann_json facemote_default_tables)
+# XXH3-128 content hashes of outputs (Debian libxxhash-dev): manifests, resume, finish.
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+target_link_libraries(facemote_core PUBLIC PkgConfig::XXHASH)
