@@ -1,10 +1,13 @@
 #include "append_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+
+#include "error.h"
 
 namespace facemote {
 
@@ -16,6 +19,21 @@ AppendFile AppendFile::create(const Directory& dir, const std::string& name) {
     throw IoError(dir.pathOf(name), "cannot create", err);
   }
   return AppendFile(std::move(fd), dir.pathOf(name));
+}
+
+AppendFile AppendFile::openExisting(const Directory& dir, const std::string& name) {
+  UniqueFd fd(::openat(dir.fd(), name.c_str(), O_WRONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC));
+  if (fd.get() < 0) {
+    const int err = errno;
+    if (err == ELOOP) throw InputError(dir.pathOf(name), 0, "is a symbolic link");
+    throw IoError(dir.pathOf(name), "cannot open", err);
+  }
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) throw IoError(dir.pathOf(name), "cannot stat", errno);
+  if (!S_ISREG(st.st_mode)) throw InputError(dir.pathOf(name), 0, "is not a regular file");
+  AppendFile file(std::move(fd), dir.pathOf(name));
+  file.size_ = static_cast<std::uint64_t>(st.st_size);
+  return file;
 }
 
 AppendFile::~AppendFile() {

@@ -15,6 +15,10 @@ class AppendFile {
   // Creates `name` in `dir`, exclusively: never an existing file, never through a link. Throws
   // IoError (EEXIST when the name exists).
   static AppendFile create(const Directory& dir, const std::string& name);
+  // Opens the existing regular file `name` in `dir` (never through a link) to append after its
+  // content (a resumed run's manifest). Throws IoError, or InputError for a link or a file that
+  // is not regular.
+  static AppendFile openExisting(const Directory& dir, const std::string& name);
   // Releases what was reserved and not written.
   ~AppendFile();
   AppendFile(AppendFile&&) noexcept = default;
