@@ -181,6 +181,11 @@ std::vector<std::string> expandClipArguments(std::span<const std::string> argume
     std::sort(names.begin(), names.end());
     for (const std::string& name : names) files.push_back((fs::path(argument) / name).string());
   }
+  requireDistinctFiles(files);
+  return files;
+}
+
+void requireDistinctFiles(std::span<const std::string> files) {
   std::map<fs::path, std::string> seen;
   for (const std::string& file : files) {
     std::error_code ec;
@@ -188,22 +193,29 @@ std::vector<std::string> expandClipArguments(std::span<const std::string> argume
     const auto [it, fresh] = seen.emplace(ec ? fs::path(file) : key, file);
     if (!fresh) throw InputError(file, 0, "is the same file as " + it->second + "; give it once");
   }
-  return files;
+}
+
+bool isReservedName(std::string_view name) {
+  const std::string_view top = name.substr(0, name.find('/'));
+  return top == "manifest.jsonl" || top == "run.json" || top == "complete.json" ||
+         top == "skipped.txt" || (top.starts_with("manifest.") && top.ends_with(".jsonl"));
 }
 
 std::vector<std::string> clipDirectoryNames(std::span<const std::string> paths) {
   std::vector<std::string> stems;
+  for (const std::string& path : paths) stems.push_back(fs::path(path).stem().string());
+  return uniqueClipNames(stems);
+}
+
+std::vector<std::string> uniqueClipNames(std::vector<std::string> stems) {
   std::map<std::string, int> uses;
-  for (const std::string& path : paths) {
-    std::string stem = fs::path(path).stem().string();
-    if (stem.empty() || stem == "." || stem == ".." || stem == "manifest.jsonl") stem = "clip";
-    stems.push_back(stem);
+  for (std::string& stem : stems) {
+    if (stem.empty() || stem == "." || stem == ".." || isReservedName(stem)) stem = "clip";
     ++uses[stem];
   }
   std::set<std::string> taken;
   for (const auto& [stem, count] : uses)
     if (count == 1) taken.insert(stem);
-  taken.insert("manifest.jsonl");
   std::vector<std::string> names;
   for (const std::string& stem : stems) {
     if (uses[stem] == 1) {

@@ -54,9 +54,19 @@ class ParameterNamer {
 // directory without .fap files, or a file reached twice.
 std::vector<std::string> expandClipArguments(std::span<const std::string> arguments);
 
+// Throws InputError when two of `files` are one file (by their real paths): it would be swept
+// twice into one output directory.
+void requireDistinctFiles(std::span<const std::string> files);
+
 // One directory name per clip: its file stem, or "stem~N" (N = 1, 2, ...) for every clip that
 // shares a stem with another, skipping names already taken. Stems that are not usable names
-// ("", ".", "..", "manifest.jsonl") become "clip" and are disambiguated the same way.
+// ("", ".", "..", or one of the run's own files in DIR: isReservedName) become "clip" and are
+// disambiguated the same way.
 std::vector<std::string> clipDirectoryNames(std::span<const std::string> paths);
+// The same over the names wanted ("beg", or "actors/a/beg" for a nested corpus).
+std::vector<std::string> uniqueClipNames(std::vector<std::string> wanted);
+// Whether `name`'s first component is one of the files a run keeps in DIR (manifest.jsonl,
+// manifest.K-of-N.jsonl, run.json, complete.json, skipped.txt).
+bool isReservedName(std::string_view name);
 
 }  // namespace facemote
