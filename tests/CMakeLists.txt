@@ -5,7 +5,8 @@ include(GoogleTest)
 # which scripts/setup.sh gives python3-numpy, not whichever python3 comes first on PATH.
 set(FACEMOTE_PYTHON3 "/usr/bin/python3" CACHE FILEPATH "python3 with numpy, for the core tests")
 file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
-add_executable(facemote_core_tests ${core_tests} test_data.cpp)
+# cli/progress.cpp is the CLI's one piece with unit tests of its own (the CLI is no library).
+add_executable(facemote_core_tests ${core_tests} test_data.cpp "${PROJECT_SOURCE_DIR}/cli/progress.cpp")
 target_link_libraries(facemote_core_tests PRIVATE facemote_core facemote_plot GTest::gtest_main)
 target_compile_definitions(facemote_core_tests PRIVATE
   FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}" FACEMOTE_BINARY_DIR="${CMAKE_BINARY_DIR}"
