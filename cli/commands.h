@@ -12,5 +12,6 @@ void addApplyCommand(CLI::App& app);
 void addRangesCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addPreviewCommand(CLI::App& app);
+void addDatasetCommand(CLI::App& app);
 
 }  // namespace facemote::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   facemote::cli::addRangesCommand(app);
   facemote::cli::addSweepCommand(app);
   facemote::cli::addPreviewCommand(app);
+  facemote::cli::addDatasetCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -46,6 +46,11 @@ foreach(script ${cli_tests})
   get_filename_component(name "${script}" NAME_WE)
   add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
 endforeach()
+# Runs of dataset directories: kill-and-resume cycles, shards, a real Slurm (needs root: it
+# starts munged, slurmctld and slurmd through scripts/slurm_cluster.sh), progress, corpora.
+set_tests_properties(cli.resume PROPERTIES TIMEOUT 240)
+set_tests_properties(cli.shards cli.corpus cli.progress PROPERTIES TIMEOUT 120)
+set_tests_properties(cli.slurm PROPERTIES TIMEOUT 240 LABELS "root;slurm")
 if(FACEMOTE_SANITIZE AND TEST cli.plot)
   set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
 endif()

@@ -93,7 +93,7 @@ finished=$(sed -n 's/.*sweep stopped: \([0-9]*\) of 12 jobs.*/\1/p' "$tmp/err")
 ((finished > 2 && finished < 12)) || fail "lost device: $finished jobs finished"
 check_manifest "$out"
 listed=$(sed -n 's/.*"output":"\([^"]*\)".*/\1/p' "$out/manifest.jsonl" | sort)
-present=$(cd "$out" && find . -type f ! -name manifest.jsonl | sed 's|^\./||' | sort)
+present=$(cd "$out" && find . -type f ! -name manifest.jsonl ! -name run.json | sed 's|^\./||' | sort)
 [ "$present" = "$listed" ] || fail "DIR holds files the manifest does not list: $present"
 for file in $listed; do
   cmp -s "$out/$file" "$tmp/clean/$file" || fail "$file differs from the uninjected run's"

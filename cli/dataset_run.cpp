@@ -1,0 +1,159 @@
+#include "cli/dataset_run.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core_cpu/corpus.h"
+#include "core_cpu/dataset_dir.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/sweep_plan.h"
+
+namespace facemote::cli {
+
+namespace fs = std::filesystem;
+
+void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
+  cmd.add_flag("--resume", options.resume,
+               "Continue the run in DIR: keep its finished jobs (checked by hash), clean what a "
+               "kill left, run the rest");
+  cmd.add_option("--shard", options.shard,
+                 "Run part K of N (K/N, from 0), or auto: the Slurm array task or Kubernetes "
+                 "Indexed Job index");
+  cmd.add_option("--shards", options.shards, "The shard count, for --shard auto under Kubernetes");
+  cmd.add_option("--progress", options.progress, "auto (on a terminal), always or never")
+      ->default_str("auto");
+  cmd.add_flag("--recursive", options.recursive,
+               "Take .fap files at any depth below directories, keeping their relative paths");
+  cmd.add_flag(
+      "--skip-bad", options.skipBad,
+      "Leave out clips that cannot be read, listing them on stderr and in DIR/skipped.txt");
+}
+
+ClipInputs expandClips(std::span<const std::string> arguments, const std::string& output,
+                       const DatasetOptions& options) {
+  ClipInputs inputs;
+  if (!options.recursive) {
+    inputs.paths = expandClipArguments(arguments);
+    inputs.dirs = clipDirectoryNames(inputs.paths);
+    return inputs;
+  }
+  std::vector<std::string> wanted;
+  for (CorpusClip& clip : expandCorpus(arguments, output)) {
+    inputs.paths.push_back(std::move(clip.path));
+    wanted.push_back(std::move(clip.name));
+  }
+  inputs.dirs = uniqueClipNames(std::move(wanted));
+  return inputs;
+}
+
+void readClips(ClipInputs& inputs, const DatasetOptions& options,
+               const std::function<void(const Clip&, const std::string& path)>& check) {
+  ClipInputs kept;
+  for (std::size_t c = 0; c < inputs.paths.size(); ++c) {
+    try {
+      Clip clip = readFap(inputs.paths[c]);
+      check(clip, inputs.paths[c]);
+      kept.clips.push_back(std::move(clip));
+      kept.paths.push_back(std::move(inputs.paths[c]));
+      kept.dirs.push_back(std::move(inputs.dirs[c]));
+    } catch (const InputError& e) {
+      if (!options.skipBad) throw;
+      kept.skipped.emplace_back(e.what());
+    }
+  }
+  if (kept.clips.empty()) {
+    throw InputError("--skip-bad: every clip is bad (" + std::to_string(kept.skipped.size()) +
+                     "); the first: " + kept.skipped.front());
+  }
+  inputs = std::move(kept);
+}
+
+Shard shardOf(const DatasetOptions& options) {
+  if (!options.shard) {
+    if (options.shards) throw InputError("--shards goes with --shard auto");
+    return {};
+  }
+  return parseShard(*options.shard, options.shards,
+                    [](const char* name) -> const char* { return std::getenv(name); });
+}
+
+bool checkDirectoryState(const std::string& dir, const DatasetOptions& options, const Shard& shard,
+                         const RunIdentity& identity) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;  // new; checkOutputDirectory vets the path
+  const Directory root = Directory::open(dir);
+  const std::string manifest = manifestName(shard);
+  for (const std::string& own : {manifest, std::string(kRunFile)}) {
+    if (!options.resume && existsAt(root, own) && (own == manifest || shard.count == 1)) {
+      throw InputError(dir, 0,
+                       "already holds a sweep (" + own +
+                           "); add --resume to continue it, or give a new directory");
+    }
+  }
+  const std::optional<std::size_t> split = shardCountIn(root);
+  if (split.value_or(shard.count) != shard.count || (split && shard.count == 1) ||
+      (shard.count > 1 && existsAt(root, kManifestFile))) {
+    throw InputError(dir, 0,
+                     "holds a run split into " + std::to_string(split.value_or(1)) +
+                         " shards; this command runs " + std::to_string(shard.count));
+  }
+  if (const std::optional<RunIdentity> stored = readRunIdentity(root)) {
+    if (const std::string difference = identityDifference(*stored, identity); !difference.empty()) {
+      throw InputError(root.pathOf(kRunFile), 0,
+                       "records a different run than this command: " + difference +
+                           "; give a new directory, or the command that started it");
+    }
+  } else if (options.resume && existsAt(root, manifest)) {
+    throw InputError(root.pathOf(kRunFile), 0,
+                     "missing: cannot tell that the run in DIR is this command's; give a new "
+                     "directory");
+  }
+  if (existsAt(root, kCompleteFile)) {
+    if (options.resume) return true;
+    throw InputError(dir, 0,
+                     "already holds a complete sweep (complete.json); give a new directory");
+  }
+  return false;
+}
+
+PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, const Shard& shard,
+                       const RunIdentity& identity, const JobCatalog& catalog,
+                       std::span<const std::string> skipped) {
+  recordRunIdentity(root, identity);
+  if (!skipped.empty()) {
+    std::string text;
+    for (const std::string& reason : skipped) text += reason + "\n";
+    writeFileAt(root, kSkippedFile, text);
+  }
+  PreparedRun run;
+  run.manifest = manifestName(shard);
+  if (options.resume) run.resumed = resumeRun(root, run.manifest, catalog);
+  if (run.resumed.done.empty()) run.resumed.done.assign(catalog.jobs, false);
+  run.appender.emplace(existsAt(root, run.manifest) ? AppendFile::openExisting(root, run.manifest)
+                                                    : AppendFile::create(root, run.manifest));
+  for (std::size_t job = catalog.mine.begin; job < catalog.mine.end; ++job) {
+    if (!run.resumed.done[job]) run.toRun.push_back(job);
+  }
+  return run;
+}
+
+void reportPreparation(const std::string& label, const std::string& dir,
+                       std::span<const std::string> skipped, const PreparedRun& run, bool resumed) {
+  if (!skipped.empty()) {
+    std::fprintf(stderr, "%s: skipped %zu bad clip%s (listed in %s):\n", label.c_str(),
+                 skipped.size(), skipped.size() == 1 ? "" : "s",
+                 (fs::path(dir) / kSkippedFile).c_str());
+    for (const std::string& reason : skipped) std::fprintf(stderr, "  %s\n", reason.c_str());
+  }
+  if (resumed) {
+    std::fprintf(stderr,
+                 "%s: resuming: %zu jobs kept, %zu listed but missing or changed, %zu leftovers "
+                 "removed, %zu to run\n",
+                 label.c_str(), run.resumed.kept, run.resumed.redone, run.resumed.removed,
+                 run.toRun.size());
+  }
+}
+
+}  // namespace facemote::cli

@@ -1,0 +1,84 @@
+#pragma once
+// What every command that writes a dataset directory (sweep, augment) shares around its job
+// runner: --resume, --shard/--shards, --progress, --recursive and --skip-bad, the clips read as
+// they say, and the directory prepared for this invocation's part of the run (docs/sweep.md,
+// "Resume", "Shards", "Progress", "Corpora").
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/progress.h"
+#include "core_cpu/append_file.h"
+#include "core_cpu/clip.h"
+#include "core_cpu/directory.h"
+#include "core_cpu/resume.h"
+#include "core_cpu/run_identity.h"
+#include "core_cpu/shard.h"
+
+namespace facemote::cli {
+
+struct DatasetOptions {
+  bool resume = false;
+  std::optional<std::string> shard;   // "K/N" or "auto"
+  std::optional<std::size_t> shards;  // N, for --shard auto under Kubernetes
+  std::string progress = "auto";
+  bool recursive = false;
+  bool skipBad = false;
+};
+
+// Adds the five options to `cmd`, filling `options` (which must outlive the parse).
+void addDatasetOptions(CLI::App& cmd, DatasetOptions& options);
+
+// The clips of a run: the arguments expanded (recursively with --recursive), each with its
+// directory name in DIR, read and checked; with --skip-bad, a clip that fails to read or check
+// is left out and its reason kept.
+struct ClipInputs {
+  std::vector<std::string> paths;  // as given or found
+  std::vector<std::string> dirs;   // relative to DIR, named before any clip is left out
+  std::vector<Clip> clips;
+  std::vector<std::string> skipped;  // "FILE:LINE: reason", one per clip left out
+};
+
+// Expands the arguments and names the clips' directories (nothing is read yet). `output` is
+// not entered by --recursive.
+ClipInputs expandClips(std::span<const std::string> arguments, const std::string& output,
+                       const DatasetOptions& options);
+// Reads every clip and runs `check` on it; a failure is InputError (exit 2) unless --skip-bad
+// leaves that clip out. Throws InputError when no clip is left.
+void readClips(ClipInputs& inputs, const DatasetOptions& options,
+               const std::function<void(const Clip&, const std::string& path)>& check);
+
+// The shard the options name ({0, 1} without --shard). Throws InputError.
+Shard shardOf(const DatasetOptions& options);
+
+// Refuses, before anything is written, a directory whose state does not fit the options: a
+// manifest of this shard without --resume, a run of another split, a different run (run.json),
+// a finished run without --resume. A directory that does not exist yet fits. Returns true when
+// the run is complete and --resume was given: there is nothing to do.
+bool checkDirectoryState(const std::string& dir, const DatasetOptions& options, const Shard& shard,
+                         const RunIdentity& identity);
+
+// This invocation's part of the run, in a directory just created or checked.
+struct PreparedRun {
+  std::string manifest;                // the name this shard appends to
+  std::optional<AppendFile> appender;  // open on it
+  ResumeState resumed;                 // what was kept from before
+  std::vector<std::size_t> toRun;      // the job indices that run now, ascending
+};
+
+// Records run.json, resumes (--resume) and opens the manifest, and writes DIR/skipped.txt
+// when clips were left out.
+PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, const Shard& shard,
+                       const RunIdentity& identity, const JobCatalog& catalog,
+                       std::span<const std::string> skipped);
+
+// Says on stderr what --skip-bad left out and what --resume kept, when there is anything.
+void reportPreparation(const std::string& label, const std::string& dir,
+                       std::span<const std::string> skipped, const PreparedRun& run, bool resumed);
+
+}  // namespace facemote::cli

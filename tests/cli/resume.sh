@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# --resume: one sweep killed with SIGKILL at 24 random moments (the first while it starts, the
+# others while each resume checks, cleans and runs), resumed after each, ends bitwise the same
+# as an uninterrupted run (manifest line order aside); a resume with other options is refused
+# naming what differs; a resume of a complete run does nothing; without --resume a started
+# directory is refused.
+# Usage: resume.sh FACEMOTE_BINARY SHARED_DATA_DIR
+set -euo pipefail
+bin=$1
+data=$2
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash"
+source "$(dirname "${BASH_SOURCE[0]}")/dataset.bash"
+
+# Six clips x 7 x 6 x 5 sets = 1,260 jobs: five batches of 256, about a second on the CPU.
+sweep=("$bin" sweep "$data/xface" --space -1:1:7 --time -1:1:6 --flow -1:1:5 --backend cpu
+  --progress never)
+"${sweep[@]}" -o "$tmp/whole" 2>"$tmp/err" || fail "uninterrupted sweep: $(cat "$tmp/err")"
+[ -f "$tmp/whole/complete.json" ] || fail "an uninterrupted run is not marked complete"
+[ -f "$tmp/whole/run.json" ] || fail "no run.json"
+check_manifest "$tmp/whole"
+
+seed=${RESUME_SEED:-$RANDOM}
+RANDOM=$seed
+echo "resume.sh: kill delays seeded with $seed (RESUME_SEED=$seed to repeat)"
+out="$tmp/killed"
+kills=0 resumes=0
+for attempt in $(seq 24); do
+  [ -f "$out/complete.json" ] && break
+  args=(); [ "$attempt" -gt 1 ] && args=(--resume)
+  "${sweep[@]}" -o "$out" "${args[@]}" 2>>"$tmp/log" &
+  pid=$!
+  # Up to 0.6 s: a third of the kills within the first 60 ms, while a resume checks hashes.
+  if [ $((RANDOM % 3)) -eq 0 ]; then delay=$((RANDOM % 60)); else delay=$((RANDOM % 600)); fi
+  sleep "$(printf '0.%03d' "$delay")"
+  if kill -9 "$pid" 2>/dev/null; then kills=$((kills + 1)); fi
+  wait "$pid" 2>/dev/null || true
+  [ "$attempt" -gt 1 ] && resumes=$((resumes + 1))
+  # Between kills, the manifest lists only complete files with their hashes (a cut last line
+  # aside).
+  [ -f "$out/manifest.jsonl" ] && check_manifest "$out" tolerate-cut-tail
+done
+[ "$kills" -ge 20 ] || fail "only $kills of the runs were killed (they finished first); seed $seed"
+"${sweep[@]}" -o "$out" --resume 2>"$tmp/err" || fail "final resume: $(cat "$tmp/err"); seed $seed"
+grep -q "^sweep: resuming: [0-9]* jobs kept" "$tmp/err" || fail "resume line: $(cat "$tmp/err")"
+same_dataset "$tmp/whole" "$out" || fail "the resumed directory differs from the uninterrupted run; seed $seed"
+echo "resume.sh: $kills kills, $resumes resumes killed, then the final resume matched"
+
+# A complete run resumed: nothing runs, nothing changes.
+snapshot "$out" >"$tmp/before"
+"${sweep[@]}" -o "$out" --resume 2>"$tmp/err" || fail "resume of a complete run: $(cat "$tmp/err")"
+grep -q "is complete; nothing to do" "$tmp/err" || fail "complete resume: $(cat "$tmp/err")"
+snapshot "$out" | cmp -s - "$tmp/before" || fail "resuming a complete run changed it"
+
+# Started directories: refused without --resume; refused with other jobs or options, naming
+# what differs, before anything changes.
+"${sweep[@]}" -o "$tmp/part" 2>/dev/null &
+pid=$!
+sleep 0.2
+kill -9 "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+snapshot "$tmp/part" >"$tmp/before"
+expect_exit 2 "already holds" "${sweep[@]}" -o "$tmp/part"
+expect_exit 2 'run.json: records a different run than this command: sets' \
+  "${sweep[@]}" -o "$tmp/part" --resume --weight 0.5
+expect_exit 2 'clips: ' "$bin" sweep "$data/xface/beg.fap" -o "$tmp/part" --space -1:1:7 \
+  --time -1:1:6 --flow -1:1:5 --backend cpu --resume
+expect_exit 2 'backend: "cpu" there, "vulkan" now' "$bin" sweep "$data/xface" --space -1:1:7 \
+  --time -1:1:6 --flow -1:1:5 --backend vulkan --progress never -o "$tmp/part" --resume
+snapshot "$tmp/part" | cmp -s - "$tmp/before" || fail "a refused resume changed the directory"
+
+# A manifest edited by hand is refused with its file and line.
+sed -i '1s/"job":[0-9]*/"job":99999/' "$tmp/part/manifest.jsonl" 2>/dev/null || true
+if [ -s "$tmp/part/manifest.jsonl" ]; then
+  expect_exit 2 "manifest.jsonl:1: \"job\" must be an integer from 0 to 1259" \
+    "${sweep[@]}" -o "$tmp/part" --resume
+fi
+echo "resume.sh: ok"

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# A real Slurm: scripts/slurm_cluster.sh starts a one-node cluster on this machine (munge,
+# slurmctld, slurmd), `sbatch --array=0-3 --wait` runs `facemote sweep --shard auto` into one
+# directory, `dataset finish` completes it, and it equals a one-machine run bit for bit
+# (manifest order aside). Needs root and slurm-wlm + munge (scripts/setup.sh); a cluster that
+# does not start is a failure, with the daemons' logs.
+# Usage: slurm.sh FACEMOTE_BINARY SHARED_DATA_DIR
+set -euo pipefail
+bin=$(realpath "$1")
+data=$(realpath "$2")
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash"
+source "$(dirname "${BASH_SOURCE[0]}")/dataset.bash"
+cluster="$(dirname "${BASH_SOURCE[0]}")/../../scripts/slurm_cluster.sh"
+[ "$(id -u)" -eq 0 ] || fail "the Slurm test needs root (it runs slurmctld and slurmd)"
+
+export FACEMOTE_SLURM_DIR="$tmp/slurm" FACEMOTE_SLURM_PORT=$((20000 + $$ % 10000 * 2))
+trap 'bash "$cluster" stop >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
+eval "$(bash "$cluster" start)" || fail "the Slurm cluster did not start (see above)"
+
+sweep=(sweep "$data/xface" "$data/dialects/greta-69mask.fap" --space -1:1:5 --time -1:1:7
+  --backend cpu --progress never)
+"$bin" "${sweep[@]}" -o "$tmp/whole" 2>"$tmp/err" || fail "one-machine sweep: $(cat "$tmp/err")"
+
+cat >"$tmp/job.sh" <<JOB
+#!/usr/bin/env bash
+#SBATCH --job-name=facemote-sweep
+#SBATCH --ntasks=1
+exec "$bin" ${sweep[*]} -o "$tmp/sharded" --shard auto
+JOB
+timeout 120 sbatch --array=0-3 --wait --chdir "$tmp" -o "$tmp/task-%a.log" "$tmp/job.sh" \
+  >"$tmp/sbatch" 2>&1 || fail "sbatch: $(cat "$tmp/sbatch") $(cat "$tmp"/task-*.log 2>/dev/null)"
+for k in 0 1 2 3; do
+  grep -q "^sweep: shard $k of 4: " "$tmp/task-$k.log" || fail "task $k: $(cat "$tmp/task-$k.log")"
+done
+"$bin" dataset finish "$tmp/sharded" 2>"$tmp/err" || fail "finish: $(cat "$tmp/err")"
+same_dataset "$tmp/whole" "$tmp/sharded" || fail "the Slurm run differs from the one-machine run"
+bash "$cluster" stop || fail "the cluster did not stop"
+echo "slurm.sh: ok: $(cat "$tmp/sbatch")"
