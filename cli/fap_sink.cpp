@@ -1,0 +1,92 @@
+#include "cli/fap_sink.h"
+
+#include <filesystem>
+#include <utility>
+
+#include "cli/sweep_manifest.h"
+#include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/output_guard.h"
+
+namespace facemote::cli {
+namespace fs = std::filesystem;
+
+Directory createOutputDirectories(const std::string& dir, std::span<const std::string> clipDirs) {
+  try {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw IoError(dir, "cannot create the directory", ec.value());
+    Directory root = Directory::open(dir);
+    for (const std::string& sub : clipDirs) root.sub(sub, true);
+    return root;
+  } catch (const IoError& e) {
+    if (e.diskFull()) throw;
+    throw InputError(std::string("cannot create the output directories: ") + e.what());
+  }
+}
+
+void checkFapOutputs(const std::string& dir, std::span<const std::string> inputs,
+                     std::span<const std::string> clipDirs, const std::string& what) {
+  checkOutputDirectory(dir, inputs, clipDirs);
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(fs::path(dir) / "manifest.jsonl", ec))) {
+    throw InputError(
+        dir, 0,
+        "already holds " + what + " (manifest.jsonl); give a new or manifest-free directory");
+  }
+}
+
+FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name)
+    : plan_(plan),
+      name_(std::move(name)),
+      root_(createOutputDirectories(dir, plan.clipNames)),
+      manifest_(AppendFile::create(root_, "manifest.jsonl")),
+      batch_(root_) {}
+
+void FapManifestSink::write(std::size_t job, const Clip& out) {
+  const Job& spec = plan_.jobs[job];
+  const std::string relative = name_(job);
+  const std::string text = formatFap(out);
+  std::string line = manifestLine(
+      {job, plan_.paths[spec.clip], spec.effort, relative, contentHash(text), out.frames});
+  manifest_.reserve(line.size());  // the line will fit, however full the disk gets
+  batch_.add(relative, text);
+  waiting_.push_back({std::move(line), job});
+  if (waiting_.size() >= kBatch) flush();
+}
+
+void FapManifestSink::flush() {
+  const std::vector<Waiting> landing = std::exchange(waiting_, {});
+  try {
+    batch_.commit();
+  } catch (const std::exception& e) {
+    try {
+      list(std::span(landing).first(batch_.landed()));
+    } catch (const IoError& listing) {
+      throw listing.after(e);
+    }
+    throw;
+  }
+  list(landing);
+}
+
+std::string FapManifestSink::keptWhere() const {
+  return "listed in " + root_.pathOf("manifest.jsonl");
+}
+
+// Appends the lines of the outputs the batch just put in place, in one write; if that fails,
+// the manifest is as before and those outputs are removed.
+void FapManifestSink::list(std::span<const Waiting> entries) {
+  std::string lines;
+  for (const Waiting& entry : entries) lines += entry.line;
+  try {
+    manifest_.append(lines);
+  } catch (const IoError&) {
+    batch_.removeLanded();
+    throw;
+  }
+  for (const Waiting& entry : entries) samples_ += jobSamples(plan_, entry.job);
+  finished_ += entries.size();
+}
+
+}  // namespace facemote::cli

@@ -1,0 +1,70 @@
+#pragma once
+// The FAP output format of `sweep` and `augment`: one FAP file per job in DIR/<clip>/, and
+// DIR/manifest.jsonl listing each output that is complete on disk (docs/sweep.md).
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli/job_runner.h"
+#include "core_cpu/append_file.h"
+#include "core_cpu/atomic_batch.h"
+#include "core_cpu/directory.h"
+
+namespace facemote::cli {
+
+// Refuses, before anything is written, a DIR that holds a manifest (one run per directory), holds
+// any of `inputs`, or has a link where a clip's directory goes. Throws InputError.
+// `what` names the run in the refusal ("already holds a sweep").
+void checkFapOutputs(const std::string& dir, std::span<const std::string> inputs,
+                     std::span<const std::string> clipDirs, const std::string& what);
+
+// DIR (with its parents) and each of `subdirs` in it, made without following links below DIR.
+// Throws IoError for a full disk (exit 1, said so), InputError for any other failure.
+Directory createOutputDirectories(const std::string& dir, std::span<const std::string> subdirs);
+
+// A job's output file, relative to DIR ("beg/s+0.00_w+0.00_t+0.00_f+0.00.fap").
+using OutputNamer = std::function<std::string(std::size_t job)>;
+
+// Writes each output to a temporary as it comes, and every kBatch outputs makes them durable
+// together, puts them in place and lists them in the manifest (AtomicBatch: one flush a batch
+// instead of two a file; the demo's sweep 1.6x faster). The manifest lists exactly the outputs
+// in place: its lines for a batch go in with one write, into space reserved as each output was
+// written, and if that write fails anyway the batch's outputs are removed (docs/sweep.md,
+// "Faults").
+class FapManifestSink final : public OutputSink {
+ public:
+  // Creates DIR, a directory per plan.clipNames and the manifest; throws IoError or InputError.
+  // `plan` must outlive the sink.
+  FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name);
+
+  void write(std::size_t job, const Clip& out) override;
+  void complete() override { flush(); }
+  void keepFinished() override { flush(); }
+  std::size_t finished() const override { return finished_; }
+  double samples() const override { return samples_; }
+  std::string keptWhere() const override;
+
+ private:
+  struct Waiting {
+    std::string line;  // its manifest line
+    std::size_t job;
+  };
+  // Lands the outputs written since the last flush: durable, in place, listed. If the commit
+  // fails, those it put in place are listed and the others removed.
+  void flush();
+  void list(std::span<const Waiting> entries);
+
+  static constexpr std::size_t kBatch = 256;
+  const JobPlan& plan_;
+  OutputNamer name_;
+  Directory root_;
+  AppendFile manifest_;
+  AtomicBatch batch_;
+  std::vector<Waiting> waiting_;  // written to temporaries, not yet landed
+  std::size_t finished_ = 0;
+  double samples_ = 0;
+};
+
+}  // namespace facemote::cli
