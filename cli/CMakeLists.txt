@@ -6,3 +6,13 @@ set_target_properties(facemote PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINA
 # XXH3-128 content hashes in facemote sweep's manifest (Debian libxxhash-dev).
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_link_libraries(facemote PRIVATE PkgConfig::XXHASH)
+# The version and git commit that dataset.json and provenance.json record (cmake/build_commit.cmake),
+# checked at every build.
+set(build_commit_header "${CMAKE_BINARY_DIR}/generated/build_commit.h")
+add_custom_target(facemote_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_commit_header}
+          -DVERSION=${PROJECT_VERSION} -P "${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake"
+  BYPRODUCTS "${build_commit_header}"
+  VERBATIM)
+add_dependencies(facemote facemote_build_commit)
+target_include_directories(facemote PRIVATE "${CMAKE_BINARY_DIR}/generated")

@@ -8,6 +8,7 @@
 
 #include "error.h"
 #include "fault_injection.h"
+#include "instance.h"
 #include "vk_check.h"
 #include "vulkan_backend.h"
 
@@ -21,6 +22,7 @@ class ValidatedBackend final : public Backend {
  public:
   explicit ValidatedBackend(std::unique_ptr<vk::VulkanBackend> inner) : inner_(std::move(inner)) {}
   std::string name() const override { return inner_->name(); }
+  const vk::VulkanBackend& inner() const { return *inner_; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override {
     inner_->run(clips, jobs, model, [&](std::size_t job, const Clip& out) {
@@ -102,6 +104,17 @@ std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
     known += (known.empty() ? "" : ", ") + candidate;
   }
   throw InputError("unknown backend '" + options.name + "'; expected one of: " + known);
+}
+
+BackendFacts describeBackend(const Backend& backend) {
+  const auto* vulkan = dynamic_cast<const vk::VulkanBackend*>(&backend);
+  if (const auto* validated = dynamic_cast<const ValidatedBackend*>(&backend))
+    vulkan = &validated->inner();
+  if (vulkan == nullptr) return {backend.name(), "the scalar CPU reference", ""};
+  const vk::DeviceInfo& info = vulkan->context().info();
+  return {
+      backend.name(), info.name,
+      info.driverName + " " + info.driverInfo + ", Vulkan " + vk::versionString(info.apiVersion)};
 }
 
 void addBackendOptions(CLI::App& cmd, BackendOptions& options) {

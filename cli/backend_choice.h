@@ -35,6 +35,14 @@ std::vector<std::string> backendNames();
 // VulkanError when "vulkan" was asked for and no device can be made. With `validate`, a run
 // throws (before handing over any further output) once the layer has reported anything.
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
+// What a run's provenance says of its backend.
+struct BackendFacts {
+  std::string name;    // "cpu", "vulkan"
+  std::string device;  // "llvmpipe (LLVM 15.0.6, 256 bits)", "the scalar CPU reference"
+  std::string driver;  // "llvmpipe Mesa 22.3.6 (LLVM 15.0.6), Vulkan 1.3.230"; "" on the CPU
+};
+// The facts of a backend makeBackend made.
+BackendFacts describeBackend(const Backend& backend);
 // What the model options name: `--tables DIR`, `--ranges FILE`, `--caricature K`.
 struct ModelOptions {
   std::string tablesDir;             // the defaults if empty

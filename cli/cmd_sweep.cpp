@@ -1,7 +1,8 @@
 // `facemote sweep CLIPS... -o DIR [--space LIST] [--weight LIST] [--time LIST] [--flow LIST]
 //  [--preset NAME ...] [--tables DIR] [--ranges FILE] [--caricature K]
-//  [--backend auto|cpu|vulkan] [--device N] [--validate] [--layout auto|channel|interleaved]`:
-// every clip under every parameter set, in one batch run, one file per job plus a manifest.
+//  [--backend auto|cpu|vulkan] [--device N] [--validate] [--layout auto|channel|interleaved]
+//  [--format fap|npy]`: every clip under every parameter set, in one batch run through the job
+// runner: one file per job plus a manifest, or a NumPy dataset.
 // docs/sweep.md describes the names, the manifest and what happens on a failure.
 #include <array>
 #include <memory>
@@ -10,8 +11,8 @@
 #include <vector>
 
 #include "backend_choice.h"
-#include "cli/fap_sink.h"
 #include "cli/job_runner.h"
+#include "cli/output_format.h"
 #include "commands.h"
 #include "error.h"
 #include "fap_io.h"
@@ -25,6 +26,7 @@ struct SweepArgs {
   std::string output;
   std::array<std::optional<std::string>, 4> lists;  // Effort order
   std::vector<std::string> presets;
+  OutputFormat format = OutputFormat::kFap;
   ModelOptions model;
   BackendOptions backend;
 };
@@ -65,12 +67,22 @@ SweepPlan makePlan(const SweepArgs& args) {
   jobs.clipNames = clipDirectoryNames(jobs.paths);
   std::vector<std::string> inputs = jobs.paths;
   for (std::string& file : modelFiles(args.model)) inputs.push_back(std::move(file));
-  checkFapOutputs(args.output, inputs, jobs.clipNames, "a sweep");
+  checkFormatOutputs(args.format, args.output, inputs, jobs.clipNames, "a sweep");
   for (const std::string& path : jobs.paths) jobs.clips.push_back(readFap(path));
   jobs.jobs.reserve(jobs.paths.size() * plan.sets.size());
   for (uint32_t c = 0; c < jobs.paths.size(); ++c)
     for (const Effort& e : plan.sets) jobs.jobs.push_back({c, e});
   return plan;
+}
+
+// The sweep's options as dataset.json and provenance.json record them.
+nlohmann::ordered_json sweepDesign(const SweepArgs& args) {
+  nlohmann::ordered_json lists = nlohmann::ordered_json::object();
+  for (std::size_t p = 0; p < 4; ++p) {
+    lists[std::string(kSweepOptions[p].substr(2))] =
+        args.lists[p] ? nlohmann::ordered_json(*args.lists[p]) : nullptr;
+  }
+  return {{"kind", "grid"}, {"lists", lists}, {"presets", args.presets}};
 }
 
 void runSweep(const SweepArgs& args) {
@@ -81,12 +93,8 @@ void runSweep(const SweepArgs& args) {
     const Job& spec = plan.jobs.jobs[job];
     return plan.jobs.clipNames[spec.clip] + "/" + plan.namer->name(spec.effort) + ".fap";
   };
-  RunHooks hooks;
-  hooks.command = "sweep";
-  hooks.outputDir = args.output;
-  runJobs(
-      plan.jobs, *backend, model,
-      [&] { return std::make_unique<FapManifestSink>(args.output, plan.jobs, outputName); }, hooks);
+  runToFormat(plan.jobs, *backend, model, args.model, args.format, args.output, outputName, "sweep",
+              sweepDesign(args));
 }
 
 }  // namespace
@@ -95,15 +103,11 @@ void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Every clip under every parameter set, in one batch; one file per job + manifest");
-  cmd->add_option("clips", args->clips, "FAP files, or directories of .fap files (not recursive)")
-      ->required();
-  cmd->add_option("-o,--output", args->output, "Output directory (new, or without a manifest)")
-      ->required();
-  const std::array<const char*, 4> help{"-1 Indirect .. +1 Direct", "-1 Light .. +1 Strong",
-                                        "-1 Sustained .. +1 Quick", "-1 Free .. +1 Bound"};
+  addClipAndOutputOptions(*cmd, args->clips, args->output);
   for (std::size_t p = 0; p < 4; ++p) {
-    cmd->add_option(std::string(kSweepOptions[p]), args->lists[p],
-                    std::string("Values a,b,c or start:stop:count; ") + help[p] + "; default 0");
+    cmd->add_option(
+        std::string(kSweepOptions[p]), args->lists[p],
+        std::string("Values a,b,c or start:stop:count; ") + kEffortHelp[p] + "; default 0");
   }
   cmd->add_option("--preset", args->presets,
                   "Add a preset parameter set (repeatable, or a,b): neutral, indirect-sustained, "
@@ -112,6 +116,7 @@ void addSweepCommand(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->delimiter(',');
+  addFormatOption(*cmd, args->format);
   addModelOptions(*cmd, args->model);
   addBackendOptions(*cmd, args->backend);
   cmd->callback([args] { runSweep(*args); });

@@ -11,6 +11,7 @@ void addDevicesCommand(CLI::App& app);
 void addApplyCommand(CLI::App& app);
 void addRangesCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
+void addAugmentCommand(CLI::App& app);
 void addPreviewCommand(CLI::App& app);
 
 }  // namespace facemote::cli

@@ -11,6 +11,10 @@
 namespace facemote::cli {
 namespace fs = std::filesystem;
 
+namespace {
+constexpr const char* kProvenanceJson = "provenance.json";
+}  // namespace
+
 Directory createOutputDirectories(const std::string& dir, std::span<const std::string> clipDirs) {
   try {
     std::error_code ec;
@@ -28,6 +32,7 @@ Directory createOutputDirectories(const std::string& dir, std::span<const std::s
 void checkFapOutputs(const std::string& dir, std::span<const std::string> inputs,
                      std::span<const std::string> clipDirs, const std::string& what) {
   checkOutputDirectory(dir, inputs, clipDirs);
+  checkOutputFilesIn(dir, std::vector<std::string>{kProvenanceJson});
   std::error_code ec;
   if (fs::exists(fs::symlink_status(fs::path(dir) / "manifest.jsonl", ec))) {
     throw InputError(
@@ -36,19 +41,28 @@ void checkFapOutputs(const std::string& dir, std::span<const std::string> inputs
   }
 }
 
-FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name)
+FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name,
+                                 std::string backend, const nlohmann::ordered_json& description)
     : plan_(plan),
       name_(std::move(name)),
+      backend_(std::move(backend)),
       root_(createOutputDirectories(dir, plan.clipNames)),
       manifest_(AppendFile::create(root_, "manifest.jsonl")),
-      batch_(root_) {}
+      batch_(root_) {
+  nlohmann::ordered_json header{{"schema", "facemote-provenance"}, {"schema_version", 1}};
+  header.update(description);
+  header["jobs"] = plan.jobs.size();
+  batch_.add(kProvenanceJson,
+             header.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  batch_.commit();
+}
 
 void FapManifestSink::write(std::size_t job, const Clip& out) {
   const Job& spec = plan_.jobs[job];
   const std::string relative = name_(job);
   const std::string text = formatFap(out);
-  std::string line = manifestLine(
-      {job, plan_.paths[spec.clip], spec.effort, relative, contentHash(text), out.frames});
+  std::string line = manifestLine({job, plan_.paths[spec.clip], spec.effort, relative,
+                                   contentHash(text), out.frames, backend_});
   manifest_.reserve(line.size());  // the line will fit, however full the disk gets
   batch_.add(relative, text);
   waiting_.push_back({std::move(line), job});

@@ -3,6 +3,7 @@
 // DIR/manifest.jsonl listing each output that is complete on disk (docs/sweep.md).
 #include <cstddef>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -15,7 +16,8 @@
 namespace facemote::cli {
 
 // Refuses, before anything is written, a DIR that holds a manifest (one run per directory), holds
-// any of `inputs`, or has a link where a clip's directory goes. Throws InputError.
+// any of `inputs`, has a link where a clip's directory goes, or where provenance.json is not a
+// regular file. Throws InputError.
 // `what` names the run in the refusal ("already holds a sweep").
 void checkFapOutputs(const std::string& dir, std::span<const std::string> inputs,
                      std::span<const std::string> clipDirs, const std::string& what);
@@ -35,9 +37,11 @@ using OutputNamer = std::function<std::string(std::size_t job)>;
 // "Faults").
 class FapManifestSink final : public OutputSink {
  public:
-  // Creates DIR, a directory per plan.clipNames and the manifest; throws IoError or InputError.
-  // `plan` must outlive the sink.
-  FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name);
+  // Creates DIR, a directory per plan.clipNames, the manifest, and DIR/provenance.json holding
+  // `description` (what made the outputs); each manifest line names `backend`. Throws IoError or
+  // InputError. `plan` must outlive the sink.
+  FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name,
+                  std::string backend, const nlohmann::ordered_json& description);
 
   void write(std::size_t job, const Clip& out) override;
   void complete() override { flush(); }
@@ -59,6 +63,7 @@ class FapManifestSink final : public OutputSink {
   static constexpr std::size_t kBatch = 256;
   const JobPlan& plan_;
   OutputNamer name_;
+  std::string backend_;
   Directory root_;
   AppendFile manifest_;
   AtomicBatch batch_;

@@ -5,7 +5,7 @@
 //
 //   JobPlan plan = ...;                       // the command's own planning (names, sets, checks)
 //   runJobs(plan, *backend, model, [&] { return std::make_unique<FapManifestSink>(...); },
-//           hooks);                        // RunHooks: the command's name, DIR, selection, progress
+//           hooks);  // RunHooks: the command's name, DIR, a job selection, progress
 //
 // Steps, in order: validate the clips (named by path) and the jobs; make the sink (it creates the
 // outputs' directories; a full disk there is said so); run the selected jobs in one Backend::run,

@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/provenance.h"
 #include "commands.h"
 #include "error.h"
 
 int main(int argc, char** argv) {
+  facemote::cli::recordCommandLine(argc, argv);
   CLI::App app{"facemote: apply the FacEMOTE Effort modifiers to MPEG-4 FAP animation streams"};
   app.require_subcommand(1);
   facemote::cli::addInfoCommand(app);
@@ -16,6 +18,7 @@ int main(int argc, char** argv) {
   facemote::cli::addApplyCommand(app);
   facemote::cli::addRangesCommand(app);
   facemote::cli::addSweepCommand(app);
+  facemote::cli::addAugmentCommand(app);
   facemote::cli::addPreviewCommand(app);
   try {
     app.parse(argc, argv);

@@ -7,17 +7,12 @@
 #include <nlohmann/json.hpp>
 
 namespace facemote::cli {
-namespace {
-
-// The shortest decimal that reads back as `value` as a float ("0.1", not 0.10000000149...).
 double shortestDecimal(float value) {
   char text[32];
   const auto [end, ec] = std::to_chars(text, text + sizeof text - 1, value);
   *end = '\0';
   return std::strtod(text, nullptr);
 }
-
-}  // namespace
 
 std::string contentHash(std::string_view bytes) {
   XXH128_canonical_t canonical;
@@ -40,7 +35,8 @@ std::string manifestLine(const ManifestEntry& entry) {
                                     {"flow", shortestDecimal(entry.effort.flow)},
                                     {"output", entry.output},
                                     {"hash", entry.hash},
-                                    {"frames", entry.frames}};
+                                    {"frames", entry.frames},
+                                    {"backend", entry.backend}};
   // Invalid UTF-8 in a path is replaced rather than refused: the line must still be written.
   return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }

@@ -9,6 +9,10 @@
 
 namespace facemote::cli {
 
+// The shortest decimal that reads back as `value` as a float (0.1, not 0.10000000149...), as a
+// double for JSON.
+double shortestDecimal(float value);
+
 // "xxh3-128:" and the 32 hex digits of XXH3-128 over `bytes`, as `xxhsum -H2` prints them.
 std::string contentHash(std::string_view bytes);
 
@@ -20,6 +24,7 @@ struct ManifestEntry {
   std::string output;   // path relative to DIR
   std::string hash;     // contentHash of the written file
   int frames = 0;
+  std::string backend;  // the backend that computed it ("cpu", "vulkan"): hashes depend on it
 };
 
 // The entry's line: one JSON object and "\n".

@@ -33,6 +33,9 @@ Clip readFap(const std::string& path);
 // The portable dialect: one-token name, 68-entry masks, integer values rounded half away from
 // zero, one mask line and one value line per frame, LF, no comments.
 std::string formatFap(const Clip& clip);
+// A value as formatFap writes it: rounded half away from zero ("-0" never appears, so -0.4 gives
+// +0). Exact in float: every rounded float is a float. Throws std::invalid_argument if not finite.
+float fapFileValue(float value);
 // Writes formatFap(clip) to `path` atomically (temporary name in the same directory, then rename).
 void writeFap(const Clip& clip, const std::string& path);
 

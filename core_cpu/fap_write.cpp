@@ -43,7 +43,7 @@ void appendRounded(std::string& out, float value, int frame, int fap) {
     throw std::invalid_argument("formatFap: frame " + std::to_string(frame) + " FAP " +
                                 std::to_string(fap) + " is not finite");
   }
-  double rounded = std::round(static_cast<double>(value)) + 0.0;
+  const double rounded = fapFileValue(value);
   char buf[64];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, rounded, std::chars_format::fixed, 0);
   out.append(buf, end);
@@ -86,6 +86,11 @@ void appendFrame(std::string& out, const Clip& clip, int f) {
 }
 
 }  // namespace
+
+float fapFileValue(float value) {
+  if (!std::isfinite(value)) throw std::invalid_argument("fapFileValue: value is not finite");
+  return static_cast<float>(std::round(static_cast<double>(value)) + 0.0);
+}
 
 std::string formatFap(const Clip& clip) {
   requireWritable(clip);

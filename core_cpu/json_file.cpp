@@ -131,7 +131,7 @@ nlohmann::json parseJson(const std::string& text, const std::string& source) {
   return builder.take();
 }
 
-nlohmann::json readJsonFile(const std::string& path) {
+std::string readJsonText(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "no such file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
@@ -143,7 +143,11 @@ nlohmann::json readJsonFile(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) throw InputError(path, 0, "cannot read");
-  return parseJson(text.str(), path);
+  return text.str();
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  return parseJson(readJsonText(path), path);
 }
 
 std::string excerpt(const nlohmann::json& value) {

@@ -14,6 +14,8 @@ inline constexpr std::size_t kMaxJsonDepth = 32;
 // Reads and parses `path` (at most 1 MiB). Throws InputError naming the file when it is missing,
 // too large or not valid JSON.
 nlohmann::json readJsonFile(const std::string& path);
+// The bytes of `path` as readJsonFile reads them (at most 1 MiB), unparsed: for content hashes.
+std::string readJsonText(const std::string& path);
 // Parses `text`; `source` names it in errors. Refuses nesting deeper than kMaxJsonDepth and a key
 // given twice in one object, naming the path ("FILE: ranges: duplicate key \"open_jaw\"").
 nlohmann::json parseJson(const std::string& text, const std::string& source);

@@ -113,6 +113,17 @@ void checkOutputDirectory(const std::string& dir, std::span<const std::string> i
   }
 }
 
+void checkOutputFilesIn(const std::string& dir, std::span<const std::string> names) {
+  for (const std::string& name : names) {
+    const std::string path = (fs::path(dir) / name).string();
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) continue;  // absent: it is created
+    if (const std::string why = unreplaceableReason(st.st_mode); !why.empty()) {
+      throw InputError(path, 0, why);
+    }
+  }
+}
+
 std::string unusableDirectoryReason(unsigned mode) {
   if (S_ISDIR(mode)) return "";
   if (S_ISLNK(mode)) return "is a symbolic link; refusing to write through it";

@@ -29,6 +29,11 @@ void checkOutputFile(const std::string& path, std::span<const std::string> input
 void checkOutputDirectory(const std::string& dir, std::span<const std::string> inputs,
                           std::span<const std::string> subdirs);
 
+// Checks the files a command writes directly in an output directory (after
+// checkOutputDirectory): each of `names` in `dir` is absent or a regular file, never a link, a
+// directory or a special file. Throws InputError naming the path and why.
+void checkOutputFilesIn(const std::string& dir, std::span<const std::string> names);
+
 // Writes `content` to `path`: "-" is standard output; any other path gets writeFileAtomic.
 // Throws IoError on a failed write.
 void writeOutput(const std::string& path, std::string_view content);

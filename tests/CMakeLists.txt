@@ -45,6 +45,8 @@ foreach(script ${cli_tests})
   get_filename_component(name "${script}" NAME_WE)
   add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
 endforeach()
+# The dataset test checks .npy files with numpy through the docs' example loader.
+set_tests_properties(cli.dataset PROPERTIES ENVIRONMENT "FACEMOTE_PYTHON3=${FACEMOTE_PYTHON3}")
 if(FACEMOTE_SANITIZE AND TEST cli.plot)
   set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
 endif()

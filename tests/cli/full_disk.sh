@@ -39,7 +39,7 @@ check_stopped() {
   fi
   local listed present
   listed=$(cut -d' ' -f3 "$tmp/listed" | sort)
-  present=$(cd "$dir" && find . -type f ! -name manifest.jsonl | sed 's|^\./||' | sort)
+  present=$(cd "$dir" && find . -type f ! -name manifest.jsonl ! -name provenance.json | sed 's|^\./||' | sort)
   [ "$present" = "$listed" ] \
     || fail "$dir holds files the manifest does not list: $(comm -13 <(echo "$listed") <(echo "$present") | head -3)"
 }

@@ -36,7 +36,7 @@ grep -q "^sweep: 12 jobs, 65790 samples, .* samples/s, backend cpu$" "$tmp/err" 
   || fail "progress line: $(cat "$tmp/err")"
 check_manifest "$out"
 [ "$(grep -o '"job":[0-9]*' "$out/manifest.jsonl" | sort -u | wc -l)" -eq 12 ] || fail "job ids"
-grep -q '"clip":"'"$xface"'/joy.fap","space":1.0,"weight":0.0,"time":-1.0,"flow":0.0,"output":"joy/s+1.00_w+0.00_t-1.00_f+0.00.fap","hash":"xxh3-128:[0-9a-f]\{32\}","frames":108}' \
+grep -q '"clip":"'"$xface"'/joy.fap","space":1.0,"weight":0.0,"time":-1.0,"flow":0.0,"output":"joy/s+1.00_w+0.00_t-1.00_f+0.00.fap","hash":"xxh3-128:[0-9a-f]\{32\}","frames":108,"backend":"cpu"}' \
   "$out/manifest.jsonl" || fail "manifest line schema: $(head -1 "$out/manifest.jsonl")"
 
 # Neutral outputs are the input re-formatted, as apply --preset neutral writes it.
@@ -93,7 +93,7 @@ finished=$(sed -n 's/.*sweep stopped: \([0-9]*\) of 12 jobs.*/\1/p' "$tmp/err")
 ((finished > 2 && finished < 12)) || fail "lost device: $finished jobs finished"
 check_manifest "$out"
 listed=$(sed -n 's/.*"output":"\([^"]*\)".*/\1/p' "$out/manifest.jsonl" | sort)
-present=$(cd "$out" && find . -type f ! -name manifest.jsonl | sed 's|^\./||' | sort)
+present=$(cd "$out" && find . -type f ! -name manifest.jsonl ! -name provenance.json | sed 's|^\./||' | sort)
 [ "$present" = "$listed" ] || fail "DIR holds files the manifest does not list: $present"
 for file in $listed; do
   cmp -s "$out/$file" "$tmp/clean/$file" || fail "$file differs from the uninjected run's"

@@ -1,0 +1,54 @@
+#pragma once
+// What `sweep` and `augment` share besides the job runner: the clip and output arguments,
+// `--format fap|npy` (which output sink a run writes through, the checks of DIR for it), and
+// the provenance both formats record of the run (docs/datasets.md).
+#include <array>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "backend_choice.h"
+
+#include "cli/fap_sink.h"
+#include "cli/job_runner.h"
+
+namespace CLI {
+class App;
+}
+
+namespace facemote::cli {
+
+enum class OutputFormat { kFap, kNpy };
+
+// What each Effort parameter's poles mean, in Effort order, for the options' help.
+inline constexpr std::array<const char*, 4> kEffortHelp{
+    "-1 Indirect .. +1 Direct", "-1 Light .. +1 Strong", "-1 Sustained .. +1 Quick",
+    "-1 Free .. +1 Bound"};
+
+// Adds the positional CLIPS... and `-o DIR` (both required) to `cmd`.
+void addClipAndOutputOptions(CLI::App& cmd, std::vector<std::string>& clips, std::string& output);
+
+// Adds `--format fap|npy` (default fap) to `cmd`, filling `format`.
+void addFormatOption(CLI::App& cmd, OutputFormat& format);
+
+// The checks of DIR before anything is written (checkFapOutputs or checkNpyOutputs); `what`
+// names the run ("a sweep"). Throws InputError.
+void checkFormatOutputs(OutputFormat format, const std::string& dir,
+                        std::span<const std::string> inputs, std::span<const std::string> clipDirs,
+                        const std::string& what);
+
+// The sink of `format` for `plan` in `dir`: FAP files named by `name`, a manifest whose lines
+// say `backend`, and provenance.json; or a NumPy dataset. `description` (provenance(), the
+// command and its design) goes into provenance.json or dataset.json. `plan` must outlive it.
+SinkFactory formatSink(OutputFormat format, const std::string& dir, const JobPlan& plan,
+                       OutputNamer name, const std::string& backend,
+                       nlohmann::ordered_json description);
+
+// Runs `plan` through runJobs into `dir` in `format`, recording provenance(backend, model
+// options), `command` ("sweep") and its `design` in provenance.json or dataset.json.
+void runToFormat(const JobPlan& plan, Backend& backend, const Model& model,
+                 const ModelOptions& modelOptions, OutputFormat format, const std::string& dir,
+                 OutputNamer name, const std::string& command, nlohmann::ordered_json design);
+
+}  // namespace facemote::cli
