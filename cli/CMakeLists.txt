@@ -3,3 +3,13 @@ add_executable(facemote ${cli_sources})
 target_link_libraries(facemote PRIVATE facemote_core facemote_plot facemote_preview facemote_vulkan CLI11::CLI11)
 # The binary is build/facemote, as the README says.
 set_target_properties(facemote PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+# The version and git commit that dataset.json and provenance.json record (cmake/build_commit.cmake),
+# checked at every build.
+set(build_commit_header "${CMAKE_BINARY_DIR}/generated/build_commit.h")
+add_custom_target(facemote_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_commit_header}
+          -DVERSION=${PROJECT_VERSION} -P "${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake"
+  BYPRODUCTS "${build_commit_header}"
+  VERBATIM)
+add_dependencies(facemote facemote_build_commit)
+target_include_directories(facemote PRIVATE "${CMAKE_BINARY_DIR}/generated")

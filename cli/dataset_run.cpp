@@ -1,9 +1,11 @@
 #include "cli/dataset_run.h"
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include "core_cpu/content_hash.h"
 #include "core_cpu/corpus.h"
 #include "core_cpu/dataset_dir.h"
 #include "core_cpu/error.h"
@@ -70,6 +72,44 @@ void readClips(ClipInputs& inputs, const DatasetOptions& options,
   inputs = std::move(kept);
 }
 
+std::vector<std::string> takeClips(JobPlan& plan, ClipInputs& inputs) {
+  plan.paths = std::move(inputs.paths);
+  plan.clipNames = std::move(inputs.dirs);
+  plan.clips = std::move(inputs.clips);
+  return std::move(inputs.skipped);
+}
+
+RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const std::string& format,
+                        const nlohmann::ordered_json& design, const nlohmann::ordered_json& model,
+                        const std::string& backend) {
+  std::vector<std::string> contents;
+  for (const Clip& clip : plan.clips) contents.push_back(contentHash(formatFap(clip)));
+  ContentHasher jobs;
+  for (const Job& job : plan.jobs) {
+    const std::array<float, 4> effort{job.effort.space, job.effort.weight, job.effort.time,
+                                      job.effort.flow};
+    jobs.update({reinterpret_cast<const char*>(&job.clip), sizeof job.clip});
+    jobs.update({reinterpret_cast<const char*>(effort.data()), sizeof effort});
+  }
+  return RunIdentity{
+      {"command", command},        {"format", format},    {"jobs", plan.jobs.size()},
+      {"job_list", jobs.hash()},   {"clips", plan.paths}, {"clip_dirs", plan.clipNames},
+      {"clip_contents", contents}, {"design", design},    {"model", model},
+      {"backend", backend}};
+}
+
+JobRange shardJobs(const Shard& shard, const JobPlan& plan) {
+  std::vector<JobGroup> groups;
+  for (std::size_t job = 0; job < plan.jobs.size(); ++job) {
+    const auto samples = static_cast<std::uint64_t>(jobSamples(plan, job));
+    if (groups.empty() || job == 0 || plan.jobs[job].clip != plan.jobs[job - 1].clip) {
+      groups.push_back({0, samples});
+    }
+    ++groups.back().jobs;
+  }
+  return shardRange(shard, groups);
+}
+
 Shard shardOf(const DatasetOptions& options) {
   if (!options.shard) {
     if (options.shards) throw InputError("--shards goes with --shard auto");
@@ -80,7 +120,7 @@ Shard shardOf(const DatasetOptions& options) {
 }
 
 bool checkDirectoryState(const std::string& dir, const DatasetOptions& options, const Shard& shard,
-                         const RunIdentity& identity) {
+                         const RunIdentity& identity, const std::string& what) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return false;  // new; checkOutputDirectory vets the path
   const Directory root = Directory::open(dir);
@@ -88,7 +128,7 @@ bool checkDirectoryState(const std::string& dir, const DatasetOptions& options, 
   for (const std::string& own : {manifest, std::string(kRunFile)}) {
     if (!options.resume && existsAt(root, own) && (own == manifest || shard.count == 1)) {
       throw InputError(dir, 0,
-                       "already holds a sweep (" + own +
+                       "already holds " + what + " (" + own +
                            "); add --resume to continue it, or give a new directory");
     }
   }
@@ -121,6 +161,11 @@ bool checkDirectoryState(const std::string& dir, const DatasetOptions& options, 
 PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, const Shard& shard,
                        const RunIdentity& identity, const JobCatalog& catalog,
                        std::span<const std::string> skipped) {
+  if (options.resume && shard.count == 1) {
+    const std::vector<std::string> own{std::string(kRunFile), std::string(kCompleteFile),
+                                       std::string(kSkippedFile), "provenance.json"};
+    removeTemporariesOf(root, own);  // no other process writes them: the run is not sharded
+  }
   recordRunIdentity(root, identity);
   if (!skipped.empty()) {
     std::string text;
@@ -131,8 +176,6 @@ PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, con
   run.manifest = manifestName(shard);
   if (options.resume) run.resumed = resumeRun(root, run.manifest, catalog);
   if (run.resumed.done.empty()) run.resumed.done.assign(catalog.jobs, false);
-  run.appender.emplace(existsAt(root, run.manifest) ? AppendFile::openExisting(root, run.manifest)
-                                                    : AppendFile::create(root, run.manifest));
   for (std::size_t job = catalog.mine.begin; job < catalog.mine.end; ++job) {
     if (!run.resumed.done[job]) run.toRun.push_back(job);
   }

@@ -12,8 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/progress.h"
-#include "core_cpu/append_file.h"
+#include "cli/job_runner.h"
 #include "core_cpu/clip.h"
 #include "core_cpu/directory.h"
 #include "core_cpu/resume.h"
@@ -52,27 +51,40 @@ ClipInputs expandClips(std::span<const std::string> arguments, const std::string
 // leaves that clip out. Throws InputError when no clip is left.
 void readClips(ClipInputs& inputs, const DatasetOptions& options,
                const std::function<void(const Clip&, const std::string& path)>& check);
+// Moves the clips into `plan` (paths, clipNames, clips); returns the skipped clips' reasons.
+std::vector<std::string> takeClips(JobPlan& plan, ClipInputs& inputs);
+
+// What decides a run's outputs, for run.json: the command, the output format, the jobs (their
+// count and a hash of the whole list), the clips' paths, directories and contents, the design
+// as the command records it, the model's facts (provenance's "model") and the backend's name.
+RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const std::string& format,
+                        const nlohmann::ordered_json& design, const nlohmann::ordered_json& model,
+                        const std::string& backend);
+
+// This shard's jobs: a contiguous range balanced by samples (frames x affected FAPs), each run
+// of consecutive jobs on one clip a group.
+JobRange shardJobs(const Shard& shard, const JobPlan& plan);
 
 // The shard the options name ({0, 1} without --shard). Throws InputError.
 Shard shardOf(const DatasetOptions& options);
 
 // Refuses, before anything is written, a directory whose state does not fit the options: a
 // manifest of this shard without --resume, a run of another split, a different run (run.json),
-// a finished run without --resume. A directory that does not exist yet fits. Returns true when
-// the run is complete and --resume was given: there is nothing to do.
+// a finished run without --resume. A directory that does not exist yet fits. `what` names the
+// run in the refusal ("already holds a sweep"). Returns true when the run is complete and
+// --resume was given: there is nothing to do.
 bool checkDirectoryState(const std::string& dir, const DatasetOptions& options, const Shard& shard,
-                         const RunIdentity& identity);
+                         const RunIdentity& identity, const std::string& what);
 
 // This invocation's part of the run, in a directory just created or checked.
 struct PreparedRun {
-  std::string manifest;                // the name this shard appends to
-  std::optional<AppendFile> appender;  // open on it
-  ResumeState resumed;                 // what was kept from before
-  std::vector<std::size_t> toRun;      // the job indices that run now, ascending
+  std::string manifest;            // the name this shard appends to
+  ResumeState resumed;             // what was kept from before
+  std::vector<std::size_t> toRun;  // the job indices that run now, ascending
 };
 
-// Records run.json, resumes (--resume) and opens the manifest, and writes DIR/skipped.txt
-// when clips were left out.
+// Records run.json, resumes (--resume: for an unsharded run, the temporaries of the run's own
+// files go too), and writes DIR/skipped.txt when clips were left out.
 PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, const Shard& shard,
                        const RunIdentity& identity, const JobCatalog& catalog,
                        std::span<const std::string> skipped);

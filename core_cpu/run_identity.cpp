@@ -35,15 +35,20 @@ std::optional<RunIdentity> readRunIdentity(const Directory& dir) {
   return identity;
 }
 
-std::string identityDifference(const RunIdentity& stored, const RunIdentity& now) {
-  std::string differences;
+namespace {
+
+// Appends to `out` what differs between the objects `stored` and `now`, keys prefixed by
+// `prefix` ("design.lists.space"); nested objects are compared key by key.
+void addDifferences(const RunIdentity& stored, const RunIdentity& now, const std::string& prefix,
+                    std::string& out) {
   const auto add = [&](const std::string& key, const std::string& there, const std::string& here) {
-    differences +=
-        (differences.empty() ? "" : "; ") + key + ": " + there + " there, " + here + " now";
+    out += (out.empty() ? "" : "; ") + prefix + key + ": " + there + " there, " + here + " now";
   };
   for (const auto& [key, value] : now.items()) {
     if (!stored.contains(key)) {
       add(key, "absent", shown(value));
+    } else if (stored[key].is_object() && value.is_object()) {
+      addDifferences(stored[key], value, prefix + key + ".", out);
     } else if (stored[key] != value) {
       add(key, shown(stored[key]), shown(value));
     }
@@ -51,6 +56,13 @@ std::string identityDifference(const RunIdentity& stored, const RunIdentity& now
   for (const auto& [key, value] : stored.items()) {
     if (!now.contains(key)) add(key, shown(value), "absent");
   }
+}
+
+}  // namespace
+
+std::string identityDifference(const RunIdentity& stored, const RunIdentity& now) {
+  std::string differences;
+  addDifferences(stored, now, "", differences);
   return differences;
 }
 

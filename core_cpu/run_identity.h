@@ -23,8 +23,8 @@ inline constexpr std::size_t kMaxRunFile = 64u << 20;
 // a link, too large, not a JSON object, or lacks "jobs".
 std::optional<RunIdentity> readRunIdentity(const Directory& dir);
 
-// "" when the two are the same run; else what differs, field by field ("backend: \"vulkan\"
-// there, \"cpu\" now; clips: an array of 3 values there, an array of 2 values now").
+// "" when the two are the same run; else what differs, field by field, into nested objects
+// ("backend: \"vulkan\" there, \"cpu\" now; design.lists.time: \"-1:1:6\" there, null now").
 std::string identityDifference(const RunIdentity& stored, const RunIdentity& now);
 
 // Writes `identity` to DIR/run.json when there is none (atomically; shards starting together

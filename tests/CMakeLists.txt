@@ -46,6 +46,8 @@ foreach(script ${cli_tests})
   get_filename_component(name "${script}" NAME_WE)
   add_test(NAME cli.${name} COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
 endforeach()
+# The dataset test checks .npy files with numpy through the docs' example loader.
+set_tests_properties(cli.dataset PROPERTIES ENVIRONMENT "FACEMOTE_PYTHON3=${FACEMOTE_PYTHON3}")
 # Runs of dataset directories: kill-and-resume cycles, shards, a real Slurm (needs root: it
 # starts munged, slurmctld and slurmd through scripts/slurm_cluster.sh), progress, corpora.
 set_tests_properties(cli.resume PROPERTIES TIMEOUT 240)

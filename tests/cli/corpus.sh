@@ -46,7 +46,7 @@ cmp -s "$tmp/beg/beg/s+0.00_w+0.00_t+1.00_f+0.00.fap" \
 [ "$(wc -l <"$tmp/again/manifest.jsonl")" -eq 6 ] || fail "the earlier run's outputs were read"
 # Without --recursive, only the top level's clips.
 "$bin" sweep "$corpus" --backend cpu -o "$tmp/flat" 2>/dev/null || fail "flat sweep"
-[ "$(ls "$tmp/flat" | grep -v -e manifest -e run.json -e complete.json)" = top ] \
+[ "$(ls "$tmp/flat" | grep -v -e manifest -e run.json -e complete.json -e provenance.json)" = top ] \
   || fail "flat sweep: $(ls "$tmp/flat")"
 # Every clip bad: exit 2, nothing written.
 expect_exit 2 "every clip is bad" "$bin" sweep "$corpus/bad" --recursive --skip-bad --backend cpu \

@@ -14,7 +14,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/dataset.bash"
 # Six clips x 7 x 6 x 5 sets = 1,260 jobs: five batches of 256, about a second on the CPU.
 sweep=("$bin" sweep "$data/xface" --space -1:1:7 --time -1:1:6 --flow -1:1:5 --backend cpu
   --progress never)
-"${sweep[@]}" -o "$tmp/whole" 2>"$tmp/err" || fail "uninterrupted sweep: $(cat "$tmp/err")"
+# The runs write to the same path ($out): provenance.json records the command line, -o DIR too.
+out="$tmp/run/out"
+"${sweep[@]}" -o "$out" 2>"$tmp/err" || fail "uninterrupted sweep: $(cat "$tmp/err")"
+mv "$out" "$tmp/whole"
 [ -f "$tmp/whole/complete.json" ] || fail "an uninterrupted run is not marked complete"
 [ -f "$tmp/whole/run.json" ] || fail "no run.json"
 check_manifest "$tmp/whole"
@@ -22,7 +25,6 @@ check_manifest "$tmp/whole"
 seed=${RESUME_SEED:-$RANDOM}
 RANDOM=$seed
 echo "resume.sh: kill delays seeded with $seed (RESUME_SEED=$seed to repeat)"
-out="$tmp/killed"
 kills=0 resumes=0
 for attempt in $(seq 24); do
   [ -f "$out/complete.json" ] && break
@@ -60,7 +62,7 @@ kill -9 "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 snapshot "$tmp/part" >"$tmp/before"
 expect_exit 2 "already holds" "${sweep[@]}" -o "$tmp/part"
-expect_exit 2 'run.json: records a different run than this command: sets' \
+expect_exit 2 'run.json: records a different run than this command: job_list: .*design.lists.weight: null there, "0.5" now' \
   "${sweep[@]}" -o "$tmp/part" --resume --weight 0.5
 expect_exit 2 'clips: ' "$bin" sweep "$data/xface/beg.fap" -o "$tmp/part" --space -1:1:7 \
   --time -1:1:6 --flow -1:1:5 --backend cpu --resume

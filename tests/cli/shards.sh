@@ -13,10 +13,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/dataset.bash"
 # The six clips and a crafted one of other length (29.97 fps, 100+ frames) x 7 x 9 sets.
 clips=("$data/xface" "$data/dialects/decimal-values-2997fps.fap")
 sweep=("$bin" sweep "${clips[@]}" --space -1:1:7 --time -1:1:9 --backend cpu --progress never)
-"${sweep[@]}" -o "$tmp/whole" 2>"$tmp/err" || fail "one-machine sweep: $(cat "$tmp/err")"
-jobs=$(wc -l <"$tmp/whole/manifest.jsonl")
+# Every run writes to the same path ($out): provenance.json records the command line, -o too.
+out="$tmp/run/out"
+"${sweep[@]}" -o "$out" 2>"$tmp/err" || fail "one-machine sweep: $(cat "$tmp/err")"
+jobs=$(wc -l <"$out/manifest.jsonl")
+mv "$out" "$tmp/whole"
 
-out="$tmp/sharded"
 for k in 0 2; do "${sweep[@]}" -o "$out" --shard "$k/4" 2>"$tmp/err.$k" & done
 "${sweep[@]}" -o "$out" --shard 1/4 2>/dev/null &
 victim=$!
@@ -46,12 +48,14 @@ same_dataset "$tmp/whole" "$out" || fail "the sharded run differs from the one-m
 same_dataset "$tmp/whole" "$out" || fail "a second finish changed the directory"
 
 # Kubernetes: JOB_COMPLETION_INDEX with --shards.
+mv "$out" "$tmp/sharded"
 for k in 0 1 2; do
-  JOB_COMPLETION_INDEX=$k "${sweep[@]}" -o "$tmp/k8s" --shard auto --shards 3 2>/dev/null &
+  JOB_COMPLETION_INDEX=$k "${sweep[@]}" -o "$out" --shard auto --shards 3 2>/dev/null &
 done
 wait
-"$bin" dataset finish "$tmp/k8s" 2>/dev/null || fail "finish of the Indexed Job's run"
-same_dataset "$tmp/whole" "$tmp/k8s" || fail "the Indexed Job's run differs"
+"$bin" dataset finish "$out" 2>/dev/null || fail "finish of the Indexed Job's run"
+same_dataset "$tmp/whole" "$out" || fail "the Indexed Job's run differs"
+mv "$out" "$tmp/k8s"
 expect_exit 2 "needs --shards N" env JOB_COMPLETION_INDEX=0 "${sweep[@]}" -o "$tmp/x" --shard auto
 expect_exit 2 "neither SLURM_ARRAY_TASK_ID" env -u SLURM_ARRAY_TASK_ID "${sweep[@]}" -o "$tmp/x" \
   --shard auto
