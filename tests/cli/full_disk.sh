@@ -94,20 +94,20 @@ for size in $(((pages - 1) * 4))k $((pages * 4))k $(((pages + 1) * 4))k; do
   sweep_full "size=$size" vulkan 1620 "${small[@]}"
 done
 
-# Out of inodes (the root, DIR and 4 clip directories take 6, run.json the 7th): a clip's
-# directory, then run.json, then the manifest, cannot be created (exit 1, the disk full, no job
-# run, nothing left but directories and run.json); then the first output's temporary cannot (an
-# empty manifest: nothing finished).
-for inodes in 5 6 7; do
+# Out of inodes (the root, DIR and 4 clip directories take 6): a clip's directory, then
+# run.json, then the manifest, then provenance.json cannot be created (exit 1, the disk full, no
+# job run, nothing left but directories, run.json and the empty manifest); then the first
+# output's temporary cannot (an empty manifest: nothing finished).
+for inodes in 5 6 7 8; do
   mount_tmpfs "nr_inodes=$inodes,size=1m"
   expect_exit 1 "error: the disk holding $mnt/out is full: $mnt/out/.*: cannot create.*: No space left on device" \
     "$bin" sweep "${large[@]}" -o "$mnt/out" --backend cpu
-  [ -z "$(find "$mnt" -type f ! -name run.json)" ] \
+  [ -z "$(find "$mnt" -type f ! -name run.json ! \( -name manifest.jsonl -empty \))" ] \
     || fail "$inodes inodes: files left: $(find "$mnt" -type f)"
   umount "$mnt"
 done
-sweep_full "nr_inodes=8,size=1m" cpu 324 "${large[@]}"
-((listed == 0)) || fail "8 inodes: $listed listed"
+sweep_full "nr_inodes=9,size=1m" cpu 324 "${large[@]}"
+((listed == 0)) || fail "9 inodes: $listed listed"
 
 # The manifest's write itself fails (past a 64 KiB file size limit, where no reservation helps):
 # the first batch stays listed, the second batch's outputs are removed with their lines.
