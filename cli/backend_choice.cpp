@@ -8,6 +8,7 @@
 
 #include "core_cpu/error.h"
 #include "host/vk/context.h"
+#include "host/vk/instance.h"
 #include "host/vk/vk_check.h"
 #include "host/vulkan_backend.h"
 
@@ -21,6 +22,7 @@ class ValidatedBackend final : public Backend {
  public:
   explicit ValidatedBackend(std::unique_ptr<vk::VulkanBackend> inner) : inner_(std::move(inner)) {}
   std::string name() const override { return inner_->name(); }
+  const vk::VulkanBackend& inner() const { return *inner_; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override {
     inner_->run(clips, jobs, model, [&](std::size_t job, const Clip& out) {
@@ -107,6 +109,20 @@ std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
     return std::make_unique<WidenedMasksBackend>(std::move(backend));
   }
   throw InputError("unknown backend '" + options.name + "'; expected one of: " + known);
+}
+
+BackendFacts describeBackend(const Backend& backend) {
+  const Backend* inner = &backend;  // under the wrappers makeBackend may add
+  if (const auto* widened = dynamic_cast<const WidenedMasksBackend*>(inner))
+    inner = &widened->inner();
+  const auto* vulkan = dynamic_cast<const vk::VulkanBackend*>(inner);
+  if (const auto* validated = dynamic_cast<const ValidatedBackend*>(inner))
+    vulkan = &validated->inner();
+  if (vulkan == nullptr) return {backend.name(), "the scalar CPU reference", ""};
+  const vk::DeviceInfo& info = vulkan->context().info();
+  return {
+      backend.name(), info.name,
+      info.driverName + " " + info.driverInfo + ", Vulkan " + vk::versionString(info.apiVersion)};
 }
 
 void addBackendOptions(CLI::App& cmd, BackendOptions& options) {

@@ -11,11 +11,13 @@ void addDevicesCommand(CLI::App& app);
 void addApplyCommand(CLI::App& app);
 void addRangesCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
+void addAugmentCommand(CLI::App& app);
 void addPreviewCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
 void addConformCommand(CLI::App& app);
 
 // Ends `facemote compare` with exit 1 once its report is printed: the clips differ.
 struct ClipsDiffer {};
+void addDatasetCommand(CLI::App& app);
 
 }  // namespace facemote::cli

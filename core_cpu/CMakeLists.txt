@@ -12,6 +12,10 @@ if(FACEMOTE_UNQUALIFIED_INCLUDES)
   target_include_directories(facemote_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 endif()
 target_compile_features(facemote_core PUBLIC cxx_std_20)
+# XXH3-128 content hashes of outputs (Debian libxxhash-dev): manifests, resume, finish. An
+# installed consumer links the system's libxxhash by name.
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_link_libraries(facemote_core
   PUBLIC nlohmann_json::nlohmann_json
+         "$<BUILD_INTERFACE:PkgConfig::XXHASH>" "$<INSTALL_INTERFACE:xxhash>"
   PRIVATE $<BUILD_INTERFACE:facemote_default_tables> $<BUILD_INTERFACE:facemote_warnings>)

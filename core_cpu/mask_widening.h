@@ -33,6 +33,7 @@ class WidenedMasksBackend final : public Backend {
  public:
   explicit WidenedMasksBackend(std::unique_ptr<Backend> inner) : inner_(std::move(inner)) {}
   std::string name() const override { return inner_->name(); }
+  const Backend& inner() const { return *inner_; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
 

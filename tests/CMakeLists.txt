@@ -28,7 +28,8 @@ file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.
 if(NOT FACEMOTE_BUILD_PLOTS)
   list(FILTER core_tests EXCLUDE REGEX "/plot_test\\.cpp$")
 endif()
-add_executable(facemote_core_tests ${core_tests})
+# cli/progress.cpp is the CLI's one piece with unit tests of its own (the CLI is no library).
+add_executable(facemote_core_tests ${core_tests} "${PROJECT_SOURCE_DIR}/cli/progress.cpp")
 target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
                       facemote_default_tables GTest::gtest_main facemote_warnings
                       $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote::plot>)
@@ -91,6 +92,13 @@ if(FACEMOTE_BUILD_CLI)
              COMMAND bash "${script}" "$<TARGET_FILE:facemote>" "${FACEMOTE_SHARED_DATA}")
     set_tests_properties(cli.${name} PROPERTIES LABELS cli)
   endforeach()
+  # The dataset test checks .npy files with numpy through the docs' example loader.
+  set_tests_properties(cli.dataset PROPERTIES ENVIRONMENT "FACEMOTE_PYTHON3=${FACEMOTE_PYTHON3}")
+  # Runs of dataset directories: kill-and-resume cycles, shards, a real Slurm (needs root: it
+  # starts munged, slurmctld and slurmd through scripts/slurm_cluster.sh), progress, corpora.
+  set_tests_properties(cli.resume PROPERTIES TIMEOUT 240)
+  set_tests_properties(cli.shards cli.corpus cli.progress PROPERTIES TIMEOUT 120)
+  set_tests_properties(cli.slurm PROPERTIES TIMEOUT 240 LABELS "cli;root;slurm")
   if(FACEMOTE_SANITIZE)  # the commands that draw with cairo
     set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
   endif()

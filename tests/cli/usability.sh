@@ -16,7 +16,7 @@ expect() {  # expect DESCRIPTION STATUS PATTERN ARGS...: exit STATUS, stdout+std
   grep -Eq -- "$pattern" "$tmp/out" || fail "$what: output '$(cat "$tmp/out")' lacks '$pattern'"
 }
 
-expect "version" 0 '^facemote [0-9]+\.[0-9]+\.[0-9]+ \(commit [0-9a-f]{12}(-dirty)?\)$' --version
+expect "version" 0 '^facemote [0-9]+\.[0-9]+\.[0-9]+ \(commit [0-9a-f]{40}(-dirty)?\)$' --version
 expect "unknown command" 2 "unknown command 'swep'; did you mean 'sweep'\?" swep a.fap -o x
 expect "commands listed" 2 "^commands: .*apply.*sweep" swep
 expect "unrelated command" 2 "unknown command 'zzzzzzzz'$" zzzzzzzz
