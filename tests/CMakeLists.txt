@@ -100,7 +100,7 @@ if(FACEMOTE_BUILD_CLI)
   set_tests_properties(cli.shards cli.corpus cli.progress PROPERTIES TIMEOUT 120)
   set_tests_properties(cli.slurm PROPERTIES TIMEOUT 240 LABELS "cli;root;slurm")
   if(FACEMOTE_SANITIZE)  # the commands that draw with cairo
-    set_tests_properties(cli.plot cli.preview PROPERTIES ENVIRONMENT "${lsan_env}")
+    set_tests_properties(cli.plot cli.preview cli.usability PROPERTIES ENVIRONMENT "${lsan_env}")
   endif()
 endif()
 

@@ -68,7 +68,8 @@ snapshot "$out" | cmp -s - "$tmp/before" || fail "resuming a complete run change
 # what differs, before anything changes.
 "${sweep[@]}" -o "$tmp/part" 2>/dev/null &
 pid=$!
-sleep 0.2
+# Killed once its manifest exists (a slow build, ASan, may take seconds to get there).
+for _ in $(seq 600); do [ -s "$tmp/part/manifest.jsonl" ] && break; sleep 0.01; done
 kill -9 "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 snapshot "$tmp/part" >"$tmp/before"
