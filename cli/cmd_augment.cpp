@@ -14,6 +14,7 @@
 #include "cli/dataset_run.h"
 #include "cli/job_runner.h"
 #include "cli/output_format.h"
+#include "cli/parameter_options.h"
 #include "cli/sweep_manifest.h"
 #include "core_cpu/augment_plan.h"
 #include "core_cpu/design.h"

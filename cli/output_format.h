@@ -22,11 +22,6 @@ namespace facemote::cli {
 
 enum class OutputFormat { kFap, kNpy };
 
-// What each Effort parameter's poles mean, in Effort order, for the options' help.
-inline constexpr std::array<const char*, 4> kEffortHelp{
-    "-1 Indirect .. +1 Direct", "-1 Light .. +1 Strong", "-1 Sustained .. +1 Quick",
-    "-1 Free .. +1 Bound"};
-
 // Adds the positional CLIPS... and `-o DIR` (both required) to `cmd`.
 void addClipAndOutputOptions(CLI::App& cmd, std::vector<std::string>& clips, std::string& output);
 

@@ -13,6 +13,11 @@ class App;
 
 namespace facemote::cli {
 
+// What each Effort parameter's poles mean, in Effort order, for the options' help.
+inline constexpr std::array<const char*, 4> kEffortHelp{
+    "-1 Indirect .. +1 Direct", "-1 Light .. +1 Strong", "-1 Sustained .. +1 Quick",
+    "-1 Free .. +1 Bound"};
+
 // Adds the four list options and --preset to `cmd`, filling `lists` (Effort order) and `presets`
 // (which must outlive the parse).
 void addParameterListOptions(CLI::App& cmd, std::array<std::optional<std::string>, 4>& lists,
