@@ -66,7 +66,7 @@ std::string fapLine(const FapConformance& c) {
   return line + (c.violated() ? "  VIOLATION" : "");
 }
 
-std::string jsonReport(const ConformanceReport& report, const std::string& device,
+std::string jsonReport(const ConformanceReport& report, const BackendFacts& device,
                        std::size_t jobs) {
   nlohmann::json faps = nlohmann::json::array();
   for (const FapConformance& c : report.faps()) {
@@ -83,8 +83,10 @@ std::string jsonReport(const ConformanceReport& report, const std::string& devic
                     {"differ_more", c.differMore},
                     {"violated", c.violated()}});
   }
-  const nlohmann::json doc{{"version", 1},
-                           {"device", device},
+  const nlohmann::json doc{{"version", 2},
+                           {"backend", device.name},
+                           {"device", device.device},
+                           {"driver", device.driver},
                            {"jobs", jobs},
                            {"violated", report.violated()},
                            {"faps", faps}};
@@ -123,13 +125,14 @@ void runConform(ConformArgs args) {
       report.add(j, clips[jobs[j].clip], jobs[j].effort, model, ref, out);
     });
   });
+  const BackendFacts facts = describeBackend(*device);
   for (const FapConformance& c : report.faps()) std::printf("%s\n", fapLine(c).c_str());
-  std::printf("conform: %s (%s x %s) on %s: %s\n", countText(jobs.size(), "job").c_str(),
+  std::printf("conform: %s (%s x %s) on %s (%s): %s\n", countText(jobs.size(), "job").c_str(),
               countText(clips.size(), "clip").c_str(), countText(sets.size(), "set").c_str(),
-              device->name().c_str(),
+              facts.name.c_str(), facts.device.c_str(),
               report.violated() ? "VIOLATIONS (see above)" : "every FAP within tolerance");
   std::fflush(stdout);
-  if (!args.json.empty()) writeOutput(args.json, jsonReport(report, device->name(), jobs.size()));
+  if (!args.json.empty()) writeOutput(args.json, jsonReport(report, facts, jobs.size()));
   if (report.violated())
     throw std::runtime_error("conform: the device disagrees with the reference");
 }

@@ -40,7 +40,7 @@ ClipInputs expandClips(std::span<const std::string> arguments, const std::string
                        const DatasetOptions& options) {
   ClipInputs inputs;
   if (!options.recursive) {
-    inputs.paths = expandClipArguments(arguments);
+    inputs.paths = expandClipArguments(arguments, /*offerRecursive*/ true);
     inputs.dirs = clipDirectoryNames(inputs.paths);
     return inputs;
   }

@@ -79,11 +79,12 @@ float component(const Effort& e, std::size_t p) {
 }
 
 // Why a directory gave no clips; a user who keeps clips in subfolders is told they are not read.
-std::string noFapFilesText(std::size_t subdirectories) {
+std::string noFapFilesText(std::size_t subdirectories, bool offerRecursive) {
   if (subdirectories == 0) return "contains no .fap files";
   return "contains no .fap files, only " +
          countText(subdirectories, "subdirectory", "subdirectories") +
-         ": directories are not searched recursively; give the subdirectories themselves (DIR/*/)";
+         ": directories are not searched recursively; give the subdirectories themselves (DIR/*/)" +
+         (offerRecursive ? ", or --recursive" : "");
 }
 
 }  // namespace
@@ -185,7 +186,8 @@ std::string ParameterNamer::name(const Effort& effort) const {
   return name;
 }
 
-std::vector<std::string> expandClipArguments(std::span<const std::string> arguments) {
+std::vector<std::string> expandClipArguments(std::span<const std::string> arguments,
+                                             bool offerRecursive) {
   std::vector<std::string> files;
   for (const std::string& argument : arguments) {
     std::error_code ec;
@@ -203,7 +205,8 @@ std::vector<std::string> expandClipArguments(std::span<const std::string> argume
       if (entry.is_directory(ec)) ++subdirectories;
     }
     if (ec) throw InputError(argument, 0, "cannot list the directory: " + ec.message());
-    if (names.empty()) throw InputError(argument, 0, noFapFilesText(subdirectories));
+    if (names.empty())
+      throw InputError(argument, 0, noFapFilesText(subdirectories, offerRecursive));
     std::sort(names.begin(), names.end());
     for (const std::string& name : names) files.push_back((fs::path(argument) / name).string());
   }

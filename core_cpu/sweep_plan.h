@@ -58,8 +58,10 @@ class ParameterNamer {
 
 // Clip arguments as files to read: a file stays as given; a directory becomes its regular files
 // ending in ".fap" (not recursive), sorted by name. Throws InputError for a missing path, a
-// directory without .fap files, or a file reached twice.
-std::vector<std::string> expandClipArguments(std::span<const std::string> arguments);
+// directory without .fap files, or a file reached twice; `offerRecursive` (commands that have
+// --recursive) makes the error for a directory of subdirectories suggest it.
+std::vector<std::string> expandClipArguments(std::span<const std::string> arguments,
+                                             bool offerRecursive = false);
 
 // Throws InputError when two of `files` are one file (by their real paths): it would be swept
 // twice into one output directory.

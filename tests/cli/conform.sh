@@ -10,13 +10,14 @@ source "$(dirname "${BASH_SOURCE[0]}")/counting.bash"
 
 "$bin" conform "$xface/beg.fap" "$xface/joy.fap" --count 4 --seed 3 --json "$tmp/r.json" \
   >"$tmp/out" 2>&1 || fail "conform on vulkan exited $?: $(tail -3 "$tmp/out")"
-grep -q '^conform: 8 jobs (2 clips x 4 sets) on vulkan: every FAP within tolerance$' "$tmp/out" ||
+grep -q '^conform: 8 jobs (2 clips x 4 sets) on vulkan (.*[a-z].*): every FAP within tolerance$' "$tmp/out" ||
   fail "no summary line: $(tail -2 "$tmp/out")"
 [ "$(grep -c '^[0-9]* [a-z_]*: worst ' "$tmp/out")" -eq 51 ] || fail "not 51 FAP lines"
 /usr/bin/python3 - "$tmp/r.json" <<'PY' || fail "the JSON report is wrong"
 import json, sys
 r = json.load(open(sys.argv[1]))
-assert r["version"] == 1 and r["jobs"] == 8 and r["violated"] is False, r
+assert r["version"] == 2 and r["jobs"] == 8 and r["violated"] is False, r
+assert r["backend"] == "vulkan" and r["device"] and r["device"] != "vulkan" and r["driver"], r
 assert len(r["faps"]) == 51
 for f in r["faps"]:
     assert f["worst_ratio"] <= 1 and f["differ_more"] == 0 and f["samples"] > 0, f

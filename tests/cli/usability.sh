@@ -32,8 +32,10 @@ expect "unknown option with =" 2 "unknown option '--tiem'; did you mean '--time'
 [ "$(grep -c "^$xface/[a-z-]*\.fap\$" "$tmp/info")" -eq 6 ] || fail "info DIR: not 6 reports"
 mkdir -p "$tmp/nested/a" "$tmp/nested/b"
 cp "$xface/beg.fap" "$tmp/nested/a/"
-expect "subfolders only" 2 "nested: contains no .fap files, only 2 subdirectories: .*not searched recursively" \
+expect "subfolders only" 2 "nested: contains no .fap files, only 2 subdirectories: .*not searched recursively.*, or --recursive$" \
   sweep "$tmp/nested" -o "$tmp/s"
+expect "subfolders only, info" 2 "nested: contains no .fap files, only 2 subdirectories: .*\(DIR/\*/\)$" \
+  info "$tmp/nested"
 expect "empty directory" 2 "contains no \.fap files$" info "$tmp/nested/b"
 
 # Counts agree with their nouns; numbers are short.
