@@ -33,13 +33,17 @@ if(FACEMOTE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FACEMOTE_FUZZ)
-  # libFuzzer targets in tests/fuzz, everything instrumented for them (the fuzz preset).
+  # libFuzzer targets in tests/fuzz, everything instrumented for them and for the sanitizers (the
+  # asan preset: one clang build runs the whole suite under ASan + UBSan and the fuzzers).
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "FACEMOTE_FUZZ needs clang's libFuzzer: configure with --preset fuzz")
+    message(FATAL_ERROR "FACEMOTE_FUZZ needs clang's libFuzzer: configure with --preset asan")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT FACEMOTE_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
 endif()
 
 # Shared test data lives beside the checkout (../shared); tests read it there, never a copy.

@@ -5,12 +5,6 @@ add_library(facemote::core ALIAS facemote_core)
 set_target_properties(facemote_core PROPERTIES EXPORT_NAME core)
 # Includes name their path from the repository root ("core_cpu/clip.h"), here and installed.
 target_include_directories(facemote_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
-# For now core_cpu/ itself stays on the path too, for branches that still include "clip.h"; no
-# file here relies on it (configure with -DFACEMOTE_UNQUALIFIED_INCLUDES=OFF to check).
-option(FACEMOTE_UNQUALIFIED_INCLUDES "Also put core_cpu/ on the include path (old branches)" ON)
-if(FACEMOTE_UNQUALIFIED_INCLUDES)
-  target_include_directories(facemote_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-endif()
 target_compile_features(facemote_core PUBLIC cxx_std_20)
 # XXH3-128 content hashes of outputs (Debian libxxhash-dev): manifests, resume, finish. An
 # installed consumer links the system's libxxhash by name.

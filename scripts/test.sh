@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds, and runs the whole test suite through ctest (Quick start, 2nd
-# command; .ci/run calls it): the release build, then the same suite under ASan + UBSan, then
-# the whole project built with clang (the fuzz preset) and each libFuzzer target run briefly
-# (scripts/fuzz.sh), and the clang-format check. `--fast` runs the release build's suite only.
+# command; .ci/run calls it): the release build with GCC, then the same suite built with clang
+# under ASan + UBSan at -O1 (the asan preset, which also builds the libFuzzer targets, so one
+# build proves clang, the sanitizers and the fuzzers), each libFuzzer target run briefly (scripts/fuzz.sh), and the
+# clang-format check. `--fast` runs the release build's suite only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,15 +13,13 @@ stage() { echo "== (${1:-end}; the stage before took $((SECONDS - stage_start)) 
 presets=(default asan)
 [ "${1:-}" = "--fast" ] && presets=(default)
 for preset in "${presets[@]}"; do
-  stage "ctest --preset $preset"
+  stage "build --preset $preset"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
+  stage "ctest --preset $preset"
   ctest --preset "$preset" -j"$(nproc)"
 done
 [ "${1:-}" = "--fast" ] && exit 0
-stage "clang: the whole project (fuzz preset)"
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
 stage "each fuzz target for 20 s"
 bash scripts/fuzz.sh 20
 stage "clang-format"

@@ -1,6 +1,6 @@
 # One GoogleTest binary for core_cpu features, one for the host layers' device-free logic, one for
 # the face preview, one for the Vulkan backend on a device, CLI tests that run build/facemote as a
-# user does, a project that uses the installed package, and (fuzz preset) the fuzz targets' seed
+# user does, a project that uses the installed package, and (asan preset) the fuzz targets' seed
 # runs. Labels: core, preview, vulkan, cli, bench, package, fuzz say what a test is about;
 # nodevice marks those that need no Vulkan device (ctest --preset cpu runs just them).
 find_package(GTest REQUIRED)

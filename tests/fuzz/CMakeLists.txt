@@ -1,4 +1,4 @@
-# libFuzzer targets (FACEMOTE_FUZZ, clang only: the fuzz preset, build-fuzz/). scripts/fuzz.sh
+# libFuzzer targets (FACEMOTE_FUZZ, clang only: the asan preset, build-asan/). scripts/fuzz.sh
 # builds and runs them on their seed corpora; docs/fuzzing.md says what each checks.
 foreach(target fap_roundtrip json)
   add_executable(facemote_fuzz_${target} ${target}_fuzz.cpp)
