@@ -2,8 +2,8 @@
 # Installs dependencies, builds, and runs the whole test suite through ctest (Quick start, 2nd
 # command; .ci/run calls it): the release build with GCC, then the same suite built with clang
 # under ASan + UBSan at -O1 (the asan preset, which also builds the libFuzzer targets, so one
-# build proves clang, the sanitizers and the fuzzers), each libFuzzer target run briefly (scripts/fuzz.sh), and the
-# clang-format check. `--fast` runs the release build's suite only.
+# build proves clang, the sanitizers and the fuzzers), each libFuzzer target run briefly
+# (scripts/fuzz.sh), and the clang-format check. `--fast` runs the release build's suite only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
