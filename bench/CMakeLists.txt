@@ -1,6 +1,17 @@
 # Benchmarks measure; they never assert times. Each checks its result once, then times it.
 find_package(benchmark REQUIRED)
 
+# What the benchmarks share: flags, workloads' parameter sets, the check against the CPU
+# reference, and the device's ceilings (copy shapes, arithmetic peaks: shaders/bench_*.comp).
+add_library(facemote_bench_common STATIC bench_common.cpp ceiling.cpp)
+target_link_libraries(facemote_bench_common PUBLIC facemote::vulkan
+                                            PRIVATE facemote_shaders facemote_warnings)
+
+# build/bench/facemote_bench_ceiling: copy bandwidth in every shape, vkCmdCopyBuffer, memcpy,
+# and the arithmetic peaks, in one run.
+add_executable(facemote_bench_ceiling ceiling_bench.cpp)
+target_link_libraries(facemote_bench_ceiling PRIVATE facemote_bench_common facemote_warnings)
+
 # build/bench/facemote_bench_copy: the streaming-copy ceiling and the CPU memcpy baseline.
 add_executable(facemote_bench_copy copy_bench.cpp)
 target_link_libraries(facemote_bench_copy PRIVATE facemote::vulkan benchmark::benchmark
@@ -9,7 +20,7 @@ target_link_libraries(facemote_bench_copy PRIVATE facemote::vulkan benchmark::be
 # build/bench/facemote_bench_modifier: CPU reference and Vulkan backend side by side, with the
 # copy ceiling, through the library's public headers only.
 add_executable(facemote_bench_modifier modifier_bench.cpp)
-target_link_libraries(facemote_bench_modifier PRIVATE facemote::vulkan benchmark::benchmark
+target_link_libraries(facemote_bench_modifier PRIVATE facemote_bench_common benchmark::benchmark
                                                       facemote_warnings)
 target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
 

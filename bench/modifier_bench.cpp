@@ -1,7 +1,7 @@
 // The modifier kernel's throughput, CPU reference and Vulkan backend side by side, against the
 // same device's streaming-copy ceiling, all in one run:
 //
-//   copy/storage/Bytes[n]/submit_wait           the ceiling: plain copy, submit -> fence wait
+//   ceiling (printed first)                     the best shader copy and vkCmdCopyBuffer
 //   modifier/<backend>/<W>/Jobs[n]/Frames[m]    one Backend::run over the whole workload
 //
 // W1: the six real Xface clips x 1,000 seeded parameter sets; W2: 16 synthesized clips of 100,000
@@ -10,7 +10,8 @@
 //
 // samples_per_second counts one affected FAP (51 of 68) of one frame of one job; bytes_per_second
 // is 8 bytes per sample, the least a kernel moves: one float read, one float written; vs_cpu is
-// the rate over the CPU reference's rate on the same workload and of_copy over the ceiling.
+// the rate over the CPU reference's rate on the same workload, of_copy over the best shader copy
+// and of_copy_buffer over vkCmdCopyBuffer (bench/ceiling.h, measured first in the same run).
 //
 // Before timing, the Vulkan outputs of a sample of jobs are checked against the CPU reference
 // (every affected value within 1 count once rounded); a mismatch aborts. Options: --quick (tiny
@@ -36,13 +37,12 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_common.h"
+#include "bench/ceiling.h"
 #include "core_cpu/batch.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
 #include "core_cpu/synth.h"
-#include "host/copy_kernel.h"
-#include "host/vk/buffer.h"
-#include "host/vk/command.h"
 #include "host/vk/context.h"
 #include "host/vulkan_backend.h"
 
@@ -64,38 +64,6 @@ struct Workload {
 std::map<std::string, double>& rates() {
   static std::map<std::string, double> kRates;
   return kRates;
-}
-
-double unit(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1p-53;
-}
-
-// A mix: a fifth of values 0, a tenth at a pole, the rest uniform in [-1, 1].
-float mixedValue(std::mt19937_64& rng) {
-  const double pick = unit(rng);
-  if (pick < 0.2) return 0.0f;
-  if (pick < 0.3) return unit(rng) < 0.5 ? -1.0f : 1.0f;
-  return static_cast<float>(2.0 * unit(rng) - 1.0);
-}
-
-// `count` sets: the presets, full Sustained, full Quick, then seeded mixed values.
-std::vector<Effort> parameterSets(std::size_t count, std::uint64_t seed) {
-  std::vector<Effort> sets;
-  for (const Preset& p : presets()) sets.push_back(p.effort);
-  sets.push_back({0, 0, -1, 0});
-  sets.push_back({0, 0, 1, 0});
-  std::mt19937_64 rng(seed);
-  while (sets.size() < count) {
-    sets.push_back({mixedValue(rng), mixedValue(rng), mixedValue(rng), mixedValue(rng)});
-  }
-  sets.resize(count);
-  return sets;
-}
-
-int affectedFaps() {
-  const auto& table = fapTable();
-  return static_cast<int>(
-      std::count_if(table.begin(), table.end(), [](const FapInfo& f) { return f.affected; }));
 }
 
 Workload makeWorkload(std::string name, std::vector<Clip> clips, std::size_t setCount) {
@@ -127,25 +95,6 @@ std::vector<Clip> longClips(int count, int frames, double fps) {
     clips.push_back(synthesizeClip({static_cast<std::uint64_t>(100 + i), frames, fps, i % 2 == 0}));
   }
   return clips;
-}
-
-// The largest rounded difference between `actual` and `expected` over affected FAPs; prints the
-// first value off by more than one count (`job` indexes the check's sample).
-double worstCountError(const Clip& expected, const Clip& actual, std::size_t job) {
-  double worst = 0;
-  for (int f = 0; f < expected.frames; ++f) {
-    for (const FapInfo& fap : fapTable()) {
-      if (!fap.affected) continue;
-      const double want = std::round(expected.value(f, fap.number));
-      const double got = std::round(actual.value(f, fap.number));
-      if (std::abs(got - want) > 1 && worst <= 1) {
-        std::fprintf(stderr, "job %zu, FAP %d, frame %d: expected %.0f, got %.0f\n", job,
-                     fap.number, f, want, got);
-      }
-      worst = std::max(worst, std::abs(got - want));
-    }
-  }
-  return worst;
 }
 
 // The jobs checked: the first 8 (presets, full Sustained, full Quick on clip 0), then a spread
@@ -228,66 +177,25 @@ void registerModifier(Backend& backend, const Workload& w, const Model& model, b
         const auto cpu = rates().find("cpu/" + w.name);
         if (cpu != rates().end() && key != cpu->first)
           state.counters["vs_cpu"] = samplesPerSecond / cpu->second;
-        const auto copy = rates().find("copy");
-        if (copy != rates().end()) state.counters["of_copy"] = 8 * samplesPerSecond / copy->second;
+        state.counters["of_copy"] = 8 * samplesPerSecond / rates().at("copy");
+        state.counters["of_copy_buffer"] = 8 * samplesPerSecond / rates().at("copy_buffer");
       });
   b->UseManualTime()->Unit(benchmark::kMillisecond);
   if (quick) b->Iterations(1);
 }
 
-// The ceiling: one copy dispatch of `bytes` (within maxStorageBufferRange), submit to wait.
-void registerCopy(const vk::Context& context, std::size_t bytes, bool quick) {
-  bytes = std::min<std::size_t>(bytes, context.info().maxStorageBufferRange);
-  bytes -= bytes % shaders::kCopyElementBytes;
-  const std::string name = "copy/storage/Bytes[" + std::to_string(bytes) + "]/submit_wait";
-  auto* b = benchmark::RegisterBenchmark(name.c_str(), [&context, bytes](benchmark::State& state) {
-    const vk::CopyKernel kernel(context);
-    const vk::Buffer src(context, bytes), dst(context, bytes);
-    const vk::DescriptorSet set = kernel.bind(src, dst);
-    const auto count = static_cast<std::uint32_t>(bytes / shaders::kCopyElementBytes);
-    vk::CommandBuffer commands(context);
-    commands.begin();
-    kernel.record(commands, set, shaders::CopyPush{count, 0, 0, 0});
-    commands.end();
-    double seconds = 0;
-    for (auto _ : state) {
-      const auto start = std::chrono::steady_clock::now();
-      commands.submitAndWait();
-      const double s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      state.SetIterationTime(s);
-      seconds += s;
-    }
-    rates()["copy"] =
-        2.0 * static_cast<double>(bytes) * static_cast<double>(state.iterations()) / seconds;
-    state.SetBytesProcessed(static_cast<std::int64_t>(2 * bytes * state.iterations()));
-  });
-  b->UseManualTime()->Unit(benchmark::kMillisecond);
-  if (quick) b->Iterations(1);
-}
-
-bool takeFlag(int& argc, char** argv, const char* flag) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], flag) == 0) {
-      std::copy(argv + i + 1, argv + argc, argv + i);
-      --argc;
-      return true;
-    }
-  }
-  return false;
-}
-
-// The value after `flag`, removed from argv with it; empty when absent.
-std::optional<std::string> takeValue(int& argc, char** argv, const char* flag) {
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], flag) == 0) {
-      std::string value = argv[i + 1];
-      std::copy(argv + i + 2, argv + argc, argv + i);
-      argc -= 2;
-      return value;
-    }
-  }
-  return std::nullopt;
+// The ceilings the workloads are compared with (bench/ceiling.h): the best shader copy and
+// vkCmdCopyBuffer on the same device, GPU timestamps, best of 5 (1 with `quick`).
+void measureCeilings(const vk::Context& context, bool quick) {
+  const std::size_t bytes =
+      std::min<std::size_t>(std::size_t{quick ? 1u : 128u} << 20, copyBytesLimit(context));
+  const std::vector<Ceiling> copies = measureCopies(context, bytes, quick ? 1 : 5);
+  const Ceiling best = bestShaderCopy(copies);
+  rates()["copy"] = best.rate;
+  rates()["copy_buffer"] = copyBufferRate(copies).rate;
+  std::printf(
+      "ceiling over %zu bytes: best shader copy %.2f GB/s (%s), vkCmdCopyBuffer %.2f GB/s\n", bytes,
+      best.rate * 1e-9, best.name.c_str(), rates()["copy_buffer"] * 1e-9);
 }
 
 // The Vulkan backend as `facemote --backend vulkan` makes it (the same options, with profiling
@@ -349,13 +257,15 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    registerCopy(context, quick ? (std::size_t{1} << 20) : (std::size_t{256} << 20), quick);
+    measureCeilings(context, quick);
     for (const Workload& w : workloads) {
       registerModifier(cpu, w, model, quick);
       if (vulkan) registerModifier(*vulkan, w, model, quick);
     }
+    std::printf("%s (before the benchmarks)\n", loadAverage().c_str());
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
+    std::printf("%s (after)\n", loadAverage().c_str());
     return vulkan ? 0 : kSkipped;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "facemote_bench_modifier: %s\n", e.what());
