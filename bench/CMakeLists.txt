@@ -12,6 +12,11 @@ target_link_libraries(facemote_bench_common PUBLIC facemote::vulkan
 add_executable(facemote_bench_ceiling ceiling_bench.cpp)
 target_link_libraries(facemote_bench_ceiling PRIVATE facemote_bench_common facemote_warnings)
 
+# build/bench/facemote_bench_scaling: time against work (jobs, frames) on both backends, and the
+# Vulkan backend's fixed costs, as a CSV that scripts/plot_scaling.py fits and plots.
+add_executable(facemote_bench_scaling scaling_bench.cpp)
+target_link_libraries(facemote_bench_scaling PRIVATE facemote_bench_common facemote_warnings)
+
 # build/bench/facemote_bench_copy: the streaming-copy ceiling and the CPU memcpy baseline.
 add_executable(facemote_bench_copy copy_bench.cpp)
 target_link_libraries(facemote_bench_copy PRIVATE facemote::vulkan benchmark::benchmark
@@ -45,6 +50,19 @@ if(FACEMOTE_BUILD_TESTS)
   add_test(NAME bench.smoke COMMAND facemote_bench_modifier --quick)
   add_test(NAME bench.memory_smoke COMMAND facemote_bench_memory --frames 1000,2000)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300 LABELS bench)
+  # bench.ceiling_smoke and bench.scaling_smoke with validation layers on: any message fails them;
+  # bench.scaling_plot_smoke plots the smoke CSV (python3-matplotlib, scripts/setup.sh).
+  add_test(NAME bench.ceiling_smoke COMMAND facemote_bench_ceiling --quick --validate)
+  add_test(NAME bench.scaling_smoke
+           COMMAND facemote_bench_scaling --quick --validate --csv scaling_smoke.csv
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME bench.scaling_plot_smoke
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/plot_scaling.py scaling_smoke.csv -o scaling_smoke.png
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(bench.scaling_smoke PROPERTIES FIXTURES_SETUP scaling_csv)
+  set_tests_properties(bench.scaling_plot_smoke PROPERTIES FIXTURES_REQUIRED scaling_csv)
+  set_tests_properties(bench.ceiling_smoke bench.scaling_smoke bench.scaling_plot_smoke
+                       PROPERTIES TIMEOUT 300 LABELS bench)
   set_tests_properties(bench.memory_smoke PROPERTIES LABELS bench)
   if(FACEMOTE_BUILD_PLOTS)
     add_test(NAME bench.preview_smoke COMMAND facemote_bench_preview --quick)

@@ -7,7 +7,7 @@ packages=(
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev libvulkan-volk-dev libglm-dev googletest libgtest-dev
   libcli11-dev nlohmann-json3-dev libcairo2-dev libxxhash-dev xxhash libbenchmark-dev jq
-  python3 python3-numpy ffmpeg
+  python3 python3-numpy python3-matplotlib ffmpeg  # matplotlib: scripts/plot_scaling.py
   slurm-wlm munge  # scripts/slurm_cluster.sh: a one-node Slurm for tests/cli/slurm.sh
   clang libclang-rt-14-dev clang-format  # scripts/fuzz.sh (libFuzzer), the format check
 )
