@@ -42,6 +42,7 @@
 #include "core_cpu/batch.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/modifier.h"
 #include "core_cpu/synth.h"
 #include "host/vk/context.h"
 #include "host/vulkan_backend.h"
@@ -133,6 +134,34 @@ double timedRun(Backend& backend, const Workload& w, const Model& model) {
   });
   benchmark::DoNotOptimize(touched);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The samples each pass serves, from the jobs' Effort signs as docs/vulkan.md's Routes give them
+// when every job is fused (25 fps): fused.comp gets every non-neutral job's channels but a
+// Sustained job's channels without Free (Sustained modulates those on load), with an envelope
+// for Quick (time > 0) or Free (flow < 0, on the Free channels); sustain.comp one group (12
+// passes) of each Sustained job. Printed with --profile: the roofline's denominators.
+void printRouting(const Workload& w) {
+  const auto& table = fapTable();
+  const auto freeChannels =
+      static_cast<double>(std::count_if(table.begin(), table.end(), [](const FapInfo& f) {
+        return f.affected && freeRegion(f.number) != FreeRegion::kNone;
+      }));
+  const double all = affectedFaps();
+  double fused = 0, envelope = 0, sustain = 0;
+  for (const Job& j : w.jobs) {
+    const Effort& e = j.effort;
+    const double frames = w.clips[j.clip].frames;
+    if (e.neutral()) continue;
+    const double freeOnes = e.flow < 0 ? freeChannels : 0;
+    fused += frames * (e.time < 0 ? freeOnes : all);
+    envelope += frames * (e.time > 0 ? all : freeOnes);
+    if (e.time < 0) sustain += frames * all;
+  }
+  std::printf(
+      "routes %s (at 25 fps): fused %.1f M samples (%.1f M with an envelope), sustain %.1f M "
+      "samples a group\n",
+      w.name.c_str(), fused * 1e-6, envelope * 1e-6, sustain * 1e-6);
 }
 
 // The profile of a profiled Vulkan backend's runs, per stage, in ms per run and as a share of
@@ -250,6 +279,7 @@ int main(int argc, char** argv) {
     CpuBackend cpu;
     std::unique_ptr<vk::VulkanBackend> vulkan = makeVulkan(options);
     for (const Workload& w : workloads) {
+      if (profile) printRouting(w);
       if (vulkan && !checkOnce(*vulkan, w, model)) {
         std::fprintf(stderr,
                      "modifier/vulkan/%s: outputs differ from the CPU reference; not timing\n",
