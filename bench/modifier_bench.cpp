@@ -17,7 +17,8 @@
 // (every affected value within 1 count once rounded); a mismatch aborts. Options: --quick (tiny
 // workloads, one iteration each: a smoke run that checks, for CI), --device N, --layout NAME
 // (auto, channel, interleaved; as `facemote sweep`), --profile (the Vulkan arm with per-stage
-// GPU timestamps: a table of where its time went after each of its benchmarks), --workgroup N
+// GPU timestamps: a table of where its time went after each of its benchmarks, the samples each
+// pass serves and the arithmetic peaks), --workgroup N
 // (the passes' workgroup size), --w2-frames N (W2's clip length), --w2-fps F
 // (W2's frame rate, 25 by default), plus every --benchmark_* flag.
 // Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
@@ -227,6 +228,15 @@ void measureCeilings(const vk::Context& context, bool quick) {
       best.rate * 1e-9, best.name.c_str(), rates()["copy_buffer"] * 1e-9);
 }
 
+// The arithmetic peaks beside the profile (the roofline's other axis), in G operations/s.
+void printArithmeticPeaks(const vk::Context& context, bool quick) {
+  std::printf("arithmetic peaks, G operations/s:");
+  for (const Ceiling& c :
+       measureArithmetic(context, quick ? 4096 : 1u << 20, quick ? 16 : 64, quick ? 1 : 5))
+    std::printf(" %s %.2f", c.name.c_str(), c.rate * 1e-9);
+  std::printf("\n");
+}
+
 // The Vulkan backend as `facemote --backend vulkan` makes it (the same options, with profiling
 // when asked), or null with the reason printed.
 std::unique_ptr<vk::VulkanBackend> makeVulkan(const vk::VulkanOptions& options) {
@@ -288,6 +298,7 @@ int main(int argc, char** argv) {
       }
     }
     measureCeilings(context, quick);
+    if (profile) printArithmeticPeaks(context, quick);
     for (const Workload& w : workloads) {
       registerModifier(cpu, w, model, quick);
       if (vulkan) registerModifier(*vulkan, w, model, quick);
