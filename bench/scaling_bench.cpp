@@ -1,9 +1,10 @@
 // How the cost grows with the work, on both backends: jobs from 10 to 10^6 (100 frames each) and
-// frames from 100 to 10^6 (10 jobs), one synthesized clip a point, each point the best of 3 runs
-// (1 above 10^6 job-frames) of one Backend::run on a warm backend; and the Vulkan backend's fixed
-// costs apart: the instance and device (a vk::Context), the backend on it (its pipelines), and a
-// first run's extra time over a warm one (first allocation). scripts/plot_scaling.py fits
-// time = fixed + samples x per-sample to the runs and draws docs/img/scaling.png.
+// frames from 100 to 10^6 (10 jobs), one synthesized clip a point, the same mix of sets, each point
+// the best of 3 runs (1 above 10^6 job-frames) of one Backend::run on a warm backend; and the
+// Vulkan backend's fixed costs apart: the instance and device (a vk::Context), the backend on it
+// (its pipelines), and a first run's extra time over a warm one (first allocation).
+// scripts/plot_scaling.py fits time = fixed + samples x per-sample to the runs and draws
+// docs/img/scaling.png.
 //
 //   facemote_bench_scaling [--csv PATH] [--max-job-frames N] [--cpu-max-job-frames N]
 //                          [--device N] [--validate] [--quick]
@@ -105,11 +106,15 @@ struct Work {
   std::vector<Job> jobs;
 };
 
+// Every point runs the same mix: the ten seeded mixed sets that follow the presets in
+// parameterSets, cycled (jobs are multiples of 10), so that only the amount of work changes.
 Work makeWork(const Point& p) {
+  constexpr std::size_t kMix = 10, kSpecial = 6;  // the presets, full Sustained, full Quick
+  const std::vector<Effort> all = parameterSets(kSpecial + kMix, 2002);
+  const std::vector<Effort> mix(all.begin() + kSpecial, all.end());
   Work w;
   w.clips.push_back(synthesizeClip({static_cast<std::uint64_t>(p.frames), p.frames, 25.0, true}));
-  for (const Effort& e : parameterSets(static_cast<std::size_t>(p.jobs), 2002))
-    w.jobs.push_back({0, e});
+  for (int j = 0; j < p.jobs; ++j) w.jobs.push_back({0, mix[static_cast<std::size_t>(j) % kMix]});
   return w;
 }
 
