@@ -3,7 +3,7 @@
 
     scripts/plot_scaling.py scaling.csv [-o docs/img/scaling.png]
 
-Fits time = fixed + samples x per_sample to each backend's runs, weighting each point by
+Fits time = fixed + samples x per_sample to each backend's runs of each sweep, weighting each point by
 1 / time (so every decade counts alike, not only the largest runs), prints the fit and the
 Vulkan backend's one-time costs (the `fixed` rows) as Markdown table rows, and draws the runs,
 the fits and the one-time costs as horizontal lines. Needs python3-matplotlib (scripts/setup.sh).
@@ -31,13 +31,29 @@ def read_rows(path):
 
 
 def fit(samples, seconds):
-    """Least squares of (fixed + samples * per) / seconds against 1; fixed kept >= 0."""
+    """Least squares of (fixed + samples * per) / seconds against 1; fixed kept >= 0.
+
+    Returns (fixed, per, clamped): clamped when the free fit's fixed came out negative (the
+    per-sample cost grows with size), so that the fixed cost is only known to lie below the
+    smallest run; per is then the geometric mean of seconds / samples."""
     s, t = np.asarray(samples, float), np.asarray(seconds, float)
     a = np.column_stack([1 / t, s / t])
     (fixed, per), *_ = np.linalg.lstsq(a, np.ones_like(t), rcond=None)
     if fixed < 0:
-        fixed, per = 0.0, float(np.sum(s / t) / np.sum((s / t) ** 2))
-    return float(fixed), float(per)
+        return 0.0, float(np.exp(np.mean(np.log(t / s)))), True  # per: geometric mean of t / s
+    return float(fixed), float(per), False
+
+
+def print_ratios(runs):
+    """The CPU reference's time over the Vulkan backend's at each point both ran."""
+    times = {(r["backend"], r["sweep"], r["jobs"], r["frames"]): float(r["seconds"]) for r in runs}
+    print()
+    print("| sweep | jobs | frames | cpu s | vulkan s | cpu / vulkan |")
+    print("|---|---:|---:|---:|---:|---:|")
+    for (backend, sweep, jobs, frames), cpu in times.items():
+        vulkan = times.get(("vulkan", sweep, jobs, frames))
+        if backend == "cpu" and vulkan:
+            print(f"| {sweep} | {jobs} | {frames} | {cpu:.4g} | {vulkan:.4g} | {cpu / vulkan:.2f} |")
 
 
 def main():
@@ -49,24 +65,28 @@ def main():
     runs = [r for r in rows if r["kind"] == "run"]
     fig, ax = plt.subplots(figsize=(8, 5.5))
     colours = {"cpu": "tab:blue", "vulkan": "tab:red"}
-    print("| backend | fixed a run | per sample | samples/s at scale | points |")
-    print("|---|---:|---:|---:|---:|")
+    print("| backend | sweep | fixed a run | per sample | samples/s at scale | points |")
+    print("|---|---|---:|---:|---:|---:|")
     for backend in sorted({r["backend"] for r in runs}):
-        mine = [r for r in runs if r["backend"] == backend]
-        s = [float(r["samples"]) for r in mine]
-        t = [float(r["seconds"]) for r in mine]
-        fixed, per = fit(s, t)
-        print(f"| {backend} | {fixed * 1e3:.2f} ms | {per * 1e9:.2f} ns | {1 / per / 1e6:.0f} M "
-              f"| {len(mine)} |")
-        for sweep, marker in (("jobs", "o"), ("frames", "s")):
-            pts = [(float(r["samples"]), float(r["seconds"])) for r in mine if r["sweep"] == sweep]
-            if pts:
-                x, y = zip(*pts)
-                ax.scatter(x, y, marker=marker, color=colours.get(backend, "k"),
-                           label=f"{backend}, {sweep} swept")
-        xs = np.geomspace(min(s), max(s), 100)
-        ax.plot(xs, fixed + xs * per, color=colours.get(backend, "k"), lw=1,
-                label=f"{backend} fit: {fixed * 1e3:.1f} ms + {per * 1e9:.2f} ns x samples")
+        for sweep, marker, style in (("jobs", "o", "-"), ("frames", "s", "--")):
+            # The sweeps share their first point (10 jobs x 100 frames), stored once as "jobs".
+            mine = [r for r in runs if r["backend"] == backend and
+                    (r["sweep"] == sweep or (sweep == "frames" and r["jobs"] == "10" and
+                                             r["frames"] == "100"))]
+            if not mine:
+                continue
+            s = [float(r["samples"]) for r in mine]
+            t = [float(r["seconds"]) for r in mine]
+            fixed, per, clamped = fit(s, t)
+            shown = f"< {min(t) * 1e3:.2f} ms (fit: 0)" if clamped else f"{fixed * 1e3:.2f} ms"
+            print(f"| {backend} | {sweep} | {shown} | {per * 1e9:.2f} ns "
+                  f"| {1 / per / 1e6:.0f} M | {len(mine)} |")
+            colour = colours.get(backend, "k")
+            ax.scatter(s, t, marker=marker, color=colour, label=f"{backend}, {sweep} swept")
+            xs = np.geomspace(min(s), max(s), 100)
+            ax.plot(xs, fixed + xs * per, color=colour, ls=style, lw=1,
+                    label=f"fit: {fixed * 1e3:.2f} ms + {per * 1e9:.1f} ns x samples")
+    print_ratios(runs)
     print()
     print("| Vulkan one-time cost | seconds |")
     print("|---|---:|")
