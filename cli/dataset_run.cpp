@@ -34,6 +34,10 @@ void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
       "Leave out clips that cannot be read, listing them on stderr and in DIR/skipped.txt");
   addDialectOption(cmd, options.dialect);
   addFpsOption(cmd, options.fps);
+  cmd.add_option("--threads", options.threads,
+                 "Threads that format, hash and write FAP outputs: 1 to 1024, or 0 (the default) "
+                 "for every core; the outputs are the same for any count")
+      ->check(CLI::Range(0, 1024));
 }
 
 ClipInputs expandClips(std::span<const std::string> arguments, const std::string& output,

@@ -31,10 +31,11 @@ struct DatasetOptions {
   bool skipBad = false;
   WriteDialect dialect = WriteDialect::kStandard;  // --dialect: how FAP outputs are written
   std::optional<double> fps;                       // --fps: the clips resampled as they are read
+  unsigned threads = 0;  // --threads: FAP outputs formatted and written on this many; 0: all cores
 };
 
-// Adds the five options and --dialect, --fps to `cmd`, filling `options` (which must outlive the
-// parse).
+// Adds the five options and --dialect, --fps, --threads to `cmd`, filling `options` (which must
+// outlive the parse).
 void addDatasetOptions(CLI::App& cmd, DatasetOptions& options);
 
 // The clips of a run: the arguments expanded (recursively with --recursive), each with its

@@ -1,6 +1,10 @@
 #include "cli/fap_sink.h"
 
+#include <algorithm>
+#include <exception>
 #include <filesystem>
+#include <optional>
+#include <thread>
 #include <utility>
 
 #include "cli/sweep_manifest.h"
@@ -43,9 +47,13 @@ std::string fapManifestLine(const JobPlan& plan, const OutputNamer& name,
                        plan.clips[spec.clip].frames, backend});
 }
 
+unsigned defaultOutputThreads() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name,
                                  std::string backend, const nlohmann::ordered_json& description,
-                                 const std::string& manifest, bool append)
+                                 const std::string& manifest, bool append, unsigned threads)
     : plan_(plan),
       formatter_(plan.dialect),
       name_(std::move(name)),
@@ -54,7 +62,9 @@ FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, Ou
       manifestName_(manifest),
       manifest_(append && existsAt(root_, manifest) ? AppendFile::openExisting(root_, manifest)
                                                     : AppendFile::create(root_, manifest)),
-      batch_(root_) {
+      batch_(root_),
+      capacity_(2 * std::max(threads, 1u)),
+      workers_(threads > 1 ? threads : 0) {
   nlohmann::ordered_json header{{"schema", "facemote-provenance"}, {"schema_version", 1}};
   header.update(description);
   header["jobs"] = plan.jobs.size();
@@ -63,14 +73,70 @@ FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, Ou
   batch_.commit();
 }
 
-void FapManifestSink::write(std::size_t job, const Clip& out) {
-  const std::string relative = name_(job);
+// On a worker: the text, its hash and manifest line, the temporary.
+FapManifestSink::Written FapManifestSink::writeTemporary(std::size_t job, const Clip& out) {
   const std::string text = formatter_.format(out, plan_.paths[plan_.jobs[job].clip]);
   std::string line = fapManifestLine(plan_, name_, backend_, job, contentHash(text));
-  manifest_.reserve(line.size());  // the line will fit, however full the disk gets
-  batch_.add(relative, text);
-  waiting_.push_back({std::move(line), job});
+  return {batch_.write(name_(job), text), {std::move(line), job}};
+}
+
+void FapManifestSink::write(std::size_t job, const Clip& out) {
+  try {
+    while (workers_.outstanding() >= capacity_ ||
+           (workers_.outstanding() > 0 && framesInFlight_ >= kFramesInFlight)) {
+      land(std::move(*workers_.take()));
+    }
+    framesInFlight_ += out.frames;
+    workers_.submit([this, job, clip = out] { return writeTemporary(job, clip); });
+    while (std::optional<Written> ready = workers_.takeReady()) land(std::move(*ready));
+  } catch (...) {
+    dropOutstanding();  // they come after the failure
+    throw;
+  }
+}
+
+void FapManifestSink::land(Written written) {
+  framesInFlight_ -= plan_.clips[plan_.jobs[written.entry.job].clip].frames;
+  manifest_.reserve(written.entry.line.size());  // the line will fit, however full the disk gets
+  batch_.add(std::move(written.file));
+  waiting_.push_back(std::move(written.entry));
   if (waiting_.size() >= kBatch) flush();
+}
+
+void FapManifestSink::landOutstanding() {
+  try {
+    while (std::optional<Written> next = workers_.take()) land(std::move(*next));
+  } catch (...) {
+    dropOutstanding();
+    throw;
+  }
+}
+
+void FapManifestSink::dropOutstanding() noexcept {
+  while (workers_.outstanding() > 0) {
+    try {
+      workers_.take();  // waits for it; its temporary goes with it
+    } catch (...) {
+    }
+  }
+  framesInFlight_ = 0;
+}
+
+void FapManifestSink::complete() {
+  landOutstanding();
+  flush();
+}
+
+// The outputs handed over before a failure still land, up to a worker's own failure.
+void FapManifestSink::keepFinished() {
+  std::exception_ptr failure;
+  try {
+    landOutstanding();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  flush();
+  if (failure) std::rethrow_exception(failure);
 }
 
 void FapManifestSink::flush() {

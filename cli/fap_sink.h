@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/job_runner.h"
+#include "cli/ordered_pool.h"
 #include "cli/output_options.h"
 #include "core_cpu/append_file.h"
 #include "core_cpu/atomic_batch.h"
@@ -41,6 +42,12 @@ std::string fapManifestLine(const JobPlan& plan, const OutputNamer& name,
 // in place: its lines for a batch go in with one write, into space reserved as each output was
 // written, and if that write fails anyway the batch's outputs are removed (docs/sweep.md,
 // "Faults").
+//
+// With `threads` > 1, that many workers format, hash and write the temporaries (most of a
+// run's time) while the backend's thread lands them in the order they were handed over: the
+// manifest, the batches and every failure are those of a one-thread run. At most 2 x threads
+// outputs (and about kFramesInFlight frames) wait for a worker or for landing, so memory stays
+// bounded. `threads` = 1 does it all on the backend's thread.
 class FapManifestSink final : public OutputSink {
  public:
   // Creates DIR, a directory per plan.clipNames, the manifest `manifest` (appended to if it
@@ -49,11 +56,12 @@ class FapManifestSink final : public OutputSink {
   // must outlive the sink.
   FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name,
                   std::string backend, const nlohmann::ordered_json& description,
-                  const std::string& manifest = "manifest.jsonl", bool append = false);
+                  const std::string& manifest = "manifest.jsonl", bool append = false,
+                  unsigned threads = 1);
 
   void write(std::size_t job, const Clip& out) override;
-  void complete() override { flush(); }
-  void keepFinished() override { flush(); }
+  void complete() override;
+  void keepFinished() override;
   std::size_t finished() const override { return finished_; }
   double samples() const override { return samples_; }
   std::string keptWhere() const override;
@@ -63,12 +71,26 @@ class FapManifestSink final : public OutputSink {
     std::string line;  // its manifest line
     std::size_t job;
   };
-  // Lands the outputs written since the last flush: durable, in place, listed. If the commit
+  // One output as a worker leaves it: complete in its temporary, with its manifest line.
+  struct Written {
+    AtomicBatch::Temporary file;
+    Waiting entry;
+  };
+  Written writeTemporary(std::size_t job, const Clip& out);
+  // Adds a written output to the batch (its manifest line's space reserved), landing the batch
+  // when it is full.
+  void land(Written written);
+  // Lands every output the workers hold, in order, waiting for each. On a failure the outputs
+  // after it are dropped (their temporaries removed) and the failure is rethrown.
+  void landOutstanding();
+  void dropOutstanding() noexcept;
+  // Lands the outputs added since the last flush: durable, in place, listed. If the commit
   // fails, those it put in place are listed and the others removed.
   void flush();
   void list(std::span<const Waiting> entries);
 
   static constexpr std::size_t kBatch = 256;
+  static constexpr double kFramesInFlight = 1e6;  // ~0.5 GB of clips and text
   const JobPlan& plan_;
   FapFormatter formatter_;  // plan_.dialect
   OutputNamer name_;
@@ -77,9 +99,15 @@ class FapManifestSink final : public OutputSink {
   std::string manifestName_;
   AppendFile manifest_;
   AtomicBatch batch_;
-  std::vector<Waiting> waiting_;  // written to temporaries, not yet landed
+  std::vector<Waiting> waiting_;  // in the batch, not yet landed
   std::size_t finished_ = 0;
   double samples_ = 0;
+  std::size_t capacity_;          // outputs submitted and not landed, at most
+  double framesInFlight_ = 0;     // their frames
+  OrderedPool<Written> workers_;  // last: stopped before the temporaries' directories close
 };
+
+// Threads for --threads 0 (the default): every core.
+unsigned defaultOutputThreads();
 
 }  // namespace facemote::cli

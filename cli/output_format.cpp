@@ -107,8 +107,9 @@ void runFap(const JobPlan& plan, Backend& backend, const Model& model, const std
   runJobs(
       plan, backend, model,
       [&] {
-        return std::make_unique<FapManifestSink>(dir, plan, name, backendName, description,
-                                                 manifest, true);
+        return std::make_unique<FapManifestSink>(
+            dir, plan, name, backendName, description, manifest, true,
+            options.threads != 0 ? options.threads : defaultOutputThreads());
       },
       hooks);
   if (shard.count == 1) markComplete(*root, plan.jobs.size());

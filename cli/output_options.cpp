@@ -12,12 +12,15 @@ namespace facemote::cli {
 std::string FapFormatter::format(const Clip& clip, const std::string& source) {
   if (dialect_ == WriteDialect::kStandard) {
     for (const Misreading& m : misreadings(clip)) {
+      const std::lock_guard lock(saidMutex_);
       if (std::exchange(said_[m.kind], true)) continue;
       std::fprintf(stderr, "facemote: note: %s: %s; --dialect mpeg4 silences this\n",
                    source.c_str(), m.text.c_str());
     }
   }
-  return formatFap(clipForDialect(clip, dialect_, source));
+  if (dialect_ == WriteDialect::kGreta) return formatFap(clipForDialect(clip, dialect_, source));
+  checkDialect(clip, dialect_, source);  // clipForDialect without its copy: nothing to drop
+  return formatFap(clip);
 }
 
 void addDialectOption(CLI::App& cmd, WriteDialect& dialect) {

@@ -4,6 +4,7 @@
 // once a command, each thing a known player would misread: docs/fap-format.md, "Dialects
 // written"), and `--fps F` (apply, sweep: the inputs resampled before they are modified).
 #include <array>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -16,7 +17,7 @@ class App;
 
 namespace facemote::cli {
 
-// Formats clips for one dialect; not thread-safe (one per command).
+// Formats clips for one dialect; one per command, safe from many threads at once.
 class FapFormatter {
  public:
   explicit FapFormatter(WriteDialect dialect = WriteDialect::kStandard) : dialect_(dialect) {}
@@ -25,6 +26,7 @@ class FapFormatter {
 
  private:
   WriteDialect dialect_;
+  std::mutex saidMutex_;
   std::array<bool, 3> said_{};  // per Misreading::Kind
 };
 

@@ -4,6 +4,8 @@
 // instead of two a file (an fsync of the file and one of its directory).
 #include <cstddef>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,20 +20,46 @@ namespace facemote {
 // commit() makes every temporary durable (one syncfs of their filesystem), renames each over its
 // target and syncs each target directory once. Temporaries never committed are removed when the
 // batch is destroyed or discarded.
+//
+// Writing a temporary (write()) is thread-safe, so many threads can write files while one
+// thread adds them to the batch in the order it wants them landed and commits.
 class AtomicBatch {
+ private:
+  struct Pending {
+    std::shared_ptr<const Directory> dir;  // kept open while any of its files is pending
+    std::string temporary;                 // names in dir
+    std::string target;
+  };
+
  public:
-  // `root` must outlive the batch.
+  // A file complete in its temporary, not yet in the batch; the temporary is removed if it is
+  // destroyed before add() takes it.
+  class Temporary {
+   public:
+    Temporary(Temporary&&) noexcept = default;
+    Temporary& operator=(Temporary&&) = delete;
+    ~Temporary();
+
+   private:
+    friend class AtomicBatch;
+    explicit Temporary(Pending file) : file_(std::move(file)) {}
+    Pending file_;  // dir is null once moved from or added
+  };
+
+  // `root` must outlive the batch and every Temporary it wrote.
   explicit AtomicBatch(const Directory& root) : root_(root) {}
   ~AtomicBatch();
-  AtomicBatch(AtomicBatch&&) noexcept = default;
-  AtomicBatch& operator=(AtomicBatch&&) = delete;
   AtomicBatch(const AtomicBatch&) = delete;
   AtomicBatch& operator=(const AtomicBatch&) = delete;
 
   // Writes `content` to a temporary for `relative` (its directory must exist); throws IoError
   // naming the path and the step that failed, or InputError for a link or a file on the way
-  // (nothing of this file is left then).
-  void add(const std::string& relative, std::string_view content);
+  // (nothing of this file is left then). Safe from many threads at once, and beside add() and
+  // commit().
+  Temporary write(const std::string& relative, std::string_view content);
+  // Adds a file write() made to the batch; commit() lands files in the order added.
+  void add(Temporary file);
+  void add(const std::string& relative, std::string_view content) { add(write(relative, content)); }
   // Files added since the last commit.
   std::size_t pending() const { return pending_.size(); }
   // Makes every pending file durable and puts it in place, in the order added. Throws IoError
@@ -47,15 +75,12 @@ class AtomicBatch {
   void discard() noexcept;
 
  private:
-  struct Pending {
-    const Directory* dir;   // in dirs_
-    std::string temporary;  // names in dir
-    std::string target;
-  };
-  const Directory& directoryOf(const std::string& relative);
+  std::shared_ptr<const Directory> directoryOf(const std::string& relative);
 
   const Directory& root_;
-  std::map<std::string, Directory> dirs_;  // the target directories, opened below root_
+  std::mutex dirsMutex_;  // write() runs on many threads
+  // The target directories of this batch, opened below root_.
+  std::map<std::string, std::shared_ptr<const Directory>> dirs_;
   std::vector<Pending> pending_;
   std::vector<Pending> landed_;
 };

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <filesystem>
 #include <set>
+#include <utility>
 
 #include "core_cpu/atomic_batch.h"
 #include "core_cpu/error.h"
@@ -104,32 +105,45 @@ AtomicBatch::~AtomicBatch() {
   discard();
 }
 
-const Directory& AtomicBatch::directoryOf(const std::string& relative) {
+AtomicBatch::Temporary::~Temporary() {
+  if (file_.dir) ::unlinkat(file_.dir->fd(), file_.temporary.c_str(), 0);
+}
+
+std::shared_ptr<const Directory> AtomicBatch::directoryOf(const std::string& relative) {
+  const std::lock_guard lock(dirsMutex_);
   auto found = dirs_.find(relative);
-  if (found == dirs_.end()) found = dirs_.emplace(relative, root_.sub(relative, false)).first;
+  if (found == dirs_.end()) {
+    auto dir = std::make_shared<const Directory>(root_.sub(relative, false));
+    found = dirs_.emplace(relative, std::move(dir)).first;
+  }
   return found->second;
 }
 
-void AtomicBatch::add(const std::string& relative, std::string_view content) {
-  if (pending_.empty()) {  // a new batch: the last one's directories are done with
-    landed_.clear();
-    dirs_.clear();
-  }
+AtomicBatch::Temporary AtomicBatch::write(const std::string& relative, std::string_view content) {
   const fs::path path(relative);
   const std::string name = path.filename().string();
   if (name.empty() || name == "." || name == "..") {
     throw InputError(root_.pathOf(relative), 0, "expected a file name");
   }
-  const Directory& dir = directoryOf(path.parent_path().string());
-  std::string tmp = writeTemporary(dir, name, content, false);  // the commit syncs the batch
-  pending_.push_back({&dir, std::move(tmp), name});
+  std::shared_ptr<const Directory> dir = directoryOf(path.parent_path().string());
+  std::string tmp = writeTemporary(*dir, name, content, false);  // the commit syncs the batch
+  return Temporary({std::move(dir), std::move(tmp), name});
+}
+
+void AtomicBatch::add(Temporary file) {
+  if (pending_.empty()) {  // a new batch: the last one's directories are done with
+    landed_.clear();
+    const std::lock_guard lock(dirsMutex_);
+    dirs_.clear();
+  }
+  pending_.push_back(std::exchange(file.file_, {}));
 }
 
 void AtomicBatch::commit() {
   landed_.clear();
   if (pending_.empty()) return;
   std::set<const Directory*> dirs;
-  for (const Pending& p : pending_) dirs.insert(p.dir);
+  for (const Pending& p : pending_) dirs.insert(p.dir.get());
   if (const int err = syncFilesystems(dirs); err != 0) {
     const std::string first = pending_.front().dir->pathOf(pending_.front().target);
     discard();
@@ -155,7 +169,7 @@ void AtomicBatch::removeLanded() noexcept {
   std::set<const Directory*> dirs;
   for (const Pending& p : landed_) {
     ::unlinkat(p.dir->fd(), p.target.c_str(), 0);
-    dirs.insert(p.dir);
+    dirs.insert(p.dir.get());
   }
   for (const Directory* dir : dirs) dir->sync();
   landed_.clear();

@@ -1,6 +1,7 @@
 // Writing the portable FAP dialect (docs/fap-format.md): what every reader in the wild accepts.
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -45,7 +46,17 @@ void appendRounded(std::string& out, float value, int frame, int fap) {
   }
   const double rounded = fapFileValue(value);
   char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, rounded, std::chars_format::fixed, 0);
+  // An integer prints the same digits as the fixed-point double, several times faster.
+  const auto [end, ec] =
+      std::abs(rounded) < 1e18
+          ? std::to_chars(buf, buf + sizeof buf, static_cast<std::int64_t>(rounded))
+          : std::to_chars(buf, buf + sizeof buf, rounded, std::chars_format::fixed, 0);
+  out.append(buf, end);
+}
+
+void appendInteger(std::string& out, int value) {
+  char buf[16];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, end);
 }
 
@@ -69,7 +80,7 @@ void appendFrame(std::string& out, const Clip& clip, int f) {
     out += clip.masked(f, fap) ? '1' : '0';
     out += fap < kFapCount ? ' ' : '\n';
   }
-  out += std::to_string(f);
+  appendInteger(out, f);
   const VisemeFields viseme = clip.viseme(f);
   const ExpressionFields expression = clip.expression(f);
   for (int fap = 1; fap <= kFapCount; ++fap) {

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core_cpu/atomic_batch.h"
@@ -152,6 +154,41 @@ TEST_F(AtomicBatchTest, AnExistingLinkAtATargetNameIsReplacedNotWrittenThrough) 
   EXPECT_FALSE(fs::is_symlink(dir_ / "a.fap"));
   EXPECT_EQ(contents(path("a.fap")), "alpha");
   EXPECT_EQ(contents(path("elsewhere.txt")), "keep");
+}
+
+TEST_F(AtomicBatchTest, TemporariesWrittenOnManyThreadsLandInTheOrderAdded) {
+  const Directory top = root();
+  AtomicBatch batch(top);
+  std::vector<std::optional<AtomicBatch::Temporary>> written(64);
+  {
+    std::vector<std::jthread> threads;
+    for (int t = 0; t < 4; ++t) {
+      threads.emplace_back([&, t] {
+        for (std::size_t i = t; i < written.size(); i += 4) {
+          written[i].emplace(
+              batch.write((i % 2 ? "sub/" : "") + std::to_string(i), "#" + std::to_string(i)));
+        }
+      });
+    }
+  }
+  for (auto& file : written) batch.add(std::move(*file));
+  batch.commit();
+  EXPECT_EQ(batch.landed(), written.size());
+  for (std::size_t i = 0; i < written.size(); ++i)
+    EXPECT_EQ(contents(path((i % 2 ? "sub/" : "") + std::to_string(i))), "#" + std::to_string(i));
+  EXPECT_EQ(files().size(), written.size());  // no temporary left
+}
+
+TEST_F(AtomicBatchTest, ATemporaryNeverAddedIsRemoved) {
+  const Directory top = root();
+  AtomicBatch batch(top);
+  {
+    AtomicBatch::Temporary dropped = batch.write("sub/a.fap", "alpha");
+    EXPECT_EQ(files().size(), 1u);  // its temporary
+  }
+  EXPECT_TRUE(files().empty());
+  batch.commit();
+  EXPECT_EQ(batch.landed(), 0u);
 }
 
 }  // namespace

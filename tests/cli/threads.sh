@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# --threads: FAP outputs formatted, hashed and written on many threads are the one-thread run's
+# bit for bit (files, manifest and its line order, run.json); the manifest lists exactly the
+# files in place and their hashes under many jobs; a worker's failure stops the run with the
+# one-thread run's error, exit code and finished count, leaving no temporaries; a bad count is
+# refused (exit 2).
+# Usage: threads.sh FACEMOTE_BINARY SHARED_DATA_DIR
+set -euo pipefail
+bin=$(realpath "$1")
+data=$2
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash"
+command -v xxhsum >/dev/null || fail "xxhsum missing (scripts/setup.sh installs xxhash)"
+command -v jq >/dev/null || fail "jq missing (scripts/setup.sh installs it)"
+cd "$tmp"
+
+# Every line's file exists with the line's hash, every file is listed, one line per job.
+check_consistent() {
+  local dir=$1 jobs=$2
+  jq -r -R 'fromjson | "\(.hash | ltrimstr("xxh3-128:"))  \(.output)"' <"$dir/manifest.jsonl" \
+    >listed || fail "$dir/manifest.jsonl: not valid JSON lines"
+  [ "$(wc -l <listed)" -eq "$jobs" ] || fail "$dir: $(wc -l <listed) lines, expected $jobs"
+  (cd "$dir" && cut -d' ' -f3 ../listed | xargs xxhsum -H2 --) >hashed || fail "$dir: a file is missing"
+  cmp -s listed hashed || fail "$dir: a hash differs from the manifest's"
+  [ "$(cd "$dir" && find . -name '*.fap' | sed 's|^\./||' | sort)" = "$(cut -d' ' -f3 listed | sort)" ] \
+    || fail "$dir: files and manifest differ"
+  [ -z "$(find "$dir" -name '.*.tmp-*')" ] || fail "$dir: temporaries left: $(find "$dir" -name '.*.tmp-*' | head -3)"
+}
+
+# 6 clips x 400 sets = 2,400 jobs (9 batches): one thread, eight, and the default (every core).
+grid=("$data/xface" --space -1:1:20 --time -1:1:20 --backend cpu)
+for threads in 1 8 0; do
+  "$bin" sweep "${grid[@]}" -o "t$threads" --threads "$threads" 2>err || fail "--threads $threads: $(cat err)"
+  check_consistent "t$threads" 2400
+done
+for threads in 8 0; do
+  diff -r -x provenance.json "t1" "t$threads" >/dev/null || fail "--threads $threads: outputs differ from one thread's"
+  cmp -s t1/manifest.jsonl "t$threads/manifest.jsonl" || fail "--threads $threads: manifest order differs"
+done
+
+# augment: the same on the Vulkan backend, whose outputs come in any order (compared sorted).
+aug=("$data/xface/beg.fap" "$data/xface/joy.fap" --count 300 --seed 3)
+"$bin" augment "${aug[@]}" -o a1 --threads 1 2>err || fail "augment --threads 1: $(cat err)"
+"$bin" augment "${aug[@]}" -o a4 --threads 4 2>err || fail "augment --threads 4: $(cat err)"
+check_consistent a4 600
+diff -r -x provenance.json -x manifest.jsonl a1 a4 >/dev/null || fail "augment: outputs differ"
+cmp -s <(sort a1/manifest.jsonl) <(sort a4/manifest.jsonl) || fail "augment: manifests differ"
+
+# A worker's failure: under a 200 KiB file size limit, a.fap's 400 outputs (10 frames) fit and
+# b.fap's first (1,000 frames) does not; every thread count stops there with the same report.
+"$bin" synth -o small --count 1 --frames 10 >/dev/null
+"$bin" synth -o large --count 1 --frames 1000 >/dev/null
+mkdir clips && mv small/synth_000.fap clips/a.fap && mv large/synth_000.fap clips/b.fap
+for threads in 1 8; do
+  rc=0
+  (trap '' XFSZ && ulimit -f 200 &&
+    exec "$bin" sweep clips --space -1:1:20 --time -1:1:20 --backend cpu -o "f$threads" --threads "$threads") \
+    2>"err$threads" || rc=$?
+  [ "$rc" -eq 1 ] || fail "--threads $threads, file size limit: exit $rc: $(cat "err$threads")"
+  grep -q "error: sweep stopped: 400 of 800 jobs finished, listed in f$threads/manifest.jsonl: f$threads/b/.*: cannot write temporary file: File too large" \
+    "err$threads" || fail "--threads $threads, file size limit: $(cat "err$threads")"
+  check_consistent "f$threads" 400
+done
+diff -r -x provenance.json f1 f8 >/dev/null || fail "file size limit: the kept outputs differ"
+
+expect_exit 2 "threads" "$bin" sweep "${grid[@]}" -o bad --threads 5000
+expect_exit 2 "threads" "$bin" augment "${aug[@]}" -o bad --threads -1
+[ ! -e bad ] || fail "a refused --threads wrote bad/"
+echo "threads: ok"
