@@ -19,6 +19,11 @@ target_compile_definitions(facemote_bench_modifier PRIVATE FACEMOTE_SHARED_DATA=
 add_executable(facemote_bench_memory memory_bench.cpp)
 target_link_libraries(facemote_bench_memory PRIVATE facemote::vulkan facemote_warnings)
 
+# build/bench/facemote_bench_kernel_rate: the kernel-only rate of a run's jobs, the kernel ceiling
+# bench/e2e.sh sets the end-to-end rates against.
+add_executable(facemote_bench_kernel_rate kernel_rate.cpp)
+target_link_libraries(facemote_bench_kernel_rate PRIVATE facemote::vulkan facemote_warnings)
+
 # build/bench/facemote_bench_preview: `facemote preview -o clip.mp4`'s time, drawing against
 # encoding (ffmpeg).
 if(FACEMOTE_BUILD_PLOTS)
@@ -35,6 +40,10 @@ if(FACEMOTE_BUILD_TESTS)
   add_test(NAME bench.memory_smoke COMMAND facemote_bench_memory --frames 1000,2000)
   set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300 LABELS bench)
   set_tests_properties(bench.memory_smoke PROPERTIES LABELS bench)
+  # bench/e2e.sh --quick: every workload, format and ceiling once, at tiny sizes.
+  add_test(NAME bench.e2e_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/bench/e2e.sh --quick
+                                        --bin $<TARGET_FILE:facemote>)
+  set_tests_properties(bench.e2e_smoke PROPERTIES TIMEOUT 300 LABELS bench)
   if(FACEMOTE_BUILD_PLOTS)
     add_test(NAME bench.preview_smoke COMMAND facemote_bench_preview --quick)
     set_tests_properties(bench.preview_smoke PROPERTIES TIMEOUT 300 LABELS "bench;nodevice")

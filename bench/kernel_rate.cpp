@@ -1,0 +1,96 @@
+// The kernel-only rate of a run's jobs, the first ceiling of bench/e2e.sh: CLIPS... read once,
+// N parameter sets (uniform in [-1, 1]^4, seeded: the kernel's cost does not depend on the
+// values), one Backend::run whose sink discards each output after touching it. No formatting, no
+// files. Prints "kernel: J jobs, S samples, T s, R samples/s, backend B" (the CLI's summary).
+//
+//   facemote_bench_kernel_rate [--backend cpu|vulkan] --sets N CLIPS...
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core_cpu/batch.h"
+#include "core_cpu/fap_io.h"
+#include "core_cpu/fap_table.h"
+#include "core_cpu/tables.h"
+#include "host/vulkan_backend.h"
+
+namespace {
+
+using namespace facemote;
+
+struct Arguments {
+  std::string backend = "cpu";
+  std::size_t sets = 0;
+  std::vector<std::string> clips;
+};
+
+Arguments parse(int argc, char** argv) {
+  Arguments args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if ((arg == "--backend" || arg == "--sets") && i + 1 < argc) {
+      const std::string value = argv[++i];
+      if (arg == "--backend")
+        args.backend = value;
+      else
+        args.sets = std::stoul(value);
+    } else {
+      args.clips.push_back(arg);
+    }
+  }
+  if (args.sets == 0 || args.sets > 10'000'000 || args.clips.empty())
+    throw std::invalid_argument("usage: --backend cpu|vulkan --sets N (1 to 10^7) CLIPS...");
+  return args;
+}
+
+std::unique_ptr<Backend> makeBackend(const std::string& name) {
+  if (name == "cpu") return std::make_unique<CpuBackend>();
+  if (name == "vulkan") return std::make_unique<vk::VulkanBackend>();
+  throw std::invalid_argument("--backend " + name + ": cpu or vulkan");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Arguments args = parse(argc, argv);
+    std::vector<Clip> clips;
+    for (const std::string& path : args.clips) clips.push_back(readFap(path));
+    std::mt19937_64 rng(2002);
+    std::uniform_real_distribution<float> value(-1, 1);
+    std::vector<Job> jobs;
+    double samples = 0;
+    const auto& table = fapTable();
+    const auto affected =
+        std::count_if(table.begin(), table.end(), [](const FapInfo& f) { return f.affected; });
+    for (std::size_t s = 0; s < args.sets; ++s) {
+      const Effort effort{value(rng), value(rng), value(rng), value(rng)};
+      for (std::uint32_t c = 0; c < clips.size(); ++c) {
+        jobs.push_back({c, effort});
+        samples += static_cast<double>(clips[c].frames) * static_cast<double>(affected);
+      }
+    }
+    const std::unique_ptr<Backend> backend = makeBackend(args.backend);
+    const Model model{defaultTables(), std::nullopt};
+    float touched = 0;
+    const auto start = std::chrono::steady_clock::now();
+    backend->run(clips, jobs, model, [&](std::size_t, const Clip& out) {
+      touched += out.values.front() + out.values.back();
+    });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("kernel: %zu jobs, %.0f samples, %.3f s, %.3g samples/s, backend %s%s\n",
+                jobs.size(), samples, seconds, samples / seconds, backend->name().c_str(),
+                touched == 12345.678f ? " " : "");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "facemote_bench_kernel_rate: %s\n", e.what());
+    return 1;
+  }
+}
