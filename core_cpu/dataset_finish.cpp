@@ -2,6 +2,7 @@
 
 #include <xxhash.h>
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <unordered_set>
@@ -9,7 +10,9 @@
 
 #include "core_cpu/dataset_dir.h"
 #include "core_cpu/error.h"
+#include "core_cpu/json_file.h"
 #include "core_cpu/manifest_reader.h"
+#include "core_cpu/npy_staging.h"
 #include "core_cpu/resume.h"
 #include "core_cpu/run_identity.h"
 
@@ -33,22 +36,26 @@ std::vector<std::string> manifestSources(const Directory& root, std::size_t shar
   return sources;
 }
 
-// Every job once, every output once (by a 64-bit hash of its name) and with its content hash.
+// Whether the record's output holds its hash; "" when it does, else what is wrong.
+using HoldsCheck = std::function<std::string(const ManifestRecord& record)>;
+
+// Every job once, every output once (by a 64-bit hash of its name; unless the outputs are slices
+// of one array) and with its content hash.
 class ListingCheck {
  public:
-  explicit ListingCheck(std::size_t jobs) : seen_(jobs, false) {}
-  void add(const ManifestRecord& record, const Directory& root, const std::string& path) {
+  ListingCheck(std::size_t jobs, HoldsCheck holds, bool filePerJob)
+      : seen_(jobs, false), holds_(std::move(holds)), filePerJob_(filePerJob) {}
+  void add(const ManifestRecord& record, const std::string& path) {
     const int line = static_cast<int>(record.number);
     if (seen_[record.job]) {
       throw InputError(path, line, "job " + std::to_string(record.job) + " is listed twice");
     }
-    if (!outputs_.insert(XXH3_64bits(record.output.data(), record.output.size())).second) {
+    if (filePerJob_ &&
+        !outputs_.insert(XXH3_64bits(record.output.data(), record.output.size())).second) {
       throw InputError(path, line, record.output + " is listed twice");
     }
-    if (!outputMatches(root, record.output, record.hash)) {
-      throw InputError(
-          path, line,
-          root.pathOf(record.output) + " is missing or does not hold its hash " + record.hash);
+    if (const std::string wrong = holds_(record); !wrong.empty()) {
+      throw InputError(path, line, wrong);
     }
     seen_[record.job] = true;
     ++count_;
@@ -66,6 +73,8 @@ class ListingCheck {
 
  private:
   std::vector<bool> seen_;
+  HoldsCheck holds_;
+  bool filePerJob_;
   std::unordered_set<std::uint64_t> outputs_;
   std::size_t count_ = 0;
 };
@@ -81,10 +90,64 @@ void mergeManifests(const Directory& root, std::span<const std::string> sources,
   merged.commit();
 }
 
+// Checks the journals listed in `sources` of the staging directory: every job of the run once,
+// its rows of outputs.npy (job_offsets.npy says which) holding its hash.
+void checkStagedJobs(const Directory& staging, std::span<const std::string> sources,
+                     std::size_t jobs) {
+  const SharedNpyFile outputs = SharedNpyFile::openExisting(staging, std::string(kOutputsArray));
+  const SharedNpyFile offsets = SharedNpyFile::openExisting(staging, std::string(kJobOffsetsArray));
+  if (offsets.dtype() != NpyDtype::kInt64 || offsets.elementCount() != jobs + 1) {
+    throw InputError(offsets.path(), 0, "expected " + std::to_string(jobs + 1) + " <i8 offsets");
+  }
+  ListingCheck check(
+      jobs,
+      [&](const ManifestRecord& record) -> std::string {
+        std::int64_t rows[2] = {0, 0};
+        offsets.readBytes(record.job, 2, reinterpret_cast<char*>(rows));
+        if (record.output == kOutputsArray && rows[0] >= 0 && rows[1] >= rows[0] &&
+            rowsHold(outputs, static_cast<std::uint64_t>(rows[0]),
+                     static_cast<std::uint64_t>(rows[1] - rows[0]), record.hash)) {
+          return "";
+        }
+        return "job " + std::to_string(record.job) + ": its rows of " + outputs.path() +
+               " do not hold its hash " + record.hash;
+      },
+      false);
+  for (const std::string& source : sources) {
+    ManifestReader reader(staging, source);
+    ManifestRecord record;
+    while (reader.next(record, jobs)) check.add(record, reader.path());
+  }
+  check.requireAll(staging);
+}
+
+// A NumPy dataset's finish: the staged jobs checked, then the dataset put in place. A complete
+// dataset (dataset.json, no staging) is finished already.
+FinishResult finishNpyDataset(const Directory& root) {
+  if (existsAt(root, kDatasetFile)) {  // written last: every array is in place
+    const std::string path = root.pathOf(kDatasetFile);
+    const nlohmann::json dataset =
+        parseJson(*readFileAt(root, kDatasetFile, kMaxDatasetFile), path);
+    removeStaging(root);  // what a finish killed after dataset.json left
+    return {runJobs(RunIdentity::parse(dataset.dump()), path), 1};
+  }
+  const Directory staging = root.sub(kStagingDir, false);
+  const std::optional<RunIdentity> identity = readRunIdentity(staging);
+  if (!identity) throw InputError(staging.path(), 0, "holds no run.json: no shard has started");
+  const std::size_t jobs = runJobs(*identity, staging.pathOf(kRunFile));
+  const std::size_t shards = shardCountIn(staging).value_or(1);
+  checkStagedJobs(staging, manifestSources(staging, shards), jobs);
+  publishStaging(root);
+  return {jobs, shards};
+}
+
 }  // namespace
 
 FinishResult finishDataset(const std::string& dir) {
   const Directory root = Directory::open(dir);
+  if (existsAt(root, kStagingDir) || (existsAt(root, kDatasetFile) && !existsAt(root, kRunFile))) {
+    return finishNpyDataset(root);
+  }
   const std::optional<RunIdentity> identity = readRunIdentity(root);
   if (!identity) {
     throw InputError(dir, 0, "holds no run.json: not the directory of a sweep");
@@ -92,11 +155,17 @@ FinishResult finishDataset(const std::string& dir) {
   const std::size_t jobs = runJobs(*identity, root.pathOf(kRunFile));
   const std::size_t shards = shardCountIn(root).value_or(1);
   const std::vector<std::string> sources = manifestSources(root, shards);
-  ListingCheck check(jobs);
+  ListingCheck check(
+      jobs,
+      [&](const ManifestRecord& record) -> std::string {
+        if (outputMatches(root, record.output, record.hash)) return "";
+        return root.pathOf(record.output) + " is missing or does not hold its hash " + record.hash;
+      },
+      true);
   for (const std::string& source : sources) {
     ManifestReader reader(root, source);
     ManifestRecord record;
-    while (reader.next(record, jobs)) check.add(record, root, reader.path());
+    while (reader.next(record, jobs)) check.add(record, reader.path());
   }
   check.requireAll(root);
   // Every shard has finished, so what a killed writer left of the run's own files can go.

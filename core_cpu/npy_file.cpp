@@ -45,14 +45,6 @@ int pwriteAll(int fd, const char* data, std::uint64_t size, std::uint64_t offset
   return 0;
 }
 
-// Gives the file its full size: reserved blocks where the file system can (so a full disk fails
-// here, not hours into a run), else a sparse file; both read as zeros.
-int reserve(int fd, std::uint64_t size) {
-  if (::fallocate(fd, 0, 0, static_cast<off_t>(size)) == 0) return 0;
-  if (errno != EOPNOTSUPP && errno != ENOSYS) return errno;
-  return ::ftruncate(fd, static_cast<off_t>(size)) == 0 ? 0 : errno;
-}
-
 void syncDirectory(const fs::path& dir) {
   const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;  // best effort: the file itself is durable already
@@ -61,6 +53,12 @@ void syncDirectory(const fs::path& dir) {
 }
 
 }  // namespace
+
+int reserveFileSize(int fd, std::uint64_t size) {
+  if (::fallocate(fd, 0, 0, static_cast<off_t>(size)) == 0) return 0;
+  if (errno != EOPNOTSUPP && errno != ENOSYS) return errno;
+  return ::ftruncate(fd, static_cast<off_t>(size)) == 0 ? 0 : errno;
+}
 
 NpyFileWriter::NpyFileWriter(std::string path, NpyDtype dtype, std::vector<std::uint64_t> shape)
     : path_(std::move(path)), dtype_(dtype), shape_(std::move(shape)) {
@@ -73,7 +71,7 @@ NpyFileWriter::NpyFileWriter(std::string path, NpyDtype dtype, std::vector<std::
   fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd_ < 0) fail(path_, "cannot create temporary file " + temporary_, errno);
   const std::uint64_t size = dataOffset_ + elements_ * npyItemSize(dtype_);
-  int err = reserve(fd_, size);
+  int err = reserveFileSize(fd_, size);
   const std::string step = err ? "cannot reserve " + std::to_string(size) + " bytes for "
                                : "cannot write the header of ";
   if (err == 0) err = pwriteAll(fd_, header.data(), header.size(), 0);

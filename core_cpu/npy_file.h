@@ -91,6 +91,11 @@ NpyHeader parseNpyHeader(std::string_view bytes, const std::string& path);
 // Reads the header of the file at `path` and checks that the file holds exactly its values.
 NpyHeader readNpyHeader(const std::string& path);
 
+// Gives the open file `fd` its full `size`: blocks reserved with fallocate where the file system
+// can (a full disk fails here, not hours into a run), else a sparse file; both read as zeros.
+// Returns 0 or the errno.
+int reserveFileSize(int fd, std::uint64_t size);
+
 // One .npy file being written. The constructor creates a temporary beside `path`
 // (".NAME.tmp-PID-N") at its full size, header written and values zero (space reserved where the
 // file system can); write() fills slices; commit() makes it durable and renames it over `path`. A

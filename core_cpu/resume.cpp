@@ -111,7 +111,9 @@ ResumeState resumeRun(const Directory& root, const std::string& name, const JobC
     ManifestRecord record;
     while (reader.next(record, catalog.jobs)) {
       checkRecord(record, catalog, state, reader.path());
-      if (!outputMatches(root, record.output, record.hash)) {
+      const bool holds = catalog.holds ? catalog.holds(record.job, record.hash)
+                                       : outputMatches(root, record.output, record.hash);
+      if (!holds) {
         ++state.redone;
         continue;
       }
@@ -122,7 +124,7 @@ ResumeState resumeRun(const Directory& root, const std::string& name, const JobC
     state.droppedTail = reader.droppedTail();
     rewrite.commit();
   }
-  state.removed += cleanUnfinished(root, catalog, state);
+  if (!catalog.holds) state.removed += cleanUnfinished(root, catalog, state);
   return state;
 }
 

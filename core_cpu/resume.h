@@ -21,6 +21,10 @@ struct JobCatalog {
   std::function<std::string(std::size_t job)> output;
   // The exact manifest line the run writes for the job when its output has `hash`.
   std::function<std::string(std::size_t job, const std::string& hash)> line;
+  // Whether the job's output holds `hash`, when the outputs are not one file each (a NumPy
+  // dataset's slices of one array): then no output file is hashed or removed. Empty: each job's
+  // output is the file `output` names.
+  std::function<bool(std::size_t job, const std::string& hash)> holds;
 };
 
 struct ResumeState {
@@ -31,16 +35,17 @@ struct ResumeState {
   std::size_t removed = 0;   // temporaries and unlisted outputs removed
 };
 
-// Reads the manifest `name` in `root` (absent: nothing done; its temporaries are removed), keeps
-// the lines whose outputs still have their hashes, and rewrites the manifest to just those
-// (atomically). Then removes, in each directory that holds this shard's unfinished outputs, those
-// outputs and their temporaries (".NAME.tmp-PID-N"), and nothing else: other shards may be writing
-// beside them. Throws InputError("MANIFEST:LINE: ...") for a line this run would not have written
-// (another run's, or edited), a job listed twice, or a job of another shard. Removes the
-// temporaries (".NAME.tmp-...") of the files `names` in `dir` that a killed writer left; returns
-// how many. Only for files no other process is writing now.
+// Removes the temporaries (".NAME.tmp-...") of the files `names` in `dir` that a killed writer
+// left; returns how many. Only for files no other process is writing now.
 std::size_t removeTemporariesOf(const Directory& dir, std::span<const std::string> names);
 
+// Reads the manifest `name` in `root` (absent: nothing done; its temporaries are removed), keeps
+// the lines whose outputs still have their hashes, and rewrites the manifest to just those
+// (atomically). Then (outputs one file each) removes, in each directory that holds this shard's
+// unfinished outputs, those outputs and their temporaries (".NAME.tmp-PID-N"), and nothing else:
+// other shards may be writing beside them. Throws InputError("MANIFEST:LINE: ...") for a line
+// this run would not have written (another run's, or edited), a job listed twice, or a job of
+// another shard.
 ResumeState resumeRun(const Directory& root, const std::string& name, const JobCatalog& catalog);
 
 }  // namespace facemote

@@ -25,8 +25,11 @@ struct ToyRun {
   }
   std::string line(std::size_t job) const { return line(job, contentHash(content(job))); }
   JobCatalog catalog(JobRange mine) const {
-    return {jobs(), mine, [this](std::size_t j) { return output(j); },
-            [this](std::size_t j, const std::string& h) { return line(j, h); }};
+    return {jobs(),
+            mine,
+            [this](std::size_t j) { return output(j); },
+            [this](std::size_t j, const std::string& h) { return line(j, h); },
+            {}};
   }
   // Writes job j's output under `dir` as a finished run leaves it.
   void writeOutput(const std::filesystem::path& dir, std::size_t job) const {

@@ -1,0 +1,67 @@
+#pragma once
+// One .npy array that several processes fill at once: the shards of a NumPy dataset, or a
+// resumed run, in the dataset's staging directory (docs/datasets.md, "Resume and shards"). The
+// array's layout is decided by the plan, so every process expects the same header and size; the
+// first to need it creates it whole, and the others open it.
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core_cpu/directory.h"
+#include "core_cpu/npy_file.h"
+
+namespace facemote {
+
+// Move-only.
+class SharedNpyFile {
+ public:
+  // What a creator writes into a new array before anyone else can see it.
+  using Fill = std::function<void(SharedNpyFile& file)>;
+
+  // Opens `name` in `dir` for reading and writing, never through a link, checking that its
+  // header and size are exactly those of `dtype` and `shape`. When there is none, creates it: a
+  // temporary (".NAME.tmp-PID-N") at its full size, header written, `fill` run, fsynced, then
+  // linked to `name` unless another process linked its own first (that one is opened then). So
+  // `name`, once it exists, is always whole. Throws InputError for a link, another file or
+  // another array under `name`; std::runtime_error (IoError) for an I/O failure.
+  static SharedNpyFile openOrCreate(const Directory& dir, const std::string& name, NpyDtype dtype,
+                                    std::vector<std::uint64_t> shape, const Fill& fill);
+  // Opens `name` in `dir` read-only, never through a link, and reads its header (checking the
+  // file's size). Throws InputError naming it.
+  static SharedNpyFile openExisting(const Directory& dir, const std::string& name);
+
+  // Writes `values` at element `offset` with pwrite; safe from many processes and threads for
+  // disjoint slices. Throws std::logic_error for the wrong type or a slice past the end.
+  template <class T>
+  void write(std::uint64_t offset, std::span<const T> values) {
+    writeElements(npyDtypeOf<T>(), offset, values.data(), values.size());
+  }
+  // Reads `count` elements at `offset` into `out` (`count * itemsize` bytes). Throws
+  // std::logic_error past the end, IoError for a failed read.
+  void readBytes(std::uint64_t offset, std::uint64_t count, char* out) const;
+  // The content hash of `count` elements' bytes at `offset` (contentHash of what write() wrote).
+  std::string hashOf(std::uint64_t offset, std::uint64_t count) const;
+  // fdatasync: the slices written so far survive a crash. Throws IoError.
+  void sync() const;
+
+  const std::string& path() const { return path_; }
+  NpyDtype dtype() const { return dtype_; }
+  const std::vector<std::uint64_t>& shape() const { return shape_; }
+  std::uint64_t elementCount() const { return elements_; }
+
+ private:
+  SharedNpyFile(UniqueFd fd, std::string path, NpyDtype dtype, std::vector<std::uint64_t> shape);
+  void checkRange(std::uint64_t offset, std::uint64_t count) const;
+  void writeElements(NpyDtype type, std::uint64_t offset, const void* data, std::uint64_t count);
+
+  UniqueFd fd_;
+  std::string path_;
+  NpyDtype dtype_;
+  std::vector<std::uint64_t> shape_;
+  std::uint64_t elements_ = 0;
+  std::uint64_t dataOffset_ = 0;
+};
+
+}  // namespace facemote
