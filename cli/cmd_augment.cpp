@@ -101,7 +101,7 @@ void runAugment(const AugmentArgs& args) {
   };
   runToFormat(plan.jobs, *backend, model, args.model, args.format, args.output, outputName,
               "augment", designJson(plan.design, args.perClip),
-              {args.dataset, plan.skipped, "an augmentation"});
+              {args.dataset, plan.skipped, "an augmentation", args.backend.masks});
 }
 
 }  // namespace

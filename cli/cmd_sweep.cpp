@@ -85,7 +85,7 @@ void runSweep(const SweepArgs& args) {
     return plan.jobs.clipNames[spec.clip] + "/" + plan.namer->name(spec.effort) + ".fap";
   };
   runToFormat(plan.jobs, *backend, model, args.model, args.format, args.output, outputName, "sweep",
-              sweepDesign(args), {args.dataset, plan.skipped, "a sweep"});
+              sweepDesign(args), {args.dataset, plan.skipped, "a sweep", args.backend.masks});
 }
 
 }  // namespace
@@ -93,7 +93,9 @@ void runSweep(const SweepArgs& args) {
 void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "Every clip under every parameter set, in one batch; one file per job + manifest");
+      "sweep",
+      "Every clip under every parameter set, in one batch: one FAP file per job and a manifest, "
+      "or one NumPy dataset (--format npy)");
   addClipAndOutputOptions(*cmd, args->clips, args->output);
   addParameterListOptions(*cmd, args->lists, args->presets);
   addFormatOption(*cmd, args->format);

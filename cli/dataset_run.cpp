@@ -19,11 +19,12 @@ namespace fs = std::filesystem;
 
 void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
   cmd.add_flag("--resume", options.resume,
-               "Continue the run in DIR: keep its finished jobs (checked by hash), clean what a "
-               "kill left, run the rest");
+               "Continue the run in DIR (of either format): keep its finished jobs (checked by "
+               "hash), clean what a kill left, run the rest; a new or empty DIR just starts");
   cmd.add_option("--shard", options.shard,
-                 "Run part K of N (K/N, from 0), or auto: the Slurm array task or Kubernetes "
-                 "Indexed Job index");
+                 "Run part K of N (K/N, from 0; balanced by samples) into DIR beside the other "
+                 "parts, or auto: K and N from the Slurm array task or the Kubernetes Indexed Job "
+                 "(with --shards); then facemote dataset finish DIR");
   cmd.add_option("--shards", options.shards, "The shard count, for --shard auto under Kubernetes");
   cmd.add_option("--progress", options.progress, "auto (on a terminal), always or never")
       ->default_str("auto");
@@ -83,9 +84,17 @@ std::vector<std::string> takeClips(JobPlan& plan, ClipInputs& inputs) {
   return std::move(inputs.skipped);
 }
 
+nlohmann::ordered_json outputOptions(const RunRequest& request) {
+  constexpr std::array<const char*, 4> kDialects{"mpeg4", "mpeg4", "xface", "greta"};
+  const DatasetOptions& options = request.dataset;
+  return {{"dialect", kDialects[static_cast<std::size_t>(options.dialect)]},
+          {"fps", options.fps ? nlohmann::ordered_json(*options.fps) : nullptr},
+          {"masks", request.masks == MaskPolicy::kKeep ? "keep" : "widen"}};
+}
+
 RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const std::string& format,
                         const nlohmann::ordered_json& design, const nlohmann::ordered_json& model,
-                        const std::string& backend) {
+                        const std::string& backend, const nlohmann::ordered_json& options) {
   std::vector<std::string> contents;
   for (const Clip& clip : plan.clips) contents.push_back(contentHash(formatFap(clip)));
   ContentHasher jobs;
@@ -99,7 +108,7 @@ RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const s
       {"command", command},        {"format", format},    {"jobs", plan.jobs.size()},
       {"job_list", jobs.hash()},   {"clips", plan.paths}, {"clip_dirs", plan.clipNames},
       {"clip_contents", contents}, {"design", design},    {"model", model},
-      {"backend", backend}};
+      {"backend", backend},        {"options", options}};
 }
 
 JobRange shardJobs(const Shard& shard, const JobPlan& plan) {
@@ -184,6 +193,20 @@ PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, con
     if (!run.resumed.done[job]) run.toRun.push_back(job);
   }
   return run;
+}
+
+void labelShard(RunHooks& hooks, const Shard& shard) {
+  if (shard.count > 1) {
+    hooks.command +=
+        ": shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count);
+  }
+}
+
+void attachProgress(RunHooks& hooks, ProgressLine& progress) {
+  hooks.progress = [&progress](std::size_t done, std::size_t, double samples) {
+    progress.update(done, samples);
+  };
+  hooks.ended = [&progress] { progress.finish(); };
 }
 
 void reportPreparation(const std::string& label, const std::string& dir,

@@ -13,9 +13,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/job_runner.h"
+#include "cli/progress.h"
 #include "core_cpu/clip.h"
 #include "core_cpu/directory.h"
 #include "core_cpu/fap_dialect.h"
+#include "core_cpu/mask_widening.h"
 #include "core_cpu/resume.h"
 #include "core_cpu/run_identity.h"
 #include "core_cpu/shard.h"
@@ -59,12 +61,27 @@ void readClips(ClipInputs& inputs, const DatasetOptions& options,
 // Moves the clips into `plan` (paths, clipNames, clips); returns the skipped clips' reasons.
 std::vector<std::string> takeClips(JobPlan& plan, ClipInputs& inputs);
 
+// How one invocation runs its part of a run: the dataset options (--resume, --shard,
+// --progress, --dialect, --fps), --masks, the clips --skip-bad left out, and the run's name in
+// refusals ("a sweep").
+struct RunRequest {
+  const DatasetOptions& dataset;
+  std::span<const std::string> skipped;
+  std::string what;
+  MaskPolicy masks = MaskPolicy::kWiden;
+};
+
+// The options besides the model that change what a run writes, for run.json: --dialect (the
+// default writes what mpeg4 writes), --fps (null without) and --masks.
+nlohmann::ordered_json outputOptions(const RunRequest& request);
+
 // What decides a run's outputs, for run.json: the command, the output format, the jobs (their
 // count and a hash of the whole list), the clips' paths, directories and contents, the design
-// as the command records it, the model's facts (provenance's "model") and the backend's name.
+// as the command records it, the model's facts (provenance's "model"), the backend's name and
+// `options` (outputOptions).
 RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const std::string& format,
                         const nlohmann::ordered_json& design, const nlohmann::ordered_json& model,
-                        const std::string& backend);
+                        const std::string& backend, const nlohmann::ordered_json& options);
 
 // This shard's jobs: a contiguous range balanced by samples (frames x affected FAPs), each run
 // of consecutive jobs on one clip a group.
@@ -93,6 +110,11 @@ struct PreparedRun {
 PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, const Shard& shard,
                        const RunIdentity& identity, const JobCatalog& catalog,
                        std::span<const std::string> skipped);
+
+// Names the shard in the command's lines ("sweep: shard 1 of 4"), when the run is sharded.
+void labelShard(RunHooks& hooks, const Shard& shard);
+// Draws `progress` (which must outlive the run) from the run's hooks.
+void attachProgress(RunHooks& hooks, ProgressLine& progress);
 
 // Says on stderr what --skip-bad left out and what --resume kept, when there is anything.
 void reportPreparation(const std::string& label, const std::string& dir,

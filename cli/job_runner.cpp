@@ -59,6 +59,35 @@ Selection selectJobs(const JobPlan& plan, const RunHooks& hooks) {
   return selection;
 }
 
+// Which of the selection the backend has delivered: each job once, and all of them before the
+// sink may complete (a backend that drops or repeats a job is a bug, never a dataset).
+class DeliveryCheck {
+ public:
+  explicit DeliveryCheck(std::size_t jobs) : delivered_(jobs, false) {}
+  void take(std::size_t index, std::size_t job) {
+    if (index >= delivered_.size() || delivered_[index]) {
+      throw std::logic_error("internal error: the backend delivered job " + std::to_string(job) +
+                             (index >= delivered_.size() ? ", which was not selected" : " twice"));
+    }
+    delivered_[index] = true;
+    ++count_;
+  }
+  void requireAll(const Selection& selection) const {
+    if (count_ == delivered_.size()) return;
+    const std::size_t first = static_cast<std::size_t>(
+        std::find(delivered_.begin(), delivered_.end(), false) - delivered_.begin());
+    throw std::logic_error(
+        "internal error: the backend delivered " + std::to_string(count_) + " of " +
+        std::to_string(delivered_.size()) + " jobs (job " +
+        std::to_string(selection.planIndex.empty() ? first : selection.planIndex[first]) +
+        " never came); nothing is marked complete");
+  }
+
+ private:
+  std::vector<bool> delivered_;
+  std::size_t count_ = 0;
+};
+
 }  // namespace
 
 double jobSamples(const JobPlan& plan, std::size_t job) {
@@ -77,14 +106,18 @@ void runJobs(const JobPlan& plan, Backend& backend, const Model& model, const Si
   const auto start = std::chrono::steady_clock::now();
   std::size_t handed = 0;
   double handedSamples = 0;
+  DeliveryCheck delivery(selection.jobs.size());
   try {
     backend.run(plan.clips, selection.jobs, model, [&](std::size_t index, const Clip& out) {
-      const std::size_t job = hooks.select ? selection.planIndex[index] : index;
+      const std::size_t job =
+          hooks.select && index < selection.planIndex.size() ? selection.planIndex[index] : index;
+      delivery.take(index, job);
       sink->write(job, out);
       ++handed;
       handedSamples += jobSamples(plan, job);
       if (hooks.progress) hooks.progress(handed, selection.jobs.size(), handedSamples);
     });
+    delivery.requireAll(selection);
     sink->complete();
   } catch (const std::exception& e) {
     // The outputs already written land (and are counted) before the failure is reported.

@@ -9,7 +9,9 @@
 //
 // Steps, in order: validate the clips (named by path) and the jobs; make the sink (it creates the
 // outputs' directories; a full disk there is said so); run the selected jobs in one Backend::run,
-// handing each output to the sink; complete the sink; print "COMMAND: N jobs, S samples, T s, R
+// handing each output to the sink; check that the backend delivered every selected job exactly
+// once (otherwise an internal error, exit 1, and the sink is never completed); complete the
+// sink; print "COMMAND: N jobs, S samples, T s, R
 // samples/s, backend B" on stderr. On a failure during the run, the sink keeps what it can of the
 // finished jobs, and the error says "COMMAND stopped[, the disk holding DIR is full]: F of N
 // jobs finished, <sink's keptWhere()>: reason".

@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 
-#include "cli/fap_sink.h"
+#include "core_cpu/content_hash.h"
+#include "core_cpu/dataset_dir.h"
 #include "core_cpu/dataset_layout.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/npy_staging.h"
 #include "core_cpu/output_guard.h"
 
 namespace facemote::cli {
@@ -17,14 +20,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kDatasetJson = "dataset.json";
-// Per job, per clip: the arrays, in the order they are created and landed.
-constexpr std::array<const char*, 11> kArrays{
-    "outputs.npy",     "params.npy",      "job_clip.npy",    "job_frames.npy",
-    "job_offsets.npy", "inputs.npy",      "masks.npy",       "visemes.npy",
-    "expressions.npy", "clip_frames.npy", "clip_offsets.npy"};
 // Jobs whose parameters, clips and frames are written at once while laying out the arrays.
 constexpr std::size_t kJobBlock = 65536;
+
+// One array of the layout: its name, dtype and shape, and what the plan fills it with.
+struct ArraySpec {
+  const char* name;
+  NpyDtype dtype;
+  std::vector<std::uint64_t> shape;
+  SharedNpyFile::Fill fill;
+};
 
 nlohmann::ordered_json fapColumns(std::span<const int> faps) {
   nlohmann::ordered_json columns = nlohmann::ordered_json::array();
@@ -45,151 +50,227 @@ std::vector<int> jobFrames(const JobPlan& plan, std::size_t first, std::size_t c
   return frames;
 }
 
-}  // namespace
-
-void checkNpyOutputs(const std::string& dir, std::span<const std::string> inputs) {
-  checkOutputDirectory(dir, inputs, {});
-  std::error_code ec;
-  if (fs::exists(fs::symlink_status(fs::path(dir) / kDatasetJson, ec))) {
-    throw InputError(dir, 0,
-                     "already holds a dataset (dataset.json); give a new or dataset-free "
-                     "directory");
+// Calls `each(first, count)` over the plan's jobs, a block at a time.
+void forJobBlocks(const JobPlan& plan, const std::function<void(std::size_t, std::size_t)>& each) {
+  for (std::size_t first = 0; first < plan.jobs.size(); first += kJobBlock) {
+    each(first, std::min(kJobBlock, plan.jobs.size() - first));
   }
-  std::vector<std::string> names(kArrays.begin(), kArrays.end());
-  names.push_back(kDatasetJson);
-  checkOutputFilesIn(dir, names);
 }
 
-NpyDatasetSink::NpyDatasetSink(const std::string& dir, const JobPlan& plan,
-                               nlohmann::ordered_json description)
-    : plan_(plan), dir_(dir), description_(std::move(description)) {
-  createOutputDirectories(dir, {});
-  const std::vector<int> frames = jobFrames(plan, 0, plan.jobs.size());
-  jobRows_ = rowOffsets(frames);
+// The per-job arrays' specs: parameters, clip, frames and row offsets of every job.
+void addJobArrays(std::vector<ArraySpec>& specs, const JobPlan& plan,
+                  const std::vector<std::uint64_t>& jobRows) {
   const std::uint64_t jobs = plan.jobs.size();
+  specs.push_back({"params.npy", NpyDtype::kFloat32, {jobs, 4}, [&plan](SharedNpyFile& file) {
+                     forJobBlocks(plan, [&](std::size_t first, std::size_t count) {
+                       std::vector<float> params;
+                       for (std::size_t j = first; j < first + count; ++j) {
+                         const Effort& e = plan.jobs[j].effort;
+                         params.insert(params.end(), {e.space, e.weight, e.time, e.flow});
+                       }
+                       file.write<float>(first * 4, params);
+                     });
+                   }});
+  specs.push_back({"job_clip.npy", NpyDtype::kInt32, {jobs}, [&plan](SharedNpyFile& file) {
+                     forJobBlocks(plan, [&](std::size_t first, std::size_t count) {
+                       std::vector<std::int32_t> clips;
+                       for (std::size_t j = first; j < first + count; ++j)
+                         clips.push_back(static_cast<std::int32_t>(plan.jobs[j].clip));
+                       file.write<std::int32_t>(first, clips);
+                     });
+                   }});
+  specs.push_back({"job_frames.npy", NpyDtype::kInt32, {jobs}, [&plan](SharedNpyFile& file) {
+                     forJobBlocks(plan, [&](std::size_t first, std::size_t count) {
+                       file.write<std::int32_t>(first, jobFrames(plan, first, count));
+                     });
+                   }});
+  specs.push_back(
+      {"job_offsets.npy", NpyDtype::kInt64, {jobs + 1}, [&jobRows](SharedNpyFile& file) {
+         const std::vector<std::int64_t> offsets(jobRows.begin(), jobRows.end());
+         file.write<std::int64_t>(0, offsets);
+       }});
+}
+
+// Calls `each(row, clip)` for every input clip, `row` its first row in the per-clip arrays.
+void forClipRows(const JobPlan& plan,
+                 const std::function<void(std::uint64_t row, const Clip& clip)>& each) {
+  const std::vector<std::uint64_t> rows = rowOffsets(clipFrames(plan));
+  for (std::size_t c = 0; c < plan.clips.size(); ++c) each(rows[c], plan.clips[c]);
+}
+
+// A clip's FAP 1 (`kVisemeFields`, Clip::viseme) or FAP 2 fields, frame by frame.
+template <std::size_t kFields, class Fields>
+std::vector<float> fieldRows(const Clip& clip, Fields (Clip::*fields)(int) const) {
+  std::vector<float> values;
+  values.reserve(static_cast<std::size_t>(clip.frames) * kFields);
+  for (int f = 0; f < clip.frames; ++f) {
+    const Fields frame = (clip.*fields)(f);
+    values.insert(values.end(), frame.begin(), frame.end());
+  }
+  return values;
+}
+
+// The per-clip arrays' specs: each input clip once (values, masks, FAP 1/2 fields), its frames
+// and row offsets.
+void addClipArrays(std::vector<ArraySpec>& specs, const JobPlan& plan) {
   const std::uint64_t clips = plan.clips.size();
-  const std::uint64_t clipRows = rowOffsets(clipFrames(plan)).back();
-  const std::uint64_t columns = affectedFaps().size();
-  const auto add = [&](const char* name, NpyDtype dtype, std::vector<std::uint64_t> shape) {
-    arrays_.emplace_back((fs::path(dir) / name).string(), dtype, std::move(shape));
-  };
-  add(kArrays[0], NpyDtype::kFloat32, {jobRows_.back(), columns});
-  add(kArrays[1], NpyDtype::kFloat32, {jobs, 4});
-  add(kArrays[2], NpyDtype::kInt32, {jobs});
-  add(kArrays[3], NpyDtype::kInt32, {jobs});
-  add(kArrays[4], NpyDtype::kInt64, {jobs + 1});
-  add(kArrays[5], NpyDtype::kFloat32, {clipRows, kFapCount});
-  add(kArrays[6], NpyDtype::kBool, {clipRows, kFapCount});
-  add(kArrays[7], NpyDtype::kFloat32, {clipRows, kVisemeFields});
-  add(kArrays[8], NpyDtype::kFloat32, {clipRows, kExpressionFields});
-  add(kArrays[9], NpyDtype::kInt32, {clips});
-  add(kArrays[10], NpyDtype::kInt64, {clips + 1});
-  writeJobArrays();
-  writeClipArrays();
+  const std::uint64_t rows = rowOffsets(clipFrames(plan)).back();
+  specs.push_back(
+      {"inputs.npy", NpyDtype::kFloat32, {rows, kFapCount}, [&plan](SharedNpyFile& file) {
+         forClipRows(plan, [&](std::uint64_t row, const Clip& clip) {
+           file.write<float>(row * kFapCount, clip.values);
+         });
+       }});
+  specs.push_back({"masks.npy", NpyDtype::kBool, {rows, kFapCount}, [&plan](SharedNpyFile& file) {
+                     forClipRows(plan, [&](std::uint64_t row, const Clip& clip) {
+                       const std::size_t n = static_cast<std::size_t>(clip.frames) * kFapCount;
+                       file.write<bool>(row * kFapCount, std::span(maskValues(clip).get(), n));
+                     });
+                   }});
+  specs.push_back(
+      {"visemes.npy", NpyDtype::kFloat32, {rows, kVisemeFields}, [&plan](SharedNpyFile& file) {
+         forClipRows(plan, [&](std::uint64_t row, const Clip& clip) {
+           file.write<float>(row * kVisemeFields, fieldRows<kVisemeFields>(clip, &Clip::viseme));
+         });
+       }});
+  specs.push_back({"expressions.npy",
+                   NpyDtype::kFloat32,
+                   {rows, kExpressionFields},
+                   [&plan](SharedNpyFile& file) {
+                     forClipRows(plan, [&](std::uint64_t row, const Clip& clip) {
+                       file.write<float>(row * kExpressionFields,
+                                         fieldRows<kExpressionFields>(clip, &Clip::expression));
+                     });
+                   }});
+  specs.push_back({"clip_frames.npy", NpyDtype::kInt32, {clips}, [&plan](SharedNpyFile& file) {
+                     file.write<std::int32_t>(0, clipFrames(plan));
+                   }});
+  specs.push_back({"clip_offsets.npy", NpyDtype::kInt64, {clips + 1}, [&plan](SharedNpyFile& file) {
+                     const std::vector<std::uint64_t> offsets = rowOffsets(clipFrames(plan));
+                     file.write<std::int64_t>(
+                         0, std::vector<std::int64_t>(offsets.begin(), offsets.end()));
+                   }});
 }
 
-NpyDatasetSink::~NpyDatasetSink() = default;
-
-NpyFileWriter& NpyDatasetSink::array(const std::string& name) {
-  const auto it = std::find_if(arrays_.begin(), arrays_.end(), [&](const NpyFileWriter& a) {
-    return fs::path(a.path()).filename() == name;
-  });
-  if (it == arrays_.end()) throw std::logic_error("no array " + name);
-  return *it;
+// Every array of the layout, outputs.npy first (written during the run, so nothing to fill).
+std::vector<ArraySpec> arraySpecs(const JobPlan& plan, const std::vector<std::uint64_t>& jobRows) {
+  std::vector<ArraySpec> specs;
+  specs.push_back({kOutputsArray.data(),  // a literal: NUL-terminated
+                   NpyDtype::kFloat32,
+                   {jobRows.back(), affectedFaps().size()},
+                   [](SharedNpyFile&) {}});
+  addJobArrays(specs, plan, jobRows);
+  addClipArrays(specs, plan);
+  return specs;
 }
 
-// The parameters, clip and frames of every job, a block at a time, and the offsets.
-void NpyDatasetSink::writeJobArrays() {
-  for (std::size_t first = 0; first < plan_.jobs.size(); first += kJobBlock) {
-    const std::size_t count = std::min(kJobBlock, plan_.jobs.size() - first);
-    std::vector<float> params;
-    std::vector<std::int32_t> clips;
-    for (std::size_t j = first; j < first + count; ++j) {
-      const Effort& e = plan_.jobs[j].effort;
-      params.insert(params.end(), {e.space, e.weight, e.time, e.flow});
-      clips.push_back(static_cast<std::int32_t>(plan_.jobs[j].clip));
-    }
-    const std::vector<int> frames = jobFrames(plan_, first, count);
-    array("params.npy").write<float>(first * 4, params);
-    array("job_clip.npy").write<std::int32_t>(first, clips);
-    array("job_frames.npy").write<std::int32_t>(first, frames);
-  }
-  std::vector<std::int64_t> offsets(jobRows_.begin(), jobRows_.end());
-  array("job_offsets.npy").write<std::int64_t>(0, offsets);
-}
-
-// Each input clip once: its values, masks, FAP 1/2 fields, frames and offsets.
-void NpyDatasetSink::writeClipArrays() {
-  const std::vector<int> frames = clipFrames(plan_);
-  const std::vector<std::uint64_t> rows = rowOffsets(frames);
-  for (std::size_t c = 0; c < plan_.clips.size(); ++c) {
-    const Clip& clip = plan_.clips[c];
-    const std::size_t n = static_cast<std::size_t>(clip.frames) * kFapCount;
-    array("inputs.npy").write<float>(rows[c] * kFapCount, clip.values);
-    array("masks.npy").write<bool>(rows[c] * kFapCount, std::span(maskValues(clip).get(), n));
-    std::vector<float> visemes;
-    std::vector<float> expressions;
-    for (int f = 0; f < clip.frames; ++f) {
-      const VisemeFields v = clip.viseme(f);
-      const ExpressionFields x = clip.expression(f);
-      visemes.insert(visemes.end(), v.begin(), v.end());
-      expressions.insert(expressions.end(), x.begin(), x.end());
-    }
-    array("visemes.npy").write<float>(rows[c] * kVisemeFields, visemes);
-    array("expressions.npy").write<float>(rows[c] * kExpressionFields, expressions);
-  }
-  array("clip_frames.npy").write<std::int32_t>(0, frames);
-  std::vector<std::int64_t> offsets(rows.begin(), rows.end());
-  array("clip_offsets.npy").write<std::int64_t>(0, offsets);
-}
-
-void NpyDatasetSink::write(std::size_t job, const Clip& out) {
-  if (static_cast<std::uint64_t>(out.frames) != jobRows_[job + 1] - jobRows_[job])
-    throw std::logic_error("job " + std::to_string(job) + ": output frames differ from its clip");
-  arrays_.front().write<float>(jobRows_[job] * affectedFaps().size(), affectedValues(out));
-  ++written_;
-  samples_ += jobSamples(plan_, job);
-}
-
-void NpyDatasetSink::complete() {
-  for (NpyFileWriter& a : arrays_) a.commit();
-  nlohmann::ordered_json dataset{{"schema", "facemote-dataset"},
-                                 {"schema_version", kDatasetSchemaVersion}};
-  dataset.update(description_);
-  dataset.update(layoutJson());
-  // Last: its presence says every array is in place.
-  writeFileAtomic((fs::path(dir_) / kDatasetJson).string(),
-                  dataset.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  finished_ = written_;
-}
-
-std::string NpyDatasetSink::keptWhere() const {
-  return "none kept in " + dir_ + " (a NumPy dataset lands whole or not at all)";
+std::vector<std::uint64_t> jobRowOffsets(const JobPlan& plan) {
+  return rowOffsets(jobFrames(plan, 0, plan.jobs.size()));
 }
 
 // The clips, the columns and every array's dtype and shape, for dataset.json.
-nlohmann::ordered_json NpyDatasetSink::layoutJson() const {
+nlohmann::ordered_json layoutJson(const JobPlan& plan) {
   nlohmann::ordered_json clips = nlohmann::ordered_json::array();
-  for (std::size_t c = 0; c < plan_.clips.size(); ++c) {
+  for (std::size_t c = 0; c < plan.clips.size(); ++c) {
     clips.push_back({{"index", c},
-                     {"path", plan_.paths[c]},
-                     {"name", plan_.clipNames[c]},
-                     {"fps", plan_.clips[c].fps},
-                     {"frames", plan_.clips[c].frames}});
+                     {"path", plan.paths[c]},
+                     {"name", plan.clipNames[c]},
+                     {"fps", plan.clips[c].fps},
+                     {"frames", plan.clips[c].frames}});
   }
   std::vector<int> all(kFapCount);
   for (int fap = 1; fap <= kFapCount; ++fap) all[fap - 1] = fap;
   nlohmann::ordered_json arrays = nlohmann::ordered_json::object();
-  for (const NpyFileWriter& a : arrays_) {
-    arrays[fs::path(a.path()).filename().string()] = {{"dtype", npyDescr(a.dtype())},
-                                                      {"shape", a.shape()}};
+  for (const ArraySpec& spec : arraySpecs(plan, jobRowOffsets(plan))) {
+    arrays[spec.name] = {{"dtype", npyDescr(spec.dtype)}, {"shape", spec.shape}};
   }
   const std::size_t rowBytes = affectedFaps().size() * sizeof(float);
-  return {{"jobs", plan_.jobs.size()},
+  return {{"jobs", plan.jobs.size()},
           {"clips", clips},
           {"columns", {{"inputs", fapColumns(all)}, {"outputs", fapColumns(affectedFaps())}}},
           {"bytes_per_job", {{"per_frame", rowBytes}, {"fixed", 4 * 4 + 4 + 4 + 8}}},
           {"arrays", arrays}};
+}
+
+}  // namespace
+
+void checkNpyOutputs(const std::string& dir, std::span<const std::string> inputs) {
+  const std::vector<std::string> staging{std::string(kStagingDir)};
+  checkOutputDirectory(dir, inputs, staging);
+  std::vector<std::string> names{std::string(kDatasetFile)};
+  const JobPlan none;  // the names of the arrays do not depend on the plan
+  const std::vector<std::uint64_t> noRows{0};
+  for (const ArraySpec& spec : arraySpecs(none, noRows)) names.emplace_back(spec.name);
+  checkOutputFilesIn(dir, names);
+}
+
+std::string npyDatasetJson(const JobPlan& plan, const nlohmann::ordered_json& description) {
+  nlohmann::ordered_json dataset{{"schema", "facemote-dataset"},
+                                 {"schema_version", kDatasetSchemaVersion}};
+  dataset.update(description);
+  dataset.update(layoutJson(plan));
+  return dataset.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+NpyStaging::NpyStaging(const Directory& staging, const JobPlan& plan)
+    : plan_(plan), jobRows_(jobRowOffsets(plan)) {
+  for (ArraySpec& spec : arraySpecs(plan, jobRows_)) {
+    arrays_.push_back(SharedNpyFile::openOrCreate(staging, spec.name, spec.dtype,
+                                                  std::move(spec.shape), spec.fill));
+  }
+}
+
+void NpyStaging::writeJob(std::size_t job, std::span<const float> values) {
+  if (values.size() != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
+    throw std::logic_error("job " + std::to_string(job) + ": output frames differ from its clip");
+  arrays_.front().write<float>(jobRows_[job] * affectedFaps().size(), values);
+}
+
+bool NpyStaging::holds(std::size_t job, const std::string& hash) const {
+  return rowsHold(arrays_.front(), jobRows_[job], jobRows_[job + 1] - jobRows_[job], hash);
+}
+
+NpyDatasetSink::NpyDatasetSink(NpyStaging& arrays, const Directory& staging, const JobPlan& plan,
+                               const std::string& journal, bool append, std::size_t expected)
+    : arrays_(arrays),
+      plan_(plan),
+      journal_(append && existsAt(staging, journal) ? AppendFile::openExisting(staging, journal)
+                                                    : AppendFile::create(staging, journal)),
+      expected_(expected) {}
+
+void NpyDatasetSink::write(std::size_t job, const Clip& out) {
+  const std::vector<float> values = affectedValues(out);
+  arrays_.writeJob(job, values);
+  const std::string_view bytes(reinterpret_cast<const char*>(values.data()),
+                               values.size() * sizeof(float));
+  std::string line = npyJournalLine(job, contentHash(bytes));
+  journal_.reserve(line.size());  // the line will fit, however full the disk gets
+  waiting_.push_back({std::move(line), job});
+  if (waiting_.size() >= kBatch) flush();
+}
+
+void NpyDatasetSink::flush() {
+  if (waiting_.empty()) return;
+  arrays_.sync();  // the rows first: a listed job's rows are on disk
+  std::string lines;
+  for (const Waiting& entry : waiting_) lines += entry.line;
+  journal_.append(lines);
+  for (const Waiting& entry : waiting_) samples_ += jobSamples(plan_, entry.job);
+  finished_ += waiting_.size();
+  waiting_.clear();
+}
+
+void NpyDatasetSink::complete() {
+  flush();
+  if (finished_ != expected_) {
+    throw std::logic_error("internal error: the dataset holds " + std::to_string(finished_) +
+                           " of the " + std::to_string(expected_) +
+                           " jobs it should; it is not put in place");
+  }
+}
+
+std::string NpyDatasetSink::keptWhere() const {
+  return "kept in " + journal_.path() + " (add --resume to continue)";
 }
 
 }  // namespace facemote::cli

@@ -2,23 +2,29 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <utility>
 
+#include "cli/npy_run.h"
 #include "cli/npy_sink.h"
 #include "cli/progress.h"
 #include "cli/provenance.h"
 #include "core_cpu/dataset_dir.h"
 #include "core_cpu/error.h"
+#include "core_cpu/npy_staging.h"
 
 namespace facemote::cli {
+
+namespace fs = std::filesystem;
 
 void addClipAndOutputOptions(CLI::App& cmd, std::vector<std::string>& clips, std::string& output) {
   cmd.add_option("clips", clips,
                  "FAP files, or directories of .fap files (at any depth with --recursive)")
       ->required();
   cmd.add_option("-o,--output", output,
-                 "Output directory (new, or one this run started: --resume, --shard)")
+                 "Output directory: new, or one holding no run (other files in it are left "
+                 "alone); one this run started only with --resume, or as another --shard of it")
       ->required();
 }
 
@@ -34,31 +40,33 @@ void addFormatOption(CLI::App& cmd, OutputFormat& format) {
           throw InputError("--format: expected fap or npy, got '" + name + "'");
         }
       },
-      "Outputs: fap (default: FAP files + manifest.jsonl) or npy (a NumPy dataset, "
-      "docs/datasets.md)");
+      "Outputs: fap (the default: one FAP file per job, manifest.jsonl, provenance.json) or npy "
+      "(one NumPy dataset: .npy arrays and dataset.json, docs/datasets.md)");
 }
 
 void checkFormatOutputs(OutputFormat format, const std::string& dir,
                         std::span<const std::string> inputs,
                         std::span<const std::string> clipDirs) {
+  // One run per directory: neither format continues the other's.
+  const std::array<std::string, 2> others =
+      format == OutputFormat::kNpy
+          ? std::array<std::string, 2>{std::string(kRunFile), std::string(kManifestFile)}
+          : std::array<std::string, 2>{std::string(kDatasetFile), std::string(kStagingDir)};
+  for (const std::string& name : others) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(fs::path(dir) / name, ec))) {
+      throw InputError(
+          dir, 0,
+          std::string("holds ") +
+              (format == OutputFormat::kNpy ? "a run of FAP files" : "a NumPy dataset") + " (" +
+              name + "); give a new directory");
+    }
+  }
   if (format == OutputFormat::kNpy) {
     checkNpyOutputs(dir, inputs);
   } else {
     checkFapOutputs(dir, inputs, clipDirs);
   }
-}
-
-SinkFactory formatSink(OutputFormat format, const std::string& dir, const JobPlan& plan,
-                       OutputNamer name, const std::string& backend,
-                       nlohmann::ordered_json description) {
-  if (format == OutputFormat::kNpy) {
-    return [&plan, dir, description = std::move(description)] {
-      return std::make_unique<NpyDatasetSink>(dir, plan, description);
-    };
-  }
-  return [&plan, dir, name = std::move(name), backend, description = std::move(description)] {
-    return std::make_unique<FapManifestSink>(dir, plan, name, backend, description);
-  };
 }
 
 namespace {
@@ -67,11 +75,9 @@ namespace {
 // unsharded.
 void runFap(const JobPlan& plan, Backend& backend, const Model& model, const std::string& dir,
             const OutputNamer& name, nlohmann::ordered_json description, RunHooks hooks,
-            const RunRequest& request) {
+            const RunRequest& request, const RunIdentity& identity) {
   const DatasetOptions& options = request.dataset;
   const Shard shard = shardOf(options);
-  const RunIdentity identity = runIdentity(plan, hooks.command, "fap", description["design"],
-                                           description["model"], backend.name());
   if (checkDirectoryState(dir, options, shard, identity, request.what)) {
     std::fprintf(stderr, "%s: the run in %s is complete; nothing to do\n", hooks.command.c_str(),
                  dir.c_str());
@@ -79,10 +85,13 @@ void runFap(const JobPlan& plan, Backend& backend, const Model& model, const std
   }
   validateJobs(plan.clips, plan.jobs, model);  // before DIR is made
   const std::string backendName = backend.name();
-  const JobCatalog catalog{plan.jobs.size(), shardJobs(shard, plan), name,
+  const JobCatalog catalog{plan.jobs.size(),
+                           shardJobs(shard, plan),
+                           name,
                            [&](std::size_t job, const std::string& hash) {
                              return fapManifestLine(plan, name, backendName, job, hash);
-                           }};
+                           },
+                           {}};  // each output a file of its own
   PreparedRun prepared;
   std::optional<Directory> root;
   try {
@@ -93,15 +102,9 @@ void runFap(const JobPlan& plan, Backend& backend, const Model& model, const std
     throw std::runtime_error("the disk holding " + dir + " is full: " + e.what());
   }
   reportPreparation(hooks.command, dir, request.skipped, prepared, options.resume);
-  if (shard.count > 1) {
-    hooks.command +=
-        ": shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count);
-  }
+  labelShard(hooks, shard);
   ProgressLine progress(parseProgressMode(options.progress), hooks.command, prepared.toRun.size());
-  hooks.progress = [&](std::size_t done, std::size_t, double samples) {
-    progress.update(done, samples);
-  };
-  hooks.ended = [&] { progress.finish(); };
+  attachProgress(hooks, progress);
   hooks.select = std::move(prepared.toRun);
   const std::string manifest = prepared.manifest;
   runJobs(
@@ -126,22 +129,15 @@ void runToFormat(const JobPlan& plan, Backend& backend, const Model& model,
   RunHooks hooks;
   hooks.command = command;
   hooks.outputDir = dir;
+  const RunIdentity identity = runIdentity(
+      plan, command, format == OutputFormat::kFap ? "fap" : "npy", description["design"],
+      description["model"], backend.name(), outputOptions(request));
   if (format == OutputFormat::kFap) {
-    runFap(plan, backend, model, dir, name, std::move(description), std::move(hooks), request);
-    return;
+    runFap(plan, backend, model, dir, name, std::move(description), std::move(hooks), request,
+           identity);
+  } else {
+    runNpy(plan, backend, model, dir, description, std::move(hooks), request, identity);
   }
-  if (request.dataset.resume || request.dataset.shard) {
-    throw InputError("--format npy writes a dataset whole: --resume and --shard need --format fap");
-  }
-  ProgressLine progress(parseProgressMode(request.dataset.progress), command, plan.jobs.size());
-  hooks.progress = [&](std::size_t done, std::size_t, double samples) {
-    progress.update(done, samples);
-  };
-  hooks.ended = [&] { progress.finish(); };
-  reportPreparation(command, dir, request.skipped, PreparedRun{}, false);
-  runJobs(plan, backend, model,
-          formatSink(format, dir, plan, std::move(name), backend.name(), std::move(description)),
-          hooks);
 }
 
 }  // namespace facemote::cli

@@ -33,26 +33,12 @@ void addFormatOption(CLI::App& cmd, OutputFormat& format);
 void checkFormatOutputs(OutputFormat format, const std::string& dir,
                         std::span<const std::string> inputs, std::span<const std::string> clipDirs);
 
-// The sink of `format` for `plan` in `dir`: FAP files named by `name`, a manifest whose lines
-// say `backend`, and provenance.json; or a NumPy dataset. `description` (provenance(), the
-// command and its design) goes into provenance.json or dataset.json. `plan` must outlive it.
-SinkFactory formatSink(OutputFormat format, const std::string& dir, const JobPlan& plan,
-                       OutputNamer name, const std::string& backend,
-                       nlohmann::ordered_json description);
-
-// How one invocation runs its part of a run: the dataset options (--resume, --shard,
-// --progress), the clips --skip-bad left out, and the run's name in refusals ("a sweep").
-struct RunRequest {
-  const DatasetOptions& dataset;
-  std::span<const std::string> skipped;
-  std::string what;
-};
-
 // Runs `plan` through runJobs into `dir` in `format`, recording provenance(backend, model
-// options), `command` ("sweep") and its `design` in provenance.json or dataset.json. For the
-// FAP format, DIR's state is checked against the request first (checkDirectoryState), run.json
-// recorded, a resume's finished jobs kept and this shard's others selected; an unsharded run
-// ends by marking DIR complete. The NumPy format is written whole: no --resume or --shard.
+// options), `command` ("sweep") and its `design` in provenance.json or dataset.json. DIR's state
+// is checked against the request first (checkDirectoryState; for the NumPy format, of its
+// staging directory: runNpy), run.json recorded, a resume's finished jobs kept and this shard's
+// others selected; an unsharded run ends by marking DIR complete (FAP) or by finishing the
+// dataset (NumPy: finishDataset).
 void runToFormat(const JobPlan& plan, Backend& backend, const Model& model,
                  const ModelOptions& modelOptions, OutputFormat format, const std::string& dir,
                  OutputNamer name, const std::string& command, nlohmann::ordered_json design,

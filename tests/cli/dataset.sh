@@ -73,13 +73,20 @@ jq -e -s 'all(.backend == "vulkan")' "$tmp/vulkan.fap/manifest.jsonl" >/dev/null
   || fail "vulkan manifest lines"
 
 # A run that fails midway (the device lost, docs/vulkan.md "Faults") leaves no dataset: no
-# dataset.json, no array, no temporary.
+# dataset.json, no array in DIR, only the staging directory a --resume continues; the resume
+# then lands the whole dataset and removes the staging.
 out="$tmp/lost"
-expect_exit 1 "augment stopped: 0 of 12 jobs finished, none kept in $out" \
-  env FACEMOTE_INJECT_FAULT=allocations-fail-from:65536,device-lost-at-submission:3 \
-  "$bin" augment "$xface/beg.fap" "$xface/joy.fap" -o "$out" --count 6 --backend vulkan \
-  --format npy
-[ -z "$(ls -A "$out")" ] || fail "a failed run left $(ls -A "$out")"
+lost=("$bin" augment "$xface/beg.fap" "$xface/joy.fap" -o "$out" --count 6 --backend vulkan
+  --format npy)
+expect_exit 1 "augment stopped: [0-9]* of 12 jobs finished, kept in $out/.dataset-staging/manifest.jsonl (add --resume to continue)" \
+  env FACEMOTE_INJECT_FAULT=allocations-fail-from:65536,device-lost-at-submission:3 "${lost[@]}"
+[ "$(ls -A "$out")" = ".dataset-staging" ] || fail "a failed run left $(ls -A "$out")"
+"${lost[@]}" --resume 2>"$tmp/err" || fail "resume of the failed run: $(cat "$tmp/err")"
+[ "$(ls -A "$out" | tr '\n' ' ')" = "$arrays" ] || fail "the resumed dataset holds $(ls -A "$out")"
+"$bin" augment "$xface/beg.fap" "$xface/joy.fap" -o "$tmp/lost.fap" --count 6 --backend vulkan \
+  --masks keep 2>/dev/null || fail "lost fap"
+"$py" "$here/dataset_check.py" "$example" "$out" "$tmp/lost.fap" >/dev/null \
+  || fail "the resumed dataset differs from the FAP outputs"
 
 # Refusals, exit 2 and nothing written: a dataset already there, a link where an array goes,
 # an unknown format.

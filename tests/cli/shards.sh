@@ -66,4 +66,40 @@ expect_exit 2 "does not exist" "${sweep[@]}" -o "$tmp/x" --shard 4/4
 victim=$(sed -n 's/.*"output":"\([^"]*\)".*/\1/p' "$tmp/k8s/manifest.jsonl" | sed -n 5p)
 echo tampered >>"$tmp/k8s/$victim"
 expect_exit 2 "manifest.jsonl:5: .*does not hold its hash" "$bin" dataset finish "$tmp/k8s"
+
+# --format npy: the same four shards into one staging directory at once (shard 1 killed, then
+# resumed; shard 3 late), finished, give bitwise the one-machine dataset; finish refuses while a
+# shard is missing and when a job's rows do not hold their hash.
+npy=("${sweep[@]}" --format npy)
+"${npy[@]}" -o "$out" 2>"$tmp/err" || fail "one-machine dataset: $(cat "$tmp/err")"
+mv "$out" "$tmp/whole.npy"
+for k in 0 2; do "${npy[@]}" -o "$out" --shard "$k/4" 2>"$tmp/npy.$k" & done
+"${npy[@]}" -o "$out" --shard 1/4 2>/dev/null &
+victim=$!
+sleep 0.1
+kill -9 "$victim" 2>/dev/null || true
+wait 2>/dev/null
+[ -f "$out/dataset.json" ] && fail "an npy shard put the dataset in place"
+expect_exit 2 "manifest.[13]-of-4.jsonl: missing: shard [13] of 4 has not started" \
+  "$bin" dataset finish "$out"
+"${npy[@]}" -o "$out" --shard 3/4 2>"$tmp/npy.3" || fail "npy shard 3: $(cat "$tmp/npy.3")"
+"${npy[@]}" -o "$out" --shard 1/4 --resume 2>"$tmp/npy.1" || fail "npy shard 1: $(cat "$tmp/npy.1")"
+for k in 0 1 2 3; do
+  grep -q "^sweep: shard $k of 4: [0-9]* jobs" "$tmp/npy.$k" || fail "npy shard $k: $(cat "$tmp/npy.$k")"
+done
+staged="$out/.dataset-staging"
+[ "$(cat "$staged"/manifest.*-of-4.jsonl | wc -l)" -eq "$jobs" ] || fail "the npy shards' journals"
+# One job's rows changed (a byte of outputs.npy past its header): finish names it and marks
+# nothing.
+cp "$staged/outputs.npy" "$tmp/outputs.npy"
+printf '\x7f\x7f\x7f\x7f' | dd of="$staged/outputs.npy" bs=1 seek=5000 conv=notrunc status=none
+expect_exit 2 "manifest.0-of-4.jsonl:[0-9]*: job [0-9]*: its rows of .*outputs.npy do not hold its hash" \
+  "$bin" dataset finish "$out"
+[ -f "$out/dataset.json" ] && fail "a failed finish put the dataset in place"
+cat "$tmp/outputs.npy" >"$staged/outputs.npy"
+"$bin" dataset finish "$out" 2>"$tmp/err" || fail "npy finish: $(cat "$tmp/err")"
+grep -q "complete: $jobs jobs from 4 shards" "$tmp/err" || fail "npy finish line: $(cat "$tmp/err")"
+same_dataset "$tmp/whole.npy" "$out" || fail "the sharded dataset differs from the one-machine one"
+"$bin" dataset finish "$out" 2>/dev/null || fail "npy finish run again"
+same_dataset "$tmp/whole.npy" "$out" || fail "a second npy finish changed the dataset"
 echo "shards.sh: ok ($jobs jobs)"
