@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
   cmd.add_flag("--resume", options.resume,
                "Continue the run in DIR (of either format): keep its finished jobs (checked by "
-               "hash), clean what a kill left, run the rest; a new or empty DIR just starts");
+               "hash), clean what a kill left, run the rest; a DIR with no run yet just starts");
   cmd.add_option("--shard", options.shard,
                  "Run part K of N (K/N, from 0; balanced by samples) into DIR beside the other "
                  "parts, or auto: K and N from the Slurm array task or the Kubernetes Indexed Job "
@@ -32,7 +32,8 @@ void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
                "Take .fap files at any depth below directories, keeping their relative paths");
   cmd.add_flag(
       "--skip-bad", options.skipBad,
-      "Leave out clips that cannot be read, listing them on stderr and in DIR/skipped.txt");
+      "Leave out clips that cannot be read, listing them on stderr (and, for --format fap, in "
+      "DIR/skipped.txt)");
   addDialectOption(cmd, options.dialect);
   addFpsOption(cmd, options.fps);
 }
@@ -212,9 +213,10 @@ void attachProgress(RunHooks& hooks, ProgressLine& progress) {
 void reportPreparation(const std::string& label, const std::string& dir,
                        std::span<const std::string> skipped, const PreparedRun& run, bool resumed) {
   if (!skipped.empty()) {
-    std::fprintf(stderr, "%s: skipped %zu bad clip%s (listed in %s):\n", label.c_str(),
-                 skipped.size(), skipped.size() == 1 ? "" : "s",
-                 (fs::path(dir) / kSkippedFile).c_str());
+    const std::string listed =
+        dir.empty() ? "" : " (listed in " + (fs::path(dir) / kSkippedFile).string() + ")";
+    std::fprintf(stderr, "%s: skipped %zu bad clip%s%s:\n", label.c_str(), skipped.size(),
+                 skipped.size() == 1 ? "" : "s", listed.c_str());
     for (const std::string& reason : skipped) std::fprintf(stderr, "  %s\n", reason.c_str());
   }
   if (resumed) {

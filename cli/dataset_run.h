@@ -116,7 +116,8 @@ void labelShard(RunHooks& hooks, const Shard& shard);
 // Draws `progress` (which must outlive the run) from the run's hooks.
 void attachProgress(RunHooks& hooks, ProgressLine& progress);
 
-// Says on stderr what --skip-bad left out and what --resume kept, when there is anything.
+// Says on stderr what --skip-bad left out (and that `dir`/skipped.txt lists it, unless `dir` is
+// "") and what --resume kept, when there is anything.
 void reportPreparation(const std::string& label, const std::string& dir,
                        std::span<const std::string> skipped, const PreparedRun& run, bool resumed);
 

@@ -108,7 +108,7 @@ void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std
       [](std::size_t job, const std::string& hash) { return npyJournalLine(job, hash); },
       [&arrays](std::size_t job, const std::string& hash) { return arrays.holds(job, hash); }};
   PreparedRun prepared = prepareRun(staging, options, shard, identity, catalog, {});
-  reportPreparation(hooks.command, dir, request.skipped, prepared, options.resume);
+  reportPreparation(hooks.command, "", request.skipped, prepared, options.resume);  // no file
   labelShard(hooks, shard);
   ProgressLine progress(parseProgressMode(options.progress), hooks.command, prepared.toRun.size());
   attachProgress(hooks, progress);
