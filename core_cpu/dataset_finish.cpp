@@ -60,6 +60,15 @@ class ListingCheck {
     seen_[record.job] = true;
     ++count_;
   }
+  // Adds every line of the manifests `sources` in `dir`, then requires every job listed.
+  void addAll(const Directory& dir, std::span<const std::string> sources) {
+    for (const std::string& source : sources) {
+      ManifestReader reader(dir, source);
+      ManifestRecord record;
+      while (reader.next(record, seen_.size())) add(record, reader.path());
+    }
+    requireAll(dir);
+  }
   // Throws naming the first job no manifest lists.
   void requireAll(const Directory& root) const {
     if (count_ == seen_.size()) return;
@@ -113,12 +122,7 @@ void checkStagedJobs(const Directory& staging, std::span<const std::string> sour
                " do not hold its hash " + record.hash;
       },
       false);
-  for (const std::string& source : sources) {
-    ManifestReader reader(staging, source);
-    ManifestRecord record;
-    while (reader.next(record, jobs)) check.add(record, reader.path());
-  }
-  check.requireAll(staging);
+  check.addAll(staging, sources);
 }
 
 // A NumPy dataset's finish: the staged jobs checked, then the dataset put in place. A complete
@@ -162,12 +166,7 @@ FinishResult finishDataset(const std::string& dir) {
         return root.pathOf(record.output) + " is missing or does not hold its hash " + record.hash;
       },
       true);
-  for (const std::string& source : sources) {
-    ManifestReader reader(root, source);
-    ManifestRecord record;
-    while (reader.next(record, jobs)) check.add(record, reader.path());
-  }
-  check.requireAll(root);
+  check.addAll(root, sources);
   // Every shard has finished, so what a killed writer left of the run's own files can go.
   std::vector<std::string> own{std::string(kManifestFile), std::string(kRunFile),
                                std::string(kCompleteFile), std::string(kSkippedFile)};

@@ -16,18 +16,12 @@ namespace facemote {
 namespace {
 
 namespace fs = std::filesystem;
+using test::namesIn;
 using Shape = std::vector<std::uint64_t>;
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::string> namesIn(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 TEST(NpyHeader, IsLaidOutAsNumpyWritesIt) {

@@ -11,6 +11,7 @@
 #include "core_cpu/content_hash.h"
 #include "core_cpu/error.h"
 #include "tests/core/error_support.h"
+#include "tests/core/npy_test_support.h"
 #include "tests/test_data.h"
 
 namespace facemote {
@@ -18,12 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> namesIn(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using test::namesIn;
 
 TEST(SharedNpyFile, TheFirstCreatesAndFillsTheOthersOpen) {
   const fs::path dir = test::tempDir();

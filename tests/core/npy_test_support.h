@@ -3,6 +3,7 @@
 // check script computes the same way, written the way the dataset writer will write them.
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
@@ -12,6 +13,16 @@
 #include "core_cpu/npy_file.h"
 
 namespace facemote::test {
+
+// The names in directory `dir`, sorted: what a writer left there.
+inline std::vector<std::string> namesIn(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    names.push_back(entry.path().filename());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 // The value at flat (C-order) index i; npy_numpy_test.cpp's script has the same formulas.
 template <class T>
