@@ -181,7 +181,7 @@ PreparedRun prepareRun(const Directory& root, const DatasetOptions& options, con
                        std::span<const std::string> skipped) {
   if (options.resume && shard.count == 1) {
     const std::vector<std::string> own{std::string(kRunFile), std::string(kCompleteFile),
-                                       std::string(kSkippedFile), "provenance.json"};
+                                       std::string(kSkippedFile), std::string(kProvenanceFile)};
     removeTemporariesOf(root, own);  // no other process writes them: the run is not sharded
   }
   recordRunIdentity(root, identity);

@@ -16,10 +16,6 @@
 namespace facemote::cli {
 namespace fs = std::filesystem;
 
-namespace {
-constexpr const char* kProvenanceJson = "provenance.json";
-}  // namespace
-
 Directory createOutputDirectories(const std::string& dir, std::span<const std::string> clipDirs) {
   try {
     std::error_code ec;
@@ -37,7 +33,7 @@ Directory createOutputDirectories(const std::string& dir, std::span<const std::s
 void checkFapOutputs(const std::string& dir, std::span<const std::string> inputs,
                      std::span<const std::string> clipDirs) {
   checkOutputDirectory(dir, inputs, clipDirs);
-  checkOutputFilesIn(dir, std::vector<std::string>{kProvenanceJson});
+  checkOutputFilesIn(dir, std::vector<std::string>{std::string(kProvenanceFile)});
 }
 
 std::string fapManifestLine(const JobPlan& plan, const OutputNamer& name,
@@ -68,7 +64,7 @@ FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, Ou
   nlohmann::ordered_json header{{"schema", "facemote-provenance"}, {"schema_version", 1}};
   header.update(description);
   header["jobs"] = plan.jobs.size();
-  batch_.add(kProvenanceJson,
+  batch_.add(std::string(kProvenanceFile),
              header.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   batch_.commit();
 }

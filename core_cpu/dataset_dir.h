@@ -20,6 +20,8 @@ inline constexpr std::string_view kRunFile = "run.json";
 inline constexpr std::string_view kCompleteFile = "complete.json";
 // The clips --skip-bad left out, one "FILE:LINE: reason" a line.
 inline constexpr std::string_view kSkippedFile = "skipped.txt";
+// A FAP run's provenance (build, backend, device, command line), written by every shard alike.
+inline constexpr std::string_view kProvenanceFile = "provenance.json";
 
 // "manifest.jsonl" for a run of one shard, "manifest.K-of-N.jsonl" for shard K of N > 1: each
 // shard appends only to its own, so shards on many machines share one directory.

@@ -169,7 +169,8 @@ FinishResult finishDataset(const std::string& dir) {
   check.addAll(root, sources);
   // Every shard has finished, so what a killed writer left of the run's own files can go.
   std::vector<std::string> own{std::string(kManifestFile), std::string(kRunFile),
-                               std::string(kCompleteFile), std::string(kSkippedFile)};
+                               std::string(kCompleteFile), std::string(kSkippedFile),
+                               std::string(kProvenanceFile)};
   for (std::size_t k = 0; k < shards; ++k) own.push_back(manifestName({k, shards}));
   removeTemporariesOf(root, own);
   const bool merge = sources.size() > 1 || sources.front() != kManifestFile;

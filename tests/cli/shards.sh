@@ -26,6 +26,9 @@ sleep 0.2
 kill -9 "$victim" 2>/dev/null || true
 wait 2>/dev/null
 [ -f "$out/complete.json" ] && fail "a shard marked the run complete"
+# What a shard killed while writing provenance.json leaves (the kill above hits it only at times):
+# finish, once every shard is done, removes it.
+: >"$out/.provenance.json.tmp-999999-0"
 # Shard 3 has not run (and shard 1, killed, may not have made its manifest yet).
 expect_exit 2 "manifest.[13]-of-4.jsonl: missing: shard [13] of 4 has not started" \
   "$bin" dataset finish "$out"
