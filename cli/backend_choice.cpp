@@ -1,5 +1,8 @@
 #include "cli/backend_choice.h"
 
+#include <charconv>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -52,30 +55,70 @@ vk::FaultInjection faultsFromEnvironment() {
   return text == nullptr ? vk::FaultInjection{} : vk::parseFaultInjection(text);
 }
 
+// chooseAutoBackend, unless FACEMOTE_AUTO_MIN_SAMPLES=N sets where Vulkan starts instead (another
+// device's measured crossover; tests reach the Vulkan paths of auto with 0).
+AutoChoice autoChoice(std::uint64_t samples) {
+  const char* text = std::getenv("FACEMOTE_AUTO_MIN_SAMPLES");
+  if (text == nullptr) return chooseAutoBackend(samples);
+  const std::string value = text;
+  std::uint64_t from = 0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), from);
+  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
+    throw InputError("FACEMOTE_AUTO_MIN_SAMPLES='" + value + "'; expected a number of samples");
+  }
+  return {samples >= from ? "vulkan" : "cpu", std::to_string(samples) + " samples; vulkan from " +
+                                                  value + " (FACEMOTE_AUTO_MIN_SAMPLES)"};
+}
+
+// One line through options.notice, or on stderr.
+void say(const BackendOptions& options, const std::string& line) {
+  if (options.notice) {
+    options.notice(line);
+  } else {
+    std::fprintf(stderr, "facemote: %s\n", line.c_str());
+  }
+}
+
+std::string millisecondsSince(std::chrono::steady_clock::time_point start) {
+  const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
+  return std::to_string(static_cast<long long>(std::lround(ms.count()))) + " ms";
+}
+
 std::unique_ptr<Backend> makeVulkan(const BackendOptions& options) {
   vk::VulkanOptions v;
   v.context.validation = options.validate;
   v.context.deviceIndex = options.device;
   v.layout = options.layout;
   v.faults = faultsFromEnvironment();
+  if (options.pipelineCache) v.pipelineCacheDirectory = pipelineCacheDirectory();
+  if (options.verbose) {
+    v.notice = [options](const std::string& line) { say(options, "vulkan: " + line); };
+    if (options.pipelineCache && v.pipelineCacheDirectory.empty()) {
+      say(options, "vulkan: pipeline cache: neither XDG_CACHE_HOME nor HOME is set; none kept");
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
   auto backend = std::make_unique<vk::VulkanBackend>(v);
+  if (options.verbose) {
+    say(options, "vulkan: instance, device and pipeline cache made in " + millisecondsSince(start));
+  }
   if (options.validate) return std::make_unique<ValidatedBackend>(std::move(backend));
   return backend;
 }
 
-// Vulkan when a device can be made; else the CPU reference, with one notice saying why.
+// The CPU reference below the crossover; else Vulkan when a device can be made, else the CPU
+// reference, with one notice saying why.
 std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
   if (options.device) return makeVulkan(options);  // a named device is not optional
+  if (options.samples) {
+    const AutoChoice choice = autoChoice(*options.samples);
+    if (options.verbose) say(options, "backend auto: " + choice.name + ": " + choice.reason);
+    if (choice.name == "cpu") return std::make_unique<CpuBackend>();
+  }
   try {
     return makeVulkan(options);
   } catch (const vk::DeviceError& e) {
-    const std::string line =
-        std::string("Vulkan is unavailable (") + e.what() + "); using the CPU reference";
-    if (options.notice) {
-      options.notice(line);
-    } else {
-      std::fprintf(stderr, "facemote: %s\n", line.c_str());
-    }
+    say(options, std::string("Vulkan is unavailable (") + e.what() + "); using the CPU reference");
     return std::make_unique<CpuBackend>();
   }
 }
@@ -90,6 +133,22 @@ const std::vector<std::pair<std::string, Factory>>& factories() {
 }
 
 }  // namespace
+
+std::filesystem::path pipelineCacheDirectory() {
+  const char* enabled = std::getenv("FACEMOTE_PIPELINE_CACHE");
+  const std::string flag = enabled == nullptr ? "1" : enabled;
+  if (flag != "0" && flag != "1") {
+    throw InputError("FACEMOTE_PIPELINE_CACHE='" + flag + "'; expected 0 (off) or 1 (on)");
+  }
+  if (flag == "0") return {};
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg != nullptr && std::filesystem::path(xdg).is_absolute()) {
+    return std::filesystem::path(xdg) / "facemote";
+  }
+  const char* home = std::getenv("HOME");
+  if (home == nullptr || *home == '\0') return {};
+  return std::filesystem::path(home) / ".cache" / "facemote";
+}
 
 std::vector<std::string> backendNames() {
   std::vector<std::string> names;
@@ -111,6 +170,12 @@ std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
   throw InputError("unknown backend '" + options.name + "'; expected one of: " + known);
 }
 
+std::unique_ptr<Backend> makeBackendFor(BackendOptions options, std::span<const Clip> clips,
+                                        std::span<const Job> jobs) {
+  options.samples = runSamples(clips, jobs);
+  return makeBackend(options);
+}
+
 BackendFacts describeBackend(const Backend& backend) {
   const Backend* inner = &backend;  // under the wrappers makeBackend may add
   if (const auto* widened = dynamic_cast<const WidenedMasksBackend*>(inner))
@@ -128,7 +193,8 @@ BackendFacts describeBackend(const Backend& backend) {
 void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
   cmd.add_option("--backend", options.name,
                  "Backend: " + CLI::detail::join(backendNames()) +
-                     " (auto: vulkan when a device can be made, else cpu)")
+                     " (auto: cpu for small runs, by the measured cost of each; else vulkan when "
+                     "a device can be made, else cpu)")
       ->capture_default_str();
   cmd.add_option("--device", options.device, "Vulkan device index (facemote devices)");
   cmd.add_flag("--validate", options.validate,
@@ -141,6 +207,11 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& options) {
       [&options](const std::string& text) { options.masks = parseMaskPolicy(text, "--masks"); },
       "widen (default: mask in every frame the output changes, so every player shows the same) "
       "or keep (the input's masks)");
+  cmd.add_flag("--verbose", options.verbose,
+               "Say what --backend auto picked and why, and where the Vulkan setup's time went");
+  cmd.add_flag("--no-pipeline-cache{false}", options.pipelineCache,
+               "Neither read nor write the Vulkan pipeline cache ($XDG_CACHE_HOME/facemote; also "
+               "FACEMOTE_PIPELINE_CACHE=0)");
 }
 
 vk::DataLayout parseLayout(const std::string& name) {

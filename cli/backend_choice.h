@@ -3,12 +3,15 @@
 // --layout L`; adding one is a line in backend_choice.cpp) and the model (`--tables DIR
 // --ranges FILE --caricature K`), for every command that runs jobs (`apply`, `sweep`).
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "cli/auto_choice.h"
 #include "core_cpu/batch.h"
 #include "core_cpu/mask_widening.h"
 #include "host/vulkan_options.h"
@@ -19,11 +22,16 @@ class App;
 
 namespace facemote::cli {
 
-// How to make a backend: `--backend`, `--device`, `--validate`, `--layout`.
+// How to make a backend: `--backend`, `--device`, `--validate`, `--layout`, `--verbose`,
+// `--no-pipeline-cache`.
 struct BackendOptions {
-  // "auto" (vulkan when a device can be made, else cpu, saying so once through `notice`),
-  // "cpu" or "vulkan".
+  // "auto" (the CPU reference below the crossover in `samples`, chooseAutoBackend; else vulkan
+  // when a device can be made, else cpu, saying so once through `notice`), "cpu" or "vulkan".
   std::string name = "auto";
+  // The samples the run will make (runSamples); unknown: auto takes vulkan when it can.
+  std::optional<std::uint64_t> samples;
+  bool verbose = false;       // `--verbose`: auto's choice, the device's setup, the pipelines
+  bool pipelineCache = true;  // off with `--no-pipeline-cache` or FACEMOTE_PIPELINE_CACHE=0
   std::optional<std::uint32_t> device;             // `--device N` (vulkan)
   bool validate = false;                           // validation layer; any message fails
   vk::DataLayout layout = vk::DataLayout::kAuto;   // `--layout` (vulkan)
@@ -32,6 +40,11 @@ struct BackendOptions {
   MaskPolicy masks = MaskPolicy::kWiden;
 };
 
+// The directory the CLI keeps the pipeline cache in: $XDG_CACHE_HOME/facemote (an absolute
+// XDG_CACHE_HOME), else $HOME/.cache/facemote; empty when FACEMOTE_PIPELINE_CACHE=0 or neither
+// is set. Throws InputError when FACEMOTE_PIPELINE_CACHE is neither 0 nor 1.
+std::filesystem::path pipelineCacheDirectory();
+
 // Names makeBackend accepts, in the order `--help` lists them.
 std::vector<std::string> backendNames();
 // The backend `options` name, wrapped in WidenedMasksBackend unless `masks` is kKeep; throws
@@ -39,6 +52,9 @@ std::vector<std::string> backendNames();
 // for and no device can be made. With `validate`, a run throws (before handing over any further
 // output) once the layer has reported anything.
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
+// makeBackend for a run of `jobs` over `clips`: `options` with samples = runSamples(clips, jobs).
+std::unique_ptr<Backend> makeBackendFor(BackendOptions options, std::span<const Clip> clips,
+                                        std::span<const Job> jobs);
 // What a run's provenance says of its backend.
 struct BackendFacts {
   std::string name;    // "cpu", "vulkan"
@@ -62,7 +78,8 @@ std::vector<std::string> modelFiles(const ModelOptions& options);
 // The model `options` name. Throws InputError for bad files, a caricature below 1, or a
 // caricature without ranges.
 Model modelFromOptions(const ModelOptions& options);
-// Adds --backend, --device, --validate, --layout and --masks to `cmd`, filling `options` (which
+// Adds --backend, --device, --validate, --layout, --masks, --verbose and --no-pipeline-cache to
+// `cmd`, filling `options` (which
 // must outlive the parse); every command that runs jobs uses the same flags.
 void addBackendOptions(CLI::App& cmd, BackendOptions& options);
 // Parses `--layout` ("auto", "channel", "interleaved"); throws InputError otherwise.

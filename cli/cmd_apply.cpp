@@ -45,12 +45,12 @@ void runApply(const ApplyArgs& args) {
   std::vector<std::string> inputs = modelFiles(args.model);
   inputs.push_back(args.input);
   checkOutputFile(args.output, inputs);
-  std::unique_ptr<Backend> backend = makeBackend(args.backend);
   const Model model = modelFromOptions(args.model);
   const std::vector<Clip> clips{readClipAt(args.input, args.fps)};
   validateClip(clips[0], model, args.input);  // validateJobs would name it "clip 0"
   checkDialect(clips[0], args.dialect, args.input);
   const std::vector<Job> jobs{{0, effort}};
+  std::unique_ptr<Backend> backend = makeBackendFor(args.backend, clips, jobs);
   FapFormatter formatter(args.dialect);
   backend->run(clips, jobs, model, [&](size_t, const Clip& out) {
     writeOutput(args.output, formatter.format(out, args.input));

@@ -1,6 +1,8 @@
 #include "host/modifier_kernels.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "core_cpu/error.h"
@@ -29,15 +31,17 @@ static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQu
 // fused.comp's reach (the other passes have no constant 2: Vulkan ignores it there).
 ComputePipeline makePass(const Context& context, PassKind pass,
                          std::span<const std::uint32_t> spirv, std::uint32_t workgroupSize,
-                         bool channelLayout, std::uint32_t reach = gpu::kFusedReach) {
+                         bool channelLayout, std::uint32_t reach, VkPipelineCache cache) {
   const std::uint32_t layout = channelLayout ? 1u : 0u;
   try {
-    return ComputePipeline(context, KernelSpec{spirv,
-                                               gpu::kStorageBindings,
-                                               workgroupSize,
-                                               {layout, reach},
-                                               sizeof(gpu::PassConstants),
-                                               gpu::kTexelBindings});
+    return ComputePipeline(context,
+                           KernelSpec{spirv,
+                                      gpu::kStorageBindings,
+                                      workgroupSize,
+                                      {layout, reach},
+                                      sizeof(gpu::PassConstants),
+                                      gpu::kTexelBindings},
+                           cache);
   } catch (const VulkanError& e) {
     throw VulkanError(e.result(), std::string("cannot create the modifier's ") +
                                       passName(static_cast<int>(pass)) + " pipeline: " + e.what());
@@ -68,21 +72,59 @@ std::uint32_t windowFrames(bool fused, bool sustain, bool analyze, std::uint32_t
   return quads * gpu::kQuad;
 }
 
+// "12.3 ms".
+std::string millisecondsText(double ms) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.1f ms", ms);
+  return text.data();
+}
+
+// Each pipeline's SPIR-V, in Pass order, then fused.comp again for kFusedWide.
+const std::array<std::span<const std::uint32_t>, kPassKinds + 1>& passSpirv() {
+  static const std::array<std::span<const std::uint32_t>, kPassKinds + 1> kSpirv{
+      kFusedSpv, kModulateSpv, kAnalyzeSpv, kFreeSpv, kQuickSpv, kSustainSpv, kClampSpv, kFusedSpv};
+  return kSpirv;
+}
+
+// The content key of the pipeline cache: every pass's SPIR-V, so a new build never reads a
+// cache made from other shaders.
+std::uint64_t spirvKey() {
+  std::uint64_t key = kHashSeed;
+  for (std::span<const std::uint32_t> spirv : passSpirv())
+    key = hashBytes(std::as_bytes(spirv), key);
+  return key;
+}
+
 }  // namespace
 
 ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroupSize,
-                                 bool channelLayout, std::uint32_t maxWindowFrames)
+                                 bool channelLayout, std::uint32_t maxWindowFrames,
+                                 PipelineCacheOptions cache)
     : context_(&context),
+      workgroupSize_(workgroupSize),
+      channelLayout_(channelLayout),
       maxWindowFrames_(maxWindowFrames / gpu::kQuad * gpu::kQuad),
-      pipelines_{makePass(context, PassKind::kFused, kFusedSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kModulate, kModulateSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kAnalyze, kAnalyzeSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kFree, kFreeSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kQuick, kQuickSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kSustain, kSustainSpv, workgroupSize, channelLayout),
-                 makePass(context, PassKind::kClamp, kClampSpv, workgroupSize, channelLayout)},
-      fusedWide_(makePass(context, PassKind::kFused, kFusedSpv, workgroupSize, channelLayout,
-                          gpu::kFusedReachWide)) {}
+      descriptors_(context, gpu::kStorageBindings, gpu::kTexelBindings),
+      note_(cache.note),
+      cache_(context, spirvKey(), std::move(cache)) {}
+
+const ComputePipeline& ModifierKernels::pipeline(int which) {
+  std::optional<ComputePipeline>& made = pipelines_[static_cast<std::size_t>(which)];
+  if (made) return *made;
+  const bool wide = which == kFusedWide;
+  const auto pass = static_cast<PassKind>(wide ? kFused : which);
+  const auto start = std::chrono::steady_clock::now();
+  made.emplace(makePass(*context_, pass, passSpirv()[static_cast<std::size_t>(which)],
+                        workgroupSize_, channelLayout_,
+                        wide ? gpu::kFusedReachWide : gpu::kFusedReach, cache_.handle()));
+  ++created_;
+  if (note_) {
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+    note_(std::string("created the ") + passName(static_cast<int>(pass)) + (wide ? " (wide)" : "") +
+          " pipeline in " + millisecondsText(took.count()));
+  }
+  return *made;
+}
 
 void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set,
                                     const ComputePipeline& pipeline, Pass pass, std::uint32_t parts,
@@ -104,7 +146,7 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
 }
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-                             const ChunkWork& work, const TimestampPool* marks) const {
+                             const ChunkWork& work, const TimestampPool* marks) {
   const bool fused = work.runs(gpu::kRouteFused);
   const bool fusedWide = work.runs(gpu::kRouteFusedWide);
   const std::array<bool, kPassCount> run{fused || fusedWide,
@@ -132,10 +174,10 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       first = false;
       // The two fused pipelines serve disjoint parts and both read only the input: no barrier.
       if (pass != kFused || fused) {
-        recordWindows(commands, set, pipelines_[p], pass, parts, step, work);
+        recordWindows(commands, set, pipeline(p), pass, parts, step, work);
       }
       if (pass == kFused && fusedWide) {
-        recordWindows(commands, set, fusedWide_, pass, parts, step, work);
+        recordWindows(commands, set, pipeline(kFusedWide), pass, parts, step, work);
       }
     }
   }

@@ -2,12 +2,16 @@
 // The modifier's seven passes (shaders/fused.comp, modulate.comp ... clamp.comp) and their order.
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
 
 #include "host/job_route.h"
 #include "host/vk/command.h"
 #include "host/vk/context.h"
 #include "host/vk/descriptor.h"
 #include "host/vk/pipeline.h"
+#include "host/vk/pipeline_cache.h"
 #include "host/vk/timestamp.h"
 #include "host/vulkan_options.h"
 
@@ -20,32 +24,43 @@ inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
 // Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
-// The pipelines, built once per device. All seven share one descriptor layout, the kBinding*
-// of shaders/modifier_layout.h.
+// The passes' pipelines, each created on its first use and then kept (a small run needs two or
+// three of the eight: docs/vulkan.md, "Lazy pipelines"). All share one descriptor layout, the
+// kBinding* of shaders/modifier_layout.h.
 class ModifierKernels {
  public:
   // `channelLayout`: the data is in DataLayout::kChannel (quads are vec4s there), else
   // kInterleaved.
   // `maxWindowFrames` (0: none) caps every dispatch's frame window below what kLoopBudget
   // allows, rounded down to a quad: tests use it to cut clips into many windows.
+  // `cache`: where the pipeline cache is kept (host/vk/pipeline_cache.h; none by default); its
+  // note also hears of each pipeline created and how long it took.
   ModifierKernels(const Context& context, std::uint32_t workgroupSize, bool channelLayout,
-                  std::uint32_t maxWindowFrames = 0);
+                  std::uint32_t maxWindowFrames = 0, PipelineCacheOptions cache = {});
 
   // The layout the chunk's descriptor set is made from.
-  const DescriptorLayout& descriptorLayout() const { return pipelines_[0].descriptorLayout(); }
+  const DescriptorLayout& descriptorLayout() const { return descriptors_; }
   // Records the passes the parts' routes name over `parts` job parts, in the order fused (M, A,
   // F, T(Quick) of the fused parts), M, A, F, T(Quick) of the others, T(Sustained), C (when
   // work.clamp), each in frame windows
-  // within kLoopBudget, with a barrier between dependent dispatches. With `marks`, resets it and
-  // writes mark 0 before the passes and mark p + 1 after pass kind p (run or skipped). Throws
-  // InputError when one frame alone needs more than the budget.
+  // within kLoopBudget, with a barrier between dependent dispatches; creates the pipelines of
+  // those passes not made yet (a failure throws VulkanError naming the pass). With `marks`,
+  // resets it and writes mark 0 before the passes and mark p + 1 after pass kind p (run or
+  // skipped). Throws InputError when one frame alone needs more than the budget.
   void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-              const ChunkWork& work, const TimestampPool* marks = nullptr) const;
+              const ChunkWork& work, const TimestampPool* marks = nullptr);
+  // Pipelines created so far (tests count them).
+  std::uint32_t pipelinesCreated() const { return created_; }
+  // The pipeline cache they were created through.
+  const PipelineCache& pipelineCache() const { return cache_; }
 
  private:
   enum Pass { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
   static_assert(kPassCount == kPassKinds);
+  static constexpr int kFusedWide = kPassCount;  // fused.comp at reach kFusedReachWide
 
+  // The pipeline of `which` (a Pass, or kFusedWide), created now if it is the first use.
+  const ComputePipeline& pipeline(int which);
   // Dispatches `pass` over every window of `work.frames` frames, each within kLoopBudget and
   // starting on a quad.
   void recordWindows(CommandBuffer& commands, const DescriptorSet& set,
@@ -53,9 +68,14 @@ class ModifierKernels {
                      std::uint32_t step, const ChunkWork& work) const;
 
   const Context* context_;
+  std::uint32_t workgroupSize_;
+  bool channelLayout_;
   std::uint32_t maxWindowFrames_;
-  std::array<ComputePipeline, kPassCount> pipelines_;
-  ComputePipeline fusedWide_;  // fused.comp at reach kFusedReachWide
+  DescriptorLayout descriptors_;  // identical to each pipeline's own, so compatible with all
+  std::function<void(const std::string&)> note_;  // hears of each pipeline created
+  PipelineCache cache_;  // declared before the pipelines: outlives their creation
+  std::array<std::optional<ComputePipeline>, kPassCount + 1> pipelines_;
+  std::uint32_t created_ = 0;
 };
 
 }  // namespace facemote::vk

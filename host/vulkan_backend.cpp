@@ -72,7 +72,8 @@ class VulkanBackend::Engine {
         options_(options),
         layout_(resolveLayout(options.layout, context.info())),
         kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
-                 layout_ == DataLayout::kChannel, options.maxWindowFrames),
+                 layout_ == DataLayout::kChannel, options.maxWindowFrames,
+                 {options.pipelineCacheDirectory, options.notice}),
         hostThreads_(resolveHostThreads(options.hostThreads)) {}
 
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
@@ -81,7 +82,7 @@ class VulkanBackend::Engine {
   const Context& context_;
   const VulkanOptions options_;
   const DataLayout layout_;
-  const ModifierKernels kernels_;
+  ModifierKernels kernels_;  // creates each pipeline on its first use
   const unsigned hostThreads_;
   std::optional<ChunkBuffers> buffers_;  // kept from run to run while they hold its chunks
   StageProfile profile_;
@@ -268,6 +269,10 @@ const Context& VulkanBackend::context() const {
 
 DataLayout VulkanBackend::layout() const {
   return engine_->layout_;
+}
+
+std::uint32_t VulkanBackend::pipelinesCreated() const {
+  return engine_->kernels_.pipelinesCreated();
 }
 
 const StageProfile& VulkanBackend::profile() const {

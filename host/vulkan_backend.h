@@ -33,6 +33,8 @@ class VulkanBackend final : public Backend {
   const Context& context() const;
   // The layout in use (never kAuto).
   DataLayout layout() const;
+  // Pipelines created so far: each pass's on the first run that needs it.
+  std::uint32_t pipelinesCreated() const;
   // The profile (all zero unless options.profile), and resetting it.
   const StageProfile& profile() const;
   void resetProfile();

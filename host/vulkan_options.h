@@ -3,7 +3,10 @@
 // (cli/, bench/, other projects) see of host/; the engine's internals stay behind the backend.
 #include <array>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "host/vk/context.h"
@@ -41,6 +44,12 @@ struct VulkanOptions {
   unsigned hostThreads = 0;
   // Test-only failures of the Context the backend makes (host/vk/fault_injection.h).
   FaultInjection faults;
+  // Where the pipeline cache is kept between processes (host/vk/pipeline_cache.h); empty: none
+  // (the CLI's default is $XDG_CACHE_HOME/facemote, cli/backend_choice.h).
+  std::filesystem::path pipelineCacheDirectory;
+  // Hears what the pipeline cache read, wrote or ignored and each pipeline created (--verbose);
+  // empty: silent.
+  std::function<void(const std::string&)> notice;
 };
 
 // Parses FACEMOTE_INJECT_FAULT, the CLI's testing hook: comma-separated

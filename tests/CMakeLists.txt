@@ -28,8 +28,10 @@ file(GLOB core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.
 if(NOT FACEMOTE_BUILD_PLOTS)
   list(FILTER core_tests EXCLUDE REGEX "/plot_test\\.cpp$")
 endif()
-# cli/progress.cpp is the CLI's one piece with unit tests of its own (the CLI is no library).
-add_executable(facemote_core_tests ${core_tests} "${PROJECT_SOURCE_DIR}/cli/progress.cpp")
+# cli/progress.cpp and cli/auto_choice.cpp are the CLI's pieces with unit tests of their own (the
+# CLI is no library).
+add_executable(facemote_core_tests ${core_tests} "${PROJECT_SOURCE_DIR}/cli/progress.cpp"
+               "${PROJECT_SOURCE_DIR}/cli/auto_choice.cpp")
 target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
                       facemote_default_tables GTest::gtest_main facemote_warnings
                       $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote::plot>)

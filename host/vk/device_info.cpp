@@ -1,5 +1,7 @@
 #include "host/vk/device_info.h"
 
+#include <algorithm>
+#include <iterator>
 #include <string>
 
 #include "host/vk/device_features.h"
@@ -31,6 +33,11 @@ void readProperties(DeviceInfo& info) {
   const VkPhysicalDeviceLimits& limits = props.properties.limits;
   info.name = props.properties.deviceName;
   info.type = props.properties.deviceType;
+  info.vendorId = props.properties.vendorID;
+  info.deviceId = props.properties.deviceID;
+  info.driverVersion = props.properties.driverVersion;
+  std::copy(std::begin(props.properties.pipelineCacheUUID),
+            std::end(props.properties.pipelineCacheUUID), info.pipelineCacheUuid.begin());
   info.maxStorageBufferRange = limits.maxStorageBufferRange;
   info.minStorageBufferOffsetAlignment = limits.minStorageBufferOffsetAlignment;
   info.maxTexelBufferElements = limits.maxTexelBufferElements;

@@ -36,6 +36,11 @@ struct DeviceInfo {
   std::uint32_t apiVersion = 0;
   std::string driverName;  // "llvmpipe"; empty for devices older than Vulkan 1.2.
   std::string driverInfo;  // "Mesa 22.3.6 (LLVM 15.0.6)".
+  // What a pipeline cache is valid for (VkPipelineCacheHeaderVersionOne, host/vk/pipeline_cache.h).
+  std::uint32_t vendorId = 0;
+  std::uint32_t deviceId = 0;
+  std::uint32_t driverVersion = 0;
+  std::array<std::uint8_t, VK_UUID_SIZE> pipelineCacheUuid{};
   std::uint32_t subgroupSize = 0;
   VkDeviceSize maxStorageBufferRange = 0;
   VkDeviceSize maxMemoryAllocationSize = 0;  // Vulkan 1.1 (maintenance3).

@@ -30,7 +30,8 @@ void checkSpec(const DeviceInfo& info, const KernelSpec& spec) {
 
 }  // namespace
 
-ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec)
+ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec,
+                                 VkPipelineCache cache)
     : context_(&context),
       descriptors_(context, spec.storageBuffers, spec.texelBuffers),
       layout_(context.device(), vkDestroyPipelineLayout),
@@ -38,10 +39,10 @@ ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec)
       workgroupSize_(spec.workgroupSize),
       pushBytes_(spec.pushConstantBytes) {
   checkSpec(context.info(), spec);
-  create(spec);  // a throw destroys what was made: the handles are members
+  create(spec, cache);  // a throw destroys what was made: the handles are members
 }
 
-void ComputePipeline::create(const KernelSpec& spec) {
+void ComputePipeline::create(const KernelSpec& spec, VkPipelineCache cache) {
   VkDevice device = context_->device();
   VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, spec.pushConstantBytes};
   VkDescriptorSetLayout setLayout = descriptors_.handle();
@@ -79,7 +80,7 @@ void ComputePipeline::create(const KernelSpec& spec) {
   info.layout = layout_.get();
   VkResult result = context_->faults().beforePipeline();
   if (result == VK_SUCCESS) {
-    result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, pipeline_.out());
+    result = vkCreateComputePipelines(device, cache, 1, &info, nullptr, pipeline_.out());
   }
   if (result != VK_SUCCESS) {
     throwVkError(result, "vkCreateComputePipelines", __FILE__, __LINE__);

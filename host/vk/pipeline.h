@@ -29,7 +29,9 @@ struct KernelSpec {
 // std::invalid_argument when the workgroup size or push-constant size break device limits.
 class ComputePipeline {
  public:
-  ComputePipeline(const Context& context, const KernelSpec& spec);
+  // `cache`: a VkPipelineCache (host/vk/pipeline_cache.h) the driver may reuse work from.
+  ComputePipeline(const Context& context, const KernelSpec& spec,
+                  VkPipelineCache cache = VK_NULL_HANDLE);
 
   VkPipeline handle() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }
@@ -39,7 +41,7 @@ class ComputePipeline {
   std::uint32_t pushConstantBytes() const { return pushBytes_; }
 
  private:
-  void create(const KernelSpec& spec);
+  void create(const KernelSpec& spec, VkPipelineCache cache);
 
   const Context* context_ = nullptr;
   // Destroyed in reverse: the pipeline, its layout, the descriptor set layout.

@@ -2,6 +2,8 @@
 # temporary directory removed on exit, fail, and expect_exit.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The Vulkan pipeline cache (docs/vulkan.md) goes to the test's own directory, never the user's.
+export XDG_CACHE_HOME="$tmp/cache"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # Runs the command, expecting exit code $1 and stderr containing $2.

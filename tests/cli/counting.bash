@@ -3,6 +3,8 @@
 # finish (the verdict and exit status).
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The Vulkan pipeline cache (docs/vulkan.md) goes to the test's own directory, never the user's.
+export XDG_CACHE_HOME="$tmp/cache"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 finish() {

@@ -2,8 +2,8 @@
 # facemote apply when the Vulkan device fails (docs/vulkan.md, "Faults"): no driver at all, and,
 # injected through FACEMOTE_INJECT_FAULT, a failed allocation (retried with smaller chunks: the
 # same output; else a clear error), a lost device and a failed pipeline. Each failure exits 1
-# naming what failed and leaves nothing in the output's directory; `--backend auto` uses the CPU
-# reference instead, saying why. A device lost in the middle of a sweep: sweep.sh.
+# naming what failed and leaves nothing in the output's directory; where no device can be made,
+# `--backend auto` uses the CPU reference instead, saying why. A device lost in the middle of a sweep: sweep.sh.
 # Usage: faults.sh FACEMOTE_BINARY SHARED_DATA_DIR
 set -euo pipefail
 bin=$1
@@ -23,13 +23,15 @@ expect_nothing_written() {
 "$bin" apply "$clip" -o "$tmp/cpu.fap" --preset direct-strong --backend cpu || fail "cpu apply"
 
 # No Vulkan driver (the loader finds none): --backend vulkan is an error naming the reason;
-# auto says so and uses the CPU reference; `devices` fails; a sweep creates nothing.
+# auto, made to try Vulkan for this small clip (FACEMOTE_AUTO_MIN_SAMPLES=0), says so and uses
+# the CPU reference; `devices` fails; a sweep creates nothing.
 no_driver=(env VK_ICD_FILENAMES="$tmp/none.json" VK_DRIVER_FILES="$tmp/none.json")
 expect_exit 1 "no Vulkan driver (ICD)" \
   "${no_driver[@]}" "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan
 expect_nothing_written "apply without a driver"
 expect_exit 0 "Vulkan is unavailable (vkCreateInstance: no Vulkan driver.*); using the CPU reference" \
-  "${no_driver[@]}" "$bin" apply "$clip" -o "$tmp/auto.fap" --preset direct-strong
+  "${no_driver[@]}" FACEMOTE_AUTO_MIN_SAMPLES=0 "$bin" apply "$clip" -o "$tmp/auto.fap" \
+  --preset direct-strong
 cmp -s "$tmp/auto.fap" "$tmp/cpu.fap" || fail "auto without a driver is not the CPU reference"
 expect_exit 1 "no Vulkan driver (ICD)" "${no_driver[@]}" "$bin" devices
 expect_exit 1 "no Vulkan driver (ICD)" \
@@ -54,15 +56,19 @@ expect_exit 1 "the Vulkan device .* was lost (VK_ERROR_DEVICE_LOST)" \
   "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan --validate
 expect_nothing_written "a lost device"
 
-# A failed pipeline (the third: analyze): an error naming it, or with auto the CPU reference.
-expect_exit 1 "cannot create the modifier's analyze pipeline: vkCreateComputePipelines failed" \
-  env FACEMOTE_INJECT_FAULT=pipelines-fail-from:3 \
-  "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend vulkan
-expect_nothing_written "a failed pipeline"
-expect_exit 0 "Vulkan is unavailable (cannot create the modifier's analyze pipeline" \
-  env FACEMOTE_INJECT_FAULT=pipelines-fail-from:3 \
-  "$bin" apply "$clip" -o "$tmp/auto-pipeline.fap" --preset direct-strong
-cmp -s "$tmp/auto-pipeline.fap" "$tmp/cpu.fap" || fail "auto after a failed pipeline is not cpu"
+# A failed pipeline (made on first use: the fused pass, the only one this run needs): an error
+# naming it and no output, with auto trying Vulkan too (a failure of the run, not of the device's
+# setup). With the second pipeline failing the run needs no second one: the same output.
+for backend in vulkan auto; do
+  expect_exit 1 "cannot create the modifier's fused pipeline: vkCreateComputePipelines failed" \
+    env FACEMOTE_INJECT_FAULT=pipelines-fail-from:1 FACEMOTE_AUTO_MIN_SAMPLES=0 \
+    "$bin" apply "$clip" -o "$out/x.fap" --preset direct-strong --backend $backend
+  expect_nothing_written "a failed pipeline ($backend)"
+done
+FACEMOTE_INJECT_FAULT=pipelines-fail-from:2 \
+  "$bin" apply "$clip" -o "$tmp/one-pipeline.fap" --preset direct-strong --backend vulkan ||
+  fail "a run needing one pipeline failed on the second"
+cmp -s "$tmp/one-pipeline.fap" "$tmp/vulkan.fap" || fail "the one-pipeline run differs"
 
 # A malformed FACEMOTE_INJECT_FAULT is a usage error, not silently ignored.
 expect_exit 2 "fault injection 'device-lost-at-submission:0'" \

@@ -1,7 +1,8 @@
 // The Vulkan backend's faults, injected (host/vk/fault_injection.h): a failed allocation is retried
 // with smaller chunks and gives the same outputs, or fails clearly before any output; a lost device
-// stops the run with only complete outputs delivered; a failed pipeline fails the constructor and
-// leaks nothing. Every faulty context runs with validation on, and any message fails the test.
+// stops the run with only complete outputs delivered; a failed pipeline (made on first use) fails
+// the run before any output and leaks nothing. Every faulty context runs with validation on, and
+// any message fails the test.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core_cpu/batch.h"
@@ -235,30 +237,37 @@ TEST_F(VulkanFaultTest, ADeviceLostWhileStagingTheModelIsReportedAsALossAndDeliv
   EXPECT_TRUE(failure.delivered.empty()) << "the sink got " << failure.delivered.size();
 }
 
-TEST_F(VulkanFaultTest, AFailedPipelineFailsTheConstructorNamingThePassAndLeaksNothing) {
-  // The first, a middle and the last of the seven passes; the pipelines made before it are freed
-  // (a leak would be reported by the validation layer as the faulty device is destroyed).
-  for (std::uint32_t failing : {1u, 4u, 7u}) {
-    const std::string pass = passName(static_cast<int>(failing) - 1);
+TEST_F(VulkanFaultTest, AFailedPipelineFailsTheRunNamingThePassAndLeaksNothing) {
+  // Pipelines are made on first use, in the order the passes run: the fused pass first, then
+  // sustain (a Sustained job), then clamp (a model with ranges is another test's; here two).
+  // The run stops before any output; the pipelines made before it are freed (a leak would be
+  // reported by the validation layer as the faulty device is destroyed).
+  const std::vector<Clip> clips{synthesizeClip({.seed = 5, .frames = 120})};
+  const std::vector<Job> jobs{{0, Effort{0, 0, 1, 0}}, {0, Effort{0, 0, -1, 0}}};
+  for (const auto& [failing, pass] : {std::pair{1u, "fused"}, std::pair{2u, "sustain"}}) {
     SCOPED_TRACE("failing pipeline " + std::to_string(failing) + " (" + pass + ")");
     const FaultyDevice device(FaultInjection{.failPipelinesFrom = failing});
     ASSERT_TRUE(device.made());
-    try {
-      VulkanBackend backend(device.context(), VulkanOptions{});
-      ADD_FAILURE() << "the backend was made without its pipelines";
-    } catch (const VulkanError& e) {
-      expectError(e, VK_ERROR_OUT_OF_HOST_MEMORY,
-                  {"cannot create the modifier's " + pass + " pipeline",
-                   "vkCreateComputePipelines failed with VK_ERROR_OUT_OF_HOST_MEMORY"});
-    }
+    VulkanBackend backend(device.context(), VulkanOptions{});
+    const Failure failure =
+        runExpectingError(backend, clips, jobs, VK_ERROR_OUT_OF_HOST_MEMORY,
+                          {"cannot create the modifier's " + std::string(pass) + " pipeline",
+                           "vkCreateComputePipelines failed with VK_ERROR_OUT_OF_HOST_MEMORY"});
+    EXPECT_TRUE(failure.delivered.empty()) << "the sink got " << failure.delivered.size();
+    EXPECT_EQ(backend.pipelinesCreated(), failing - 1);
   }
 }
 
 TEST(VulkanFaultOptionsTest, TheOptionsFaultsReachTheBackendsOwnContext) {
   VulkanOptions options;
   options.faults.failPipelinesFrom = 1;
+  VulkanBackend backend(options);
+  const std::vector<Clip> clips{synthesizeClip({.seed = 5, .frames = 120})};
+  const std::vector<Job> jobs{{0, Effort{0, 0, 1, 0}}};
   try {
-    VulkanBackend backend(options);
+    backend.run(clips, jobs, defaultModel(), [](std::size_t, const Clip&) {
+      ADD_FAILURE() << "an output without its pipeline";
+    });
     ADD_FAILURE() << "options.faults did not reach the backend's context";
   } catch (const VulkanError& e) {
     expectError(e, VK_ERROR_OUT_OF_HOST_MEMORY, {"cannot create the modifier's fused pipeline"});
