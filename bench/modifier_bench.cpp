@@ -17,9 +17,10 @@
 // workloads, one iteration each: a smoke run that checks, for CI), --device N, --layout NAME
 // (auto, channel, interleaved; as `facemote sweep`), --profile (the Vulkan arm with per-stage
 // GPU timestamps: a table of where its time went after each of its benchmarks), --workgroup N
-// (the passes' workgroup size), --w2-frames N (W2's clip length), --w2-fps F
-// (W2's frame rate, 25 by default), plus every --benchmark_* flag.
-// Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
+// (the passes' workgroup size), --in-flight N (VulkanOptions::chunksInFlight, 2 by default),
+// --w2-frames N (W2's clip length), --w2-fps F (W2's frame rate, 25 by default), plus every
+// --benchmark_* flag. Exit 0; 1 on an error or a mismatch; 77 when no Vulkan backend could be made
+// (its arm skipped).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -200,8 +201,12 @@ void printProfile(const vk::StageProfile& p, const std::string& name, double sec
     row(vk::passName(s), p.gpuNs[static_cast<std::size_t>(s)]);
   row("upload/pack (host)", p.packNs);
   row("download/unpack (host)", p.unpackNs);
-  row("submit overhead", p.submitNs - p.gpuTotalNs());
-  row("rest (planning, sink)", seconds * 1e9 - p.packNs - p.unpackNs - p.submitNs);
+  row("in vkQueueSubmit (host)", p.submitNs);
+  row("fence waits (host)", p.waitNs);
+  row("rest (planning, sink)", seconds * 1e9 - p.packNs - p.unpackNs - p.submitNs - p.waitNs);
+  // The device's time the host spent on its own work: pack/unpack hidden behind the passes
+  // (negative: the submission overhead, as with one chunk in flight).
+  row("host work hidden (GPU-blocked)", p.gpuTotalNs() - p.submitNs - p.waitNs);
 }
 
 void registerModifier(Backend& backend, const Workload& w, const Model& model, bool quick) {
@@ -295,7 +300,8 @@ std::optional<std::string> takeValue(int& argc, char** argv, const char* flag) {
 std::unique_ptr<vk::VulkanBackend> makeVulkan(const vk::VulkanOptions& options) {
   try {
     auto backend = std::make_unique<vk::VulkanBackend>(options);
-    std::printf("vulkan backend: layout %s\n", vk::layoutName(backend->layout()));
+    std::printf("vulkan backend: layout %s, %u chunk(s) in flight\n",
+                vk::layoutName(backend->layout()), options.chunksInFlight);
     return backend;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modifier/vulkan: not available, its arm is skipped: %s\n", e.what());
@@ -321,6 +327,9 @@ int main(int argc, char** argv) {
     vk::VulkanOptions options;
     options.profile = profile;
     if (workgroup) options.workgroupSize = *workgroup;
+    if (auto inFlight = takeValue(argc, argv, "--in-flight")) {
+      options.chunksInFlight = static_cast<std::uint32_t>(std::stoul(*inFlight));
+    }
     if (auto device = takeValue(argc, argv, "--device")) {
       options.context.deviceIndex = std::stoul(*device);
     }

@@ -26,16 +26,21 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 }  // namespace
 
 PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options) {
+  const std::uint32_t sets = std::max(options.chunksInFlight, 1u);
   std::uint64_t binding =
-      std::min<std::uint64_t>(options.maxChunkBytes, info.maxStorageBufferRange);
+      std::min<std::uint64_t>(options.maxChunkBytes / sets, info.maxStorageBufferRange);
   if (info.maxMemoryAllocationSize != 0) {
     binding = std::min<std::uint64_t>(binding, info.maxMemoryAllocationSize);
   }
   binding = std::min<std::uint64_t>(binding, std::uint64_t{info.maxTexelBufferElements} * kTexel);
   const std::uint64_t perPart = gpu::kChannels * sizeof(gpu::ChannelStats);  // the stats binding
   const std::uint64_t parts = std::max<std::uint64_t>(1, binding / perPart);
-  return {binding,
-          static_cast<std::uint32_t>(std::min<std::uint64_t>(options.maxPartsPerChunk, parts))};
+  const std::uint32_t maxParts = std::max(options.maxPartsPerChunk / sets, 1u);
+  return {binding, static_cast<std::uint32_t>(std::min<std::uint64_t>(maxParts, parts))};
+}
+
+bool stagedTransfers(const DeviceInfo& info, bool forced) {
+  return forced || !info.unifiedMemory;
 }
 
 ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity,

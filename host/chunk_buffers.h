@@ -17,11 +17,17 @@
 
 namespace facemote::vk {
 
-// The chunk limits the options and the device allow: a binding within maxChunkBytes,
+// The limits of one set of chunk buffers that the options and the device allow: a binding within
+// maxChunkBytes / chunksInFlight (so every set in flight together holds what one did before),
 // maxStorageBufferRange, maxMemoryAllocationSize and maxTexelBufferElements texels (the passes
-// read the data buffers as RGBA32F texels too); as many parts as maxPartsPerChunk and the stats
-// binding allow.
+// read the data buffers as RGBA32F texels too); as many parts as maxPartsPerChunk /
+// chunksInFlight and the stats binding allow.
 PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options);
+
+// Whether the host reaches the chunk buffers through staging buffers: when `forced` (tests run
+// the discrete-GPU path on lavapipe) or when the device's memory is not unified (a discrete GPU:
+// its storage buffers live in DEVICE_LOCAL memory the host does not map, docs/vulkan.md).
+bool stagedTransfers(const DeviceInfo& info, bool forced);
 
 // What the buffers must hold: the largest chunk of a BatchPlan.
 struct ChunkCapacity {
@@ -34,8 +40,8 @@ struct ChunkCapacity {
 // _HOST_MEMORY) when an allocation fails, so the caller can retry with smaller chunks.
 class ChunkBuffers {
  public:
-  // `staging`: go through staging buffers even where the device buffers are mapped (tests use it
-  // to run the discrete-GPU path on lavapipe).
+  // `staging` (stagedTransfers): go through staging buffers; also where a device buffer is not
+  // mapped.
   ChunkBuffers(const Context& context, const ChunkCapacity& capacity, const gpu::ModelTables& model,
                bool staging);
 

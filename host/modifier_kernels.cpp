@@ -104,7 +104,8 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
 }
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-                             const ChunkWork& work, const TimestampPool* marks) const {
+                             const ChunkWork& work, const TimestampPool* marks,
+                             std::uint32_t firstMark) const {
   const bool fused = work.runs(gpu::kRouteFused);
   const bool fusedWide = work.runs(gpu::kRouteFusedWide);
   const std::array<bool, kPassCount> run{fused || fusedWide,
@@ -115,12 +116,12 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
                                          work.runs(gpu::kRouteSustain),
                                          work.clamp};
   if (marks) {
-    commands.resetTimestamps(*marks, 0, kPassMarks);
-    commands.writeTimestamp(*marks, 0);
+    commands.resetTimestamps(*marks, firstMark, kPassMarks);
+    commands.writeTimestamp(*marks, firstMark);
   }
   bool first = true;
   for (int p = 0; p < kPassCount; ++p) {
-    if (marks && p > 0) commands.writeTimestamp(*marks, static_cast<std::uint32_t>(p));
+    if (marks && p > 0) commands.writeTimestamp(*marks, firstMark + static_cast<std::uint32_t>(p));
     if (!run[p]) continue;
     const auto pass = static_cast<Pass>(p);
     const std::uint32_t steps = pass == kSustain ? work.sustainSteps : 1;
@@ -139,7 +140,7 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       }
     }
   }
-  if (marks) commands.writeTimestamp(*marks, kPassCount);
+  if (marks) commands.writeTimestamp(*marks, firstMark + kPassCount);
 }
 
 }  // namespace facemote::vk

@@ -36,11 +36,13 @@ class ModifierKernels {
   // Records the passes the parts' routes name over `parts` job parts, in the order fused (M, A,
   // F, T(Quick) of the fused parts), M, A, F, T(Quick) of the others, T(Sustained), C (when
   // work.clamp), each in frame windows
-  // within kLoopBudget, with a barrier between dependent dispatches. With `marks`, resets it and
-  // writes mark 0 before the passes and mark p + 1 after pass kind p (run or skipped). Throws
-  // InputError when one frame alone needs more than the budget.
+  // within kLoopBudget, with a barrier between dependent dispatches. With `marks`, resets its
+  // kPassMarks marks from `firstMark` and writes the first before the passes and firstMark + p + 1
+  // after pass kind p (run or skipped). Throws InputError when one frame alone needs more than the
+  // budget.
   void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-              const ChunkWork& work, const TimestampPool* marks = nullptr) const;
+              const ChunkWork& work, const TimestampPool* marks = nullptr,
+              std::uint32_t firstMark = 0) const;
 
  private:
   enum Pass { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };

@@ -63,7 +63,7 @@ std::unique_ptr<Context> makeContext(const VulkanOptions& options) {
 
 }  // namespace
 
-// What VulkanBackend runs on: one device's pipelines, the buffers kept from run to run (fresh
+// What VulkanBackend runs on: one device's pipelines, the buffer sets kept from run to run (fresh
 // memory costs a page fault a page on first touch, docs/performance.md) and the profile.
 class VulkanBackend::Engine {
  public:
@@ -73,7 +73,8 @@ class VulkanBackend::Engine {
         layout_(resolveLayout(options.layout, context.info())),
         kernels_(context, resolveWorkgroup(options.workgroupSize, context.info()),
                  layout_ == DataLayout::kChannel, options.maxWindowFrames),
-        hostThreads_(resolveHostThreads(options.hostThreads)) {}
+        hostThreads_(resolveHostThreads(options.hostThreads)),
+        staged_(stagedTransfers(context.info(), options.forceStaging)) {}
 
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink);
@@ -83,14 +84,29 @@ class VulkanBackend::Engine {
   const DataLayout layout_;
   const ModifierKernels kernels_;
   const unsigned hostThreads_;
-  std::optional<ChunkBuffers> buffers_;  // kept from run to run while they hold its chunks
+  const bool staged_;
+  std::vector<ChunkBuffers> buffers_;  // one set a chunk in flight, kept while they hold its chunks
   StageProfile profile_;
 
  private:
   class Run;
 };
 
-// One run(): the plan, the buffers it runs in and the outputs of jobs split across chunks.
+// One set of chunk buffers as a chunk in flight uses it: its descriptor set, command buffer and
+// what its input buffer holds. The command buffer's destructor waits for a submission still in
+// flight (an error ends a run with chunks in flight), before the buffers and marks it uses go.
+struct ChunkSlot {
+  ChunkSlot(const Context& context, ChunkBuffers& buffers, const DescriptorLayout& layout)
+      : buffers(&buffers), set(buffers.makeSet(layout)), commands(context) {}
+
+  ChunkBuffers* buffers;
+  DescriptorSet set;
+  CommandBuffer commands;
+  std::vector<InputSlice> written;  // the input slices its input buffer holds
+  const Chunk* chunk = nullptr;     // the chunk in flight; null when the slot is free
+};
+
+// One run(): the plan, the buffer sets it runs in and the outputs of jobs split across chunks.
 class VulkanBackend::Engine::Run {
  public:
   Run(Engine& engine, std::span<const Clip> clips, std::span<const Job> jobs, const Model& model)
@@ -99,13 +115,11 @@ class VulkanBackend::Engine::Run {
         jobs_(jobs),
         model_(model),
         buffers_(engine.buffers_),
-        profile_(engine.options_.profile ? &engine.profile_ : nullptr) {
-    if (profile_) marks_.emplace(engine.context_, kPassMarks);
-  }
+        profile_(engine.options_.profile ? &engine.profile_ : nullptr) {}
 
-  // Plans the jobs that are not neutral and allocates the buffers, unless those of an earlier
-  // run hold the plan's chunks; on a failed allocation plans again with chunks half the size,
-  // down to the smallest chunk the longest clip allows.
+  // Plans the jobs that are not neutral and allocates a buffer set a chunk in flight, unless those
+  // of an earlier run hold the plan's chunks; on a failed allocation plans again with chunks half
+  // the size, down to the smallest chunk the longest clip allows.
   void prepare(std::span<const PlanJob> todo) {
     std::vector<std::uint64_t> frames;
     for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
@@ -117,20 +131,16 @@ class VulkanBackend::Engine::Run {
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
     masks_ = channelMasks(clips_);
-    PlanLimits limits = planLimits(engine_.context_.info(), engine_.options_);
+    PlanLimits limits = limitsFor(smallest);
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
-      const ChunkCapacity need = capacityOf(plan_);
-      if (buffers_ && buffers_->holds(need)) {
-        buffers_->writeModel(tables);
-        return;
-      }
-      buffers_.reset();  // the old buffers go before the new ones are made
+      sets_ = std::min<std::size_t>(inFlight_, plan_.chunks.size());
       try {
-        buffers_.emplace(engine_.context_, need, tables, engine_.options_.forceStaging);
+        allocate(capacityOf(plan_), tables);
         return;
       } catch (const VulkanError& e) {
         if (!outOfMemory(e)) throw;  // e.g. a device lost while the model was staged
+        buffers_.clear();
         if (limits.bindingBytes / 2 < smallest) {
           throw VulkanError(e.result(), std::string("cannot allocate the modifier's buffers, ") +
                                             "even for chunks of " +
@@ -143,55 +153,119 @@ class VulkanBackend::Engine::Run {
     }
   }
 
-  // Runs every chunk in order and hands each job's output to `sink` once it is complete.
+  // Runs every chunk in order, up to `sets_` in flight: while the device runs one, the host waits
+  // for the oldest, hands its complete jobs to `sink` (in chunk order, on this thread) and packs
+  // and submits the next into the freed set.
   void execute(const JobSink& sink) {
-    const DescriptorSet set = buffers_->makeSet(engine_.kernels_.descriptorLayout());
-    CommandBuffer commands(engine_.context_);
-    for (const Chunk& chunk : plan_.chunks) {
-      submit(commands, set, chunk);
-      deliver(chunk, sink);
+    const std::size_t chunks = plan_.chunks.size();
+    // Every chunk's pass marks, read once the last chunk is done: lavapipe's
+    // vkGetQueryPoolResults waits for the device to go idle, which would end the overlap.
+    std::optional<TimestampPool> marks;
+    if (profile_) marks.emplace(engine_.context_, markCount(chunks));
+    std::vector<ChunkSlot> slots;
+    slots.reserve(sets_);
+    for (std::size_t s = 0; s < sets_; ++s) {
+      slots.emplace_back(engine_.context_, buffers_[s], engine_.kernels_.descriptorLayout());
     }
+    for (std::size_t c = 0; c < chunks; ++c) {
+      ChunkSlot& slot = slots[c % sets_];
+      if (slot.chunk) finish(slot, sink);  // chunk c - sets_, the oldest in flight
+      submit(slot, c, marks ? &*marks : nullptr);
+    }
+    for (std::size_t c = chunks; c < chunks + sets_; ++c) {  // the rest, oldest first
+      ChunkSlot& slot = slots[c % sets_];
+      if (slot.chunk) finish(slot, sink);
+    }
+    if (marks) addGpuTimes(*marks, chunks);
   }
 
  private:
-  void submit(CommandBuffer& commands, const DescriptorSet& set, const Chunk& chunk) {
+  // The per-set limits of the plan: the options' budget shared by `inFlight_` sets, unless a
+  // share cannot hold one channel of the longest clip (`smallest` bytes): then one set has it all.
+  PlanLimits limitsFor(std::uint64_t smallest) {
+    const DeviceInfo& info = engine_.context_.info();
+    inFlight_ = std::max(engine_.options_.chunksInFlight, 1u);
+    const PlanLimits shared = planLimits(info, engine_.options_);
+    if (inFlight_ == 1 || shared.bindingBytes >= smallest) return shared;
+    VulkanOptions one = engine_.options_;
+    one.chunksInFlight = inFlight_ = 1;
+    return planLimits(info, one);
+  }
+
+  // The first `sets_` buffer sets, each holding the plan's largest chunk: kept sets are reused
+  // when every one holds it, else all are freed before new ones are made.
+  void allocate(const ChunkCapacity& need, const gpu::ModelTables& tables) {
+    const bool hold = std::all_of(buffers_.begin(), buffers_.end(),
+                                  [&](const ChunkBuffers& b) { return b.holds(need); });
+    if (!hold) buffers_.clear();
+    for (std::size_t s = 0; s < std::min(sets_, buffers_.size()); ++s) {
+      buffers_[s].writeModel(tables);  // a new set writes its own as it is made
+    }
+    buffers_.reserve(sets_);
+    while (buffers_.size() < sets_) {
+      buffers_.emplace_back(engine_.context_, need, tables, engine_.staged_);
+    }
+  }
+
+  static std::uint32_t markCount(std::size_t chunks) {
+    return static_cast<std::uint32_t>(chunks) * kPassMarks;
+  }
+
+  // Packs chunk `c` into the slot's buffers, records its passes (and its marks, from
+  // c * kPassMarks) and submits it without waiting.
+  void submit(ChunkSlot& slot, std::size_t c, const TimestampPool* marks) {
+    const Chunk& chunk = plan_.chunks[c];
     const DataLayout layout = engine_.layout_;
+    ChunkBuffers& buffers = *slot.buffers;
     auto start = std::chrono::steady_clock::now();
-    // Chunks are ordered by clip: a chunk whose inputs are the previous chunk's, at the same
-    // offsets, finds them in the buffer already (one upload per clip of a long clip's jobs).
-    if (chunk.inputs != written_) {
-      writeInputs(chunk, clips_, layout, buffers_->inputs());
-      written_ = chunk.inputs;
+    // Chunks are ordered by clip: a chunk whose inputs are the ones this set last held, at the
+    // same offsets, finds them in the buffer already (one upload per clip and set).
+    if (chunk.inputs != slot.written) {
+      writeInputs(chunk, clips_, layout, buffers.inputs());
+      slot.written = chunk.inputs;
     }
     describeParts(chunk, clips_, jobs_, model_, layout, descs_);
-    std::copy(descs_.begin(), descs_.end(), buffers_->jobs().begin());
-    writeStats(chunk, jobs_, ranges_, buffers_->stats());
+    std::copy(descs_.begin(), descs_.end(), buffers.jobs().begin());
+    writeStats(chunk, jobs_, ranges_, buffers.stats());
     if (profile_) profile_->packNs += nsSince(start);
     const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
+    CommandBuffer& commands = slot.commands;
     commands.begin();
-    buffers_->recordUpload(commands, chunk.inputFloats, parts);
-    engine_.kernels_.record(commands, set, parts, chunkWork(descs_, model_.ranges.has_value()),
-                            marks_ ? &*marks_ : nullptr);
-    buffers_->recordDownload(commands, chunk.outputFloats);
+    buffers.recordUpload(commands, chunk.inputFloats, parts);
+    engine_.kernels_.record(commands, slot.set, parts, chunkWork(descs_, model_.ranges.has_value()),
+                            marks, markCount(c));
+    buffers.recordDownload(commands, chunk.outputFloats);
     commands.end();
     start = std::chrono::steady_clock::now();
-    commands.submitAndWait();
-    buffers_->invalidateOutputs(chunk.outputFloats);
-    if (profile_) addGpuTimes(nsSince(start));
+    commands.submit();
+    if (profile_) profile_->submitNs += nsSince(start);
+    slot.chunk = &chunk;
   }
 
-  // Adds the chunk's per-pass GPU times (its timestamp marks) and its submit-to-wait time.
-  void addGpuTimes(double submitNs) {
-    const std::vector<std::uint64_t> ticks = marks_->ticks();
-    for (int p = 0; p < kPassKinds; ++p) {
-      profile_->gpuNs[static_cast<std::size_t>(p)] += marks_->elapsedNs(
-          ticks[static_cast<std::size_t>(p)], ticks[static_cast<std::size_t>(p) + 1]);
+  // Waits for the slot's chunk, then unpacks it and delivers the jobs it completes.
+  void finish(ChunkSlot& slot, const JobSink& sink) {
+    const auto start = std::chrono::steady_clock::now();
+    slot.commands.wait();
+    if (profile_) profile_->waitNs += nsSince(start);
+    const Chunk& chunk = *slot.chunk;
+    slot.chunk = nullptr;
+    slot.buffers->invalidateOutputs(chunk.outputFloats);
+    deliver(chunk, *slot.buffers, sink);
+  }
+
+  // Adds every chunk's per-pass GPU times (its timestamp marks) once all are done.
+  void addGpuTimes(const TimestampPool& marks, std::size_t chunks) {
+    const std::vector<std::uint64_t> ticks = marks.ticks();
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::uint64_t* chunkTicks = ticks.data() + markCount(c);
+      for (std::size_t p = 0; p < kPassKinds; ++p) {
+        profile_->gpuNs[p] += marks.elapsedNs(chunkTicks[p], chunkTicks[p + 1]);
+      }
     }
-    profile_->submitNs += submitNs;
-    ++profile_->chunks;
+    profile_->chunks += chunks;
   }
 
-  void deliver(const Chunk& chunk, const JobSink& sink) {
+  void deliver(const Chunk& chunk, const ChunkBuffers& buffers, const JobSink& sink) {
     double unpackNs = 0;
     for (const JobPart& part : chunk.parts) {
       const auto start = std::chrono::steady_clock::now();
@@ -201,7 +275,7 @@ class VulkanBackend::Engine::Run {
         outputClip_ = clip;
       }
       try {
-        readPart(part, engine_.layout_, buffers_->outputs(), masks_[clip], *output_,
+        readPart(part, engine_.layout_, buffers.outputs(), masks_[clip], *output_,
                  engine_.hostThreads_);
       } catch (const InputError& e) {  // what validateJobs cannot see: name the job
         throw InputError("job " + std::to_string(part.job) + " (clip " + std::to_string(clip) +
@@ -218,19 +292,20 @@ class VulkanBackend::Engine::Run {
   std::span<const Job> jobs_;
   const Model& model_;
   BatchPlan plan_;
-  std::optional<ChunkBuffers>& buffers_;
+  std::vector<ChunkBuffers>& buffers_;
+  std::uint32_t inFlight_ = 1;  // the chunks in flight the limits were shared by
+  std::size_t sets_ = 1;        // the buffer sets this run uses: inFlight_, at most one a chunk
   // The output being assembled: a copy of its job's clip. Every job rewrites all 51 affected
   // channels and nothing else differs between jobs of one clip, so the next job of the same clip
-  // reuses it (the plan orders jobs by clip, a job's parts in order; the sink's clip is only
-  // valid during the call). A job split across chunks is held here until its last part.
+  // reuses it (the plan orders jobs by clip, a job's parts in order, and chunks are delivered in
+  // order; the sink's clip is only valid during the call). A job split across chunks is held here
+  // until its last part.
   std::optional<Clip> output_;
   std::uint32_t outputClip_ = 0;
-  std::vector<InputSlice> written_;     // the input slices the input buffer holds
-  std::vector<gpu::JobDesc> descs_;     // the chunk's parts, routed, as the passes read them
-  std::vector<ClipRanges> ranges_;      // each clip's channels' input ranges
-  std::vector<ClipMasks> masks_;        // how each clip's channels are masked
-  StageProfile* profile_;               // null unless profiling
-  std::optional<TimestampPool> marks_;  // the chunk's pass marks, when profiling
+  std::vector<gpu::JobDesc> descs_;  // the chunk being packed's parts, routed, as the passes read
+  std::vector<ClipRanges> ranges_;   // each clip's channels' input ranges
+  std::vector<ClipMasks> masks_;     // how each clip's channels are masked
+  StageProfile* profile_;            // null unless profiling
 };
 
 void VulkanBackend::Engine::run(std::span<const Clip> clips, std::span<const Job> jobs,

@@ -24,11 +24,16 @@ std::optional<DataLayout> layoutFromName(std::string_view name);
 
 // How the backend runs. The defaults suit every device; tests force the rest.
 struct VulkanOptions {
-  ContextOptions context;                   // validation and `--device N`
-  DataLayout layout = DataLayout::kAuto;    // auto: kChannel on CPU devices, else kInterleaved
-  bool forceStaging = false;                // staging copies even where buffers are mapped
-  std::uint64_t maxChunkBytes = 32u << 20;  // per binding, below the device's own limits
-  std::uint32_t maxPartsPerChunk = 16384;   // job parts (x 51 invocations) per chunk
+  ContextOptions context;                 // validation and `--device N`
+  DataLayout layout = DataLayout::kAuto;  // auto: kChannel on CPU devices, else kInterleaved
+  bool forceStaging = false;              // staging copies even where buffers are mapped
+  // Per binding kind, over all chunks in flight (each set of buffers gets its share), below the
+  // device's own limits.
+  std::uint64_t maxChunkBytes = 32u << 20;
+  std::uint32_t maxPartsPerChunk = 16384;  // job parts (x 51 invocations), over all in flight
+  // Chunks submitted before the oldest is waited for, each in its own set of buffers: the host
+  // packs and unpacks one while the device runs another (1: one at a time). At least 1.
+  std::uint32_t chunksInFlight = 2;
   // 0: the subgroup size on CPU devices (lavapipe runs each workgroup on one thread, so small
   // groups spread a chunk's few channels over its threads: docs/performance.md), else 64.
   std::uint32_t workgroupSize = 0;
@@ -57,11 +62,15 @@ const char* passName(int pass);
 // Where a profiled backend's time went, summed over the runs since the last resetProfile().
 struct StageProfile {
   std::array<double, kPassKinds> gpuNs{};  // per pass kind (passName), all chunks
-  double packNs = 0;    // host: writing inputs and JobDescs into the mapped buffers
-  double submitNs = 0;  // host wall time from submit to the fence wait's return
+  double packNs = 0;  // host: writing inputs and JobDescs into the mapped buffers
+  // Host time in vkQueueSubmit (a driver that runs the work inside the call blocks there) and
+  // blocked in fence waits: together, the device's time the host's own work did not hide.
+  double submitNs = 0;
+  double waitNs = 0;
   double unpackNs = 0;  // host: reading outputs back into clips (the sink excluded)
   std::uint64_t chunks = 0;
-  // GPU time of all passes; submitNs minus this is the submission's overhead.
+  // GPU time of all passes. gpuTotalNs() - submitNs - waitNs is the host's work done while the
+  // device ran (about minus the submission overhead with one chunk in flight).
   double gpuTotalNs() const;
 };
 

@@ -1,7 +1,8 @@
 // Vulkan versus the CPU reference (modifyClip): every shared real clip and seeded generated clips,
 // over parameter grids that isolate each stage (modulation only, Free, Quick, Sustained), every
 // corner of the parameter hypercube and the Table 2 presets, tail sizes up to a 100,000-frame clip,
-// with and without a ranges model, in both data layouts. Tolerances: conformance_support.h,
+// with and without a ranges model, in both data layouts, each mapped and staged (the discrete-GPU
+// transfers). Tolerances: conformance_support.h,
 // justified in docs/conformance.md.
 #include <gtest/gtest.h>
 
@@ -233,6 +234,8 @@ TEST_P(VulkanConformanceTest, SustainedAtHighRates) {
 
 INSTANTIATE_TEST_SUITE_P(Layouts, VulkanConformanceTest,
                          ::testing::Values(Variant{DataLayout::kChannel, false},
+                                           Variant{DataLayout::kChannel, true},
+                                           Variant{DataLayout::kInterleaved, false},
                                            Variant{DataLayout::kInterleaved, true}),
                          [](const ::testing::TestParamInfo<Variant>& info) {
                            return std::string(layoutName(info.param.layout)) +

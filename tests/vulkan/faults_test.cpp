@@ -185,15 +185,21 @@ std::set<std::size_t> keysOf(const Outputs& outputs) {
   return keys;
 }
 
-TEST_F(VulkanFaultTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsCompleteBeforeIt) {
+// With 1, 2 or 3 chunks in flight: the fence waits come in chunk order, so the wait that fails is
+// that chunk's, and the chunks submitted after it are waited for and dropped.
+class VulkanFaultInFlightTest : public VkTest,
+                                public ::testing::WithParamInterface<std::uint32_t> {};
+
+TEST_P(VulkanFaultInFlightTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsCompleteBeforeIt) {
   const std::vector<Clip> clips{synthesizeClip({.seed = 1, .frames = 300}),
                                 synthesizeClip({.seed = 2, .frames = 97})};
   const std::vector<Job> jobs{{0, Effort{}}, {0, Effort{1, -1, 0, 1}}, {1, Effort{0, 0, 1, 0}},
                               {1, Effort{}}, {1, Effort{0, 0, -1, 0}}, {0, Effort{-1, 1, 1, -1}}};
   VulkanOptions options;
-  // 8192 floats a binding: a 300-frame job is two parts of 26 and 25 channels, each in its own
-  // chunk; a 97-frame job (51 x 100 floats) fills a chunk alone.
-  options.maxChunkBytes = 32768;
+  options.chunksInFlight = GetParam();
+  // 8192 floats a binding and set: a 300-frame job is two parts of 26 and 25 channels, each in its
+  // own chunk; a 97-frame job (51 x 100 floats) fills a chunk alone.
+  options.maxChunkBytes = 32768 * GetParam();
   VulkanBackend reference(context(), options);
   std::vector<PlanJob> todo;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
@@ -203,7 +209,7 @@ TEST_F(VulkanFaultTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsCompleteBeforeIt
   const BatchPlan plan = planBatch(frames, todo, planLimits(context().info(), options));
   ASSERT_EQ(plan.chunks.size(), 6u) << "the plan this test is about changed";
   ASSERT_FALSE(plan.chunks[0].parts.back().lastOfJob) << "no job is split across chunks";
-  // Submissions a run makes besides its chunks' (a staged model upload on discrete GPUs).
+  // Submissions a run makes besides its chunks' (a staged model upload a set, on discrete GPUs).
   const std::uint32_t before = context().faults().submissions();
   const Outputs expected = runAll(reference, clips, jobs);
   const auto setup =
@@ -219,6 +225,11 @@ TEST_F(VulkanFaultTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsCompleteBeforeIt
     expectSameOutputs(failure.delivered, expected);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(InFlight, VulkanFaultInFlightTest, ::testing::Values(1u, 2u, 3u),
+                         [](const ::testing::TestParamInfo<std::uint32_t>& info) {
+                           return "Chunks" + std::to_string(info.param);
+                         });
 
 TEST_F(VulkanFaultTest, ADeviceLostWhileStagingTheModelIsReportedAsALossAndDeliversNothing) {
   const std::vector<Clip> clips{synthesizeClip({.seed = 3, .frames = 40})};

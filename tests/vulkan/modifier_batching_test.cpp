@@ -82,6 +82,68 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
   }
 }
 
+// The jobs in the order the sink got them, and their outputs.
+struct Delivery {
+  std::vector<std::size_t> order;
+  Outputs outputs;
+};
+
+Delivery runInOrder(VulkanBackend& backend, const std::vector<Clip>& clips,
+                    const std::vector<Job>& jobs) {
+  Delivery d;
+  const Model model{defaultTables(), std::nullopt};
+  backend.run(clips, jobs, model, [&](std::size_t j, const Clip& c) {
+    d.order.push_back(j);
+    d.outputs.emplace(j, c);
+  });
+  EXPECT_EQ(d.outputs.size(), jobs.size());
+  return d;
+}
+
+// Chunks in flight (each in its own buffer set, packed and unpacked while another runs) change
+// neither a bit of any output nor the order the sink gets them in, mapped or staged, in big
+// chunks and in tiny ones (each set's share of the budget: more chunks than sets, and split jobs).
+TEST_P(VulkanBatchingTest, OutputAndOrderDoNotDependOnChunksInFlight) {
+  const std::vector<Clip> clips = someClips();
+  const std::vector<Job> jobs = everyEffort(clips);
+  for (const bool staged : {false, true}) {
+    for (const std::uint64_t budget : {std::uint64_t{32} << 20, std::uint64_t{2048}}) {
+      VulkanOptions options;
+      options.layout = GetParam();
+      options.forceStaging = staged;
+      options.chunksInFlight = 1;
+      options.maxChunkBytes = budget;
+      options.profile = true;  // counts the chunks
+      VulkanBackend serial(context(), options);
+      const Delivery expected = runInOrder(serial, clips, jobs);
+      if (budget == 2048) {
+        EXPECT_GT(serial.profile().chunks, 3u) << "fewer chunks than sets";
+      }
+      for (const std::uint32_t inFlight : {2u, 3u}) {
+        SCOPED_TRACE(std::to_string(inFlight) + " in flight, budget " + std::to_string(budget) +
+                     (staged ? ", staged" : ", mapped"));
+        options.chunksInFlight = inFlight;
+        options.maxChunkBytes = budget * inFlight;  // the same chunks as the serial run's
+        VulkanBackend overlapped(context(), options);
+        const Delivery got = runInOrder(overlapped, clips, jobs);
+        EXPECT_EQ(got.order, expected.order);
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+          EXPECT_TRUE(sameBits(got.outputs.at(j).values, expected.outputs.at(j).values))
+              << "job " << j;
+        }
+        options.maxChunkBytes = budget;  // the budget shared: smaller chunks, the same bits
+        VulkanBackend shared(context(), options);
+        const Delivery smaller = runInOrder(shared, clips, jobs);
+        EXPECT_EQ(smaller.order, expected.order) << "shared budget";
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+          EXPECT_TRUE(sameBits(smaller.outputs.at(j).values, expected.outputs.at(j).values))
+              << "job " << j << ", shared budget";
+        }
+      }
+    }
+  }
+}
+
 // Runs `jobs` whole and in frame windows of each of `windows` frames; every output the same bits.
 void expectSameInEveryWindow(const Context& context, DataLayout layout,
                              const std::vector<Clip>& clips, const std::vector<Job>& jobs,
@@ -249,6 +311,20 @@ TEST_F(VulkanBackendErrorTest, ANonFiniteOutputIsRefusedNamingItsFrameAndFap) {
       }
     }
   }
+}
+
+// A discrete GPU (memory not unified) reaches its DEVICE_LOCAL buffers through staging copies on
+// its own; lavapipe maps them unless a test forces the staged path.
+TEST(ChunkStagingTest, DevicesWithoutUnifiedMemoryStageAndOthersOnlyWhenForced) {
+  DeviceInfo discrete;
+  discrete.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+  discrete.unifiedMemory = false;
+  EXPECT_TRUE(stagedTransfers(discrete, false));
+  EXPECT_TRUE(stagedTransfers(discrete, true));
+  DeviceInfo unified;
+  unified.unifiedMemory = true;
+  EXPECT_FALSE(stagedTransfers(unified, false));
+  EXPECT_TRUE(stagedTransfers(unified, true));
 }
 
 TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
