@@ -6,8 +6,13 @@
 // on lavapipe, so "no device" means the environment is broken and every GPU test would be void.
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "host/vk/context.h"
@@ -38,6 +43,18 @@ inline void expectNoValidationMessages(const ValidationLog& log, const char* whe
 inline std::unique_ptr<Context> makeValidatedContext(ContextOptions options = {},
                                                      const FaultInjection& faults = {}) {
   options.validation = true;
+  // FACEMOTE_TEST_DEVICE=N runs the tests on device N (scripts/gpu_check.sh --device N).
+  const char* device = std::getenv("FACEMOTE_TEST_DEVICE");
+  if (device && *device != '\0' && !options.deviceIndex) {
+    std::uint32_t index = 0;
+    const std::string_view text(device);
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
+    if (ec != std::errc() || end != text.data() + text.size()) {
+      ADD_FAILURE() << "FACEMOTE_TEST_DEVICE='" << text << "' is not a device index";
+      return nullptr;
+    }
+    options.deviceIndex = index;
+  }
   try {
     auto context = std::make_unique<Context>(options, faults);
     if (context->validationLog() == nullptr) {
