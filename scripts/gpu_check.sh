@@ -64,20 +64,20 @@ fi
 echo "all ${#needed[@]} packages installed"
 
 step "build ($build_type, $build_dir)"
+out="$build_dir/gpu_check"
+mkdir -p "$out"
 generator=()
 # An existing tree keeps its generator; a new one gets Ninja when it is there.
 if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
-cmake -S . -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE="$build_type" >"$build_dir.configure.log" 2>&1 ||
-  { tail -20 "$build_dir.configure.log"; echo "gpu_check: configuring failed" >&2; exit 1; }
+cmake -S . -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE="$build_type" >"$out/configure.log" 2>&1 ||
+  { tail -20 "$out/configure.log"; echo "gpu_check: configuring failed" >&2; exit 1; }
 if ! timeout 360 cmake --build "$build_dir" -j "$(nproc)" --target facemote facemote_vulkan_tests \
-  facemote_bench_modifier facemote_bench_copy >"$build_dir.build.log" 2>&1; then
-  tail -30 "$build_dir.build.log"
-  echo "gpu_check: the build failed or took over 6 minutes ($build_dir.build.log)" >&2
+  facemote_bench_modifier facemote_bench_copy >"$out/build.log" 2>&1; then
+  tail -30 "$out/build.log"
+  echo "gpu_check: the build failed or took over 6 minutes ($out/build.log)" >&2
   exit 1
 fi
-tail -1 "$build_dir.build.log"
-out="$build_dir/gpu_check"
-mkdir -p "$out"
+tail -1 "$out/build.log"
 dev=()
 [ -n "$device" ] && dev=(--device "$device")
 
