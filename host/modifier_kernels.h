@@ -45,10 +45,12 @@ class ModifierKernels {
   // work.clamp), each in frame windows
   // within kLoopBudget, with a barrier between dependent dispatches; creates the pipelines of
   // those passes not made yet (a failure throws VulkanError naming the pass). With `marks`,
-  // resets it and writes mark 0 before the passes and mark p + 1 after pass kind p (run or
-  // skipped). Throws InputError when one frame alone needs more than the budget.
+  // resets its kPassMarks marks from `firstMark` and writes the first before the passes and
+  // firstMark + p + 1 after pass kind p (run or skipped). Throws InputError when one frame alone
+  // needs more than the budget.
   void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
-              const ChunkWork& work, const TimestampPool* marks = nullptr);
+              const ChunkWork& work, const TimestampPool* marks = nullptr,
+              std::uint32_t firstMark = 0);
   // Pipelines created so far (tests count them).
   std::uint32_t pipelinesCreated() const { return created_; }
   // The pipeline cache they were created through.
