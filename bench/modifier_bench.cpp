@@ -19,9 +19,9 @@
 // (auto, channel, interleaved; as `facemote sweep`), --profile (the Vulkan arm with per-stage
 // GPU timestamps: a table of where its time went after each of its benchmarks, the samples each
 // pass serves and the arithmetic peaks), --workgroup N (the passes' workgroup size), --in-flight N
-// (VulkanOptions::chunksInFlight, 2 by default), --w2-frames N (W2's clip length), --w2-fps F
-// (W2's frame rate, 25 by default), plus every --benchmark_* flag. Exit 0; 1 on an error or a
-// mismatch; 77 when no Vulkan backend could be made (its arm skipped).
+// (VulkanOptions::chunksInFlight; by default 1 on CPU devices, else 2), --w2-frames N (W2's clip
+// length), --w2-fps F (W2's frame rate, 25 by default), plus every --benchmark_* flag. Exit 0; 1 on
+// an error or a mismatch; 77 when no Vulkan backend could be made (its arm skipped).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -45,6 +45,7 @@
 #include "core_cpu/fap_table.h"
 #include "core_cpu/modifier.h"
 #include "core_cpu/synth.h"
+#include "host/chunk_buffers.h"
 #include "host/vk/context.h"
 #include "host/vulkan_backend.h"
 
@@ -247,7 +248,8 @@ std::unique_ptr<vk::VulkanBackend> makeVulkan(const vk::VulkanOptions& options) 
   try {
     auto backend = std::make_unique<vk::VulkanBackend>(options);
     std::printf("vulkan backend: layout %s, %u chunk(s) in flight\n",
-                vk::layoutName(backend->layout()), options.chunksInFlight);
+                vk::layoutName(backend->layout()),
+                vk::chunksInFlightFor(backend->context().info(), options.chunksInFlight));
     return backend;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modifier/vulkan: not available, its arm is skipped: %s\n", e.what());

@@ -25,8 +25,13 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 
 }  // namespace
 
+std::uint32_t chunksInFlightFor(const DeviceInfo& info, std::uint32_t asked) {
+  if (asked != 0) return asked;
+  return info.type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1 : 2;
+}
+
 PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options) {
-  const std::uint32_t sets = std::max(options.chunksInFlight, 1u);
+  const std::uint32_t sets = chunksInFlightFor(info, options.chunksInFlight);
   std::uint64_t binding =
       std::min<std::uint64_t>(options.maxChunkBytes / sets, info.maxStorageBufferRange);
   if (info.maxMemoryAllocationSize != 0) {

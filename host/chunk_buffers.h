@@ -17,6 +17,11 @@
 
 namespace facemote::vk {
 
+// The chunks in flight: `asked`, or for 0 one on a CPU device (lavapipe: the device's threads are
+// the host's cores, and a second set halves each chunk: W2 ran at 4.7x the CPU reference with two
+// against 7.2x with one, docs/performance.md) and two elsewhere.
+std::uint32_t chunksInFlightFor(const DeviceInfo& info, std::uint32_t asked);
+
 // The limits of one set of chunk buffers that the options and the device allow: a binding within
 // maxChunkBytes / chunksInFlight (so every set in flight together holds what one did before),
 // maxStorageBufferRange, maxMemoryAllocationSize and maxTexelBufferElements texels (the passes

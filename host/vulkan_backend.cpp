@@ -185,7 +185,7 @@ class VulkanBackend::Engine::Run {
   // share cannot hold one channel of the longest clip (`smallest` bytes): then one set has it all.
   PlanLimits limitsFor(std::uint64_t smallest) {
     const DeviceInfo& info = engine_.context_.info();
-    inFlight_ = std::max(engine_.options_.chunksInFlight, 1u);
+    inFlight_ = chunksInFlightFor(info, engine_.options_.chunksInFlight);
     const PlanLimits shared = planLimits(info, engine_.options_);
     if (inFlight_ == 1 || shared.bindingBytes >= smallest) return shared;
     VulkanOptions one = engine_.options_;

@@ -335,5 +335,21 @@ TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
             context().info().maxStorageBufferRange);
 }
 
+TEST_F(VulkanBackendErrorTest, ChunksInFlightAreOneOnCpuDevicesAndTwoElseUnlessAsked) {
+  DeviceInfo info = context().info();
+  info.type = VK_PHYSICAL_DEVICE_TYPE_CPU;
+  EXPECT_EQ(chunksInFlightFor(info, 0), 1u);
+  EXPECT_EQ(chunksInFlightFor(info, 3), 3u);
+  info.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+  EXPECT_EQ(chunksInFlightFor(info, 0), 2u);
+  EXPECT_EQ(chunksInFlightFor(info, 1), 1u);
+  // Two sets share the budget: each binding gets half of what one set would.
+  VulkanOptions two;
+  two.chunksInFlight = 2;
+  VulkanOptions one;
+  one.chunksInFlight = 1;
+  EXPECT_LE(planLimits(info, two).bindingBytes * 2, planLimits(info, one).bindingBytes);
+}
+
 }  // namespace
 }  // namespace facemote::vk::test
