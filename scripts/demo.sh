@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The main job on the project's own embedded default data (Quick start, 1st command): installs
 # dependencies, builds, generates the default clips and augments them with drawn Effort parameter
-# sets into a NumPy dataset in one batch (Vulkan when a device can be made, lavapipe where there is
-# no GPU; else the CPU reference), loads it with numpy, and plots one clip under the paper's
-# Table 2 settings. Outputs: out/demo/.
+# sets into a NumPy dataset in one batch (--backend auto: the CPU reference below the measured
+# crossover in samples, as this run is, else Vulkan), loads it with numpy, and plots one clip
+# under the paper's Table 2 settings. Outputs: out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
