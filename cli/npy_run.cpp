@@ -10,6 +10,7 @@
 #include "core_cpu/dataset_dir.h"
 #include "core_cpu/dataset_finish.h"
 #include "core_cpu/error.h"
+#include "core_cpu/mask_widening.h"
 #include "core_cpu/npy_staging.h"
 
 namespace facemote::cli {
@@ -84,6 +85,21 @@ Directory prepareStaging(const std::string& dir, const RunIdentity& identity,
   return stagingDir;
 }
 
+// The outputs of a WidenedMasksBackend as computed, before widenMasks: the sink's OutputRows
+// makes the widened values itself, without a widened clip per job.
+class ComputedOutputs final : public Backend {
+ public:
+  explicit ComputedOutputs(WidenedMasksBackend& widened) : widened_(widened) {}
+  std::string name() const override { return widened_.name(); }
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink) override {
+    widened_.runComputed(clips, jobs, model, sink);
+  }
+
+ private:
+  WidenedMasksBackend& widened_;
+};
+
 }  // namespace
 
 void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std::string& dir,
@@ -102,26 +118,35 @@ void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std
   validateJobs(plan.clips, plan.jobs, model);  // before DIR is made
   const Directory staging = prepareStaging(dir, identity, dataset);
   NpyStaging arrays(staging, plan);
+  JobHashTally vouched;  // what the journal may list: the jobs resume checked and those written
   const JobCatalog catalog{
       plan.jobs.size(), shardJobs(shard, plan),
       [](std::size_t) { return std::string(kOutputsArray); },
       [](std::size_t job, const std::string& hash) { return npyJournalLine(job, hash); },
-      [&arrays](std::size_t job, const std::string& hash) { return arrays.holds(job, hash); }};
+      [&](std::size_t job, const std::string& hash) {
+        const bool holds = arrays.holds(job, hash);  // read back from outputs.npy
+        if (holds) vouched.add(job, hash);
+        return holds;
+      }};
   PreparedRun prepared = prepareRun(staging, options, shard, identity, catalog, {});
   reportPreparation(hooks.command, "", request.skipped, prepared, options.resume);  // no file
   labelShard(hooks, shard);
   ProgressLine progress(parseProgressMode(options.progress), hooks.command, prepared.toRun.size());
   attachProgress(hooks, progress);
   const std::size_t toRun = prepared.toRun.size();
-  hooks.select = std::move(prepared.toRun);
+  if (toRun < plan.jobs.size()) hooks.select = std::move(prepared.toRun);  // else all, in order
+  auto* widened = dynamic_cast<WidenedMasksBackend*>(&backend);
+  std::optional<ComputedOutputs> computed;
+  if (widened != nullptr) computed.emplace(*widened);
+  const OutputRows rows(plan.clips, widened != nullptr);
   runJobs(
-      plan, backend, model,
+      plan, computed ? *computed : backend, model,
       [&] {
-        return std::make_unique<NpyDatasetSink>(arrays, staging, plan, prepared.manifest, true,
-                                                toRun);
+        return std::make_unique<NpyDatasetSink>(arrays, staging, plan, rows, prepared.manifest,
+                                                true, toRun, vouched);
       },
       hooks);
-  if (shard.count == 1) finishDataset(dir);
+  if (shard.count == 1) finishDataset(dir, &vouched);
 }
 
 }  // namespace facemote::cli

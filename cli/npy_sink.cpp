@@ -231,22 +231,101 @@ bool NpyStaging::holds(std::size_t job, const std::string& hash) const {
 }
 
 NpyDatasetSink::NpyDatasetSink(NpyStaging& arrays, const Directory& staging, const JobPlan& plan,
-                               const std::string& journal, bool append, std::size_t expected)
+                               const OutputRows& rows, const std::string& journal, bool append,
+                               std::size_t expected, JobHashTally& listed)
     : arrays_(arrays),
       plan_(plan),
+      rows_(rows),
       journal_(append && existsAt(staging, journal) ? AppendFile::openExisting(staging, journal)
                                                     : AppendFile::create(staging, journal)),
-      expected_(expected) {}
+      expected_(expected),
+      listed_(listed),
+      writer_([this] { writeLoop(); }) {}
+
+NpyDatasetSink::~NpyDatasetSink() {
+  close();
+}
 
 void NpyDatasetSink::write(std::size_t job, const Clip& out) {
-  const std::vector<float> values = affectedValues(out);
-  arrays_.writeJob(job, values);
-  const std::string_view bytes(reinterpret_cast<const char*>(values.data()),
-                               values.size() * sizeof(float));
-  std::string line = npyJournalLine(job, contentHash(bytes));
+  std::vector<float> values;
+  {
+    const std::lock_guard lock(mutex_);
+    if (failure_) std::rethrow_exception(failure_);
+    if (!spare_.empty()) {
+      values = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  gatherAffected(out, values);  // the one copy on the backend's thread
+  const std::size_t bytes = values.size() * sizeof(float);
+  std::unique_lock lock(mutex_);
+  const auto room = [&] {  // bounded: one job at least, else kMaxQueuedBytes
+    return failure_ || queue_.empty() || queuedBytes_ + bytes <= kMaxQueuedBytes;
+  };
+  if (!room()) {
+    producerWaits_ = true;  // the writer wakes for it (worthWaking)
+    if (writerWaits_) changed_.notify_all();
+    changed_.wait(lock, room);
+    producerWaits_ = false;
+  }
+  if (failure_) std::rethrow_exception(failure_);
+  queue_.push_back({job, std::move(values)});
+  queuedBytes_ += bytes;
+  if (writerWaits_ && worthWaking()) changed_.notify_all();
+}
+
+std::optional<NpyDatasetSink::Queued> NpyDatasetSink::next() {
+  std::unique_lock lock(mutex_);
+  writerWaits_ = true;
+  changed_.wait(lock, [&] { return closing_ || worthWaking(); });
+  writerWaits_ = false;
+  if (queue_.empty()) return std::nullopt;
+  Queued queued = std::move(queue_.front());
+  queue_.pop_front();
+  return queued;
+}
+
+bool NpyDatasetSink::worthWaking() const {
+  return queue_.size() >= kWakeJobs ||
+         (!queue_.empty() && (queuedBytes_ >= kWakeBytes || producerWaits_));
+}
+
+void NpyDatasetSink::writeLoop() {
+  try {
+    while (std::optional<Queued> queued = next()) {
+      writeRows(*queued);
+      const std::lock_guard lock(mutex_);
+      queuedBytes_ -= queued->values.size() * sizeof(float);
+      if (spare_.size() < kSpares) spare_.push_back(std::move(queued->values));
+      if (producerWaits_) changed_.notify_all();
+    }
+  } catch (...) {
+    const std::lock_guard lock(mutex_);
+    failure_ = std::current_exception();
+    queue_.clear();
+    changed_.notify_all();
+  }
+}
+
+void NpyDatasetSink::writeRows(Queued& queued) {
+  rows_.make(plan_.jobs[queued.job].clip, queued.values);
+  arrays_.writeJob(queued.job, queued.values);
+  const std::string_view bytes(reinterpret_cast<const char*>(queued.values.data()),
+                               queued.values.size() * sizeof(float));
+  std::string hash = contentHash(bytes);
+  std::string line = npyJournalLine(queued.job, hash);
   journal_.reserve(line.size());  // the line will fit, however full the disk gets
-  waiting_.push_back({std::move(line), job});
+  waiting_.push_back({std::move(line), std::move(hash), queued.job});
   if (waiting_.size() >= kBatch) flush();
+}
+
+void NpyDatasetSink::close() {
+  {
+    const std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (writer_.joinable()) writer_.join();
 }
 
 void NpyDatasetSink::flush() {
@@ -255,18 +334,28 @@ void NpyDatasetSink::flush() {
   std::string lines;
   for (const Waiting& entry : waiting_) lines += entry.line;
   journal_.append(lines);
-  for (const Waiting& entry : waiting_) samples_ += jobSamples(plan_, entry.job);
+  for (const Waiting& entry : waiting_) {
+    samples_ += jobSamples(plan_, entry.job);
+    listed_.add(entry.job, entry.hash);
+  }
   finished_ += waiting_.size();
   waiting_.clear();
 }
 
 void NpyDatasetSink::complete() {
+  close();
+  if (failure_) std::rethrow_exception(failure_);
   flush();
   if (finished_ != expected_) {
     throw std::logic_error("internal error: the dataset holds " + std::to_string(finished_) +
                            " of the " + std::to_string(expected_) +
                            " jobs it should; it is not put in place");
   }
+}
+
+void NpyDatasetSink::keepFinished() {
+  close();
+  flush();
 }
 
 std::string NpyDatasetSink::keptWhere() const {

@@ -5,17 +5,25 @@
 // needs them first, shards and resumed runs alike; each job's rows are written in place as it
 // finishes (in any order) and listed, with their hash, in this shard's journal once synced. The
 // dataset lands in DIR when every job is listed (finishDataset), dataset.json last.
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/job_runner.h"
 #include "core_cpu/append_file.h"
+#include "core_cpu/dataset_layout.h"
 #include "core_cpu/directory.h"
 #include "core_cpu/npy_shared.h"
+#include "core_cpu/npy_staging.h"
 
 namespace facemote::cli {
 
@@ -52,40 +60,81 @@ class NpyStaging {
   std::vector<SharedNpyFile> arrays_;   // outputs.npy first
 };
 
+// Writes on a thread of its own: the backend's thread only gathers each output's affected
+// values and queues them (at most kMaxQueuedBytes, or one job), and the writer makes their rows
+// (OutputRows), writes them in place, hashes them and keeps the journal, so on the CPU backend
+// the kernel and the writing run on two cores.
 class NpyDatasetSink final : public OutputSink {
  public:
   // Appends to the journal `journal` in `staging` (created, or opened when it exists and
-  // `append`: a resumed run's). `expected`: the jobs this invocation runs. `arrays` and `plan`
-  // must outlive the sink.
+  // `append`: a resumed run's), adding each (job, hash) it lists to `listed`. `expected`: the
+  // jobs this invocation runs. `arrays`, `plan`, `rows` and `listed` must outlive the sink.
   NpyDatasetSink(NpyStaging& arrays, const Directory& staging, const JobPlan& plan,
-                 const std::string& journal, bool append, std::size_t expected);
+                 const OutputRows& rows, const std::string& journal, bool append,
+                 std::size_t expected, JobHashTally& listed);
+  ~NpyDatasetSink() override;
 
+  // Queues the job; rethrows a failure of the writer.
   void write(std::size_t job, const Clip& out) override;
-  // Lists what is written; throws std::logic_error (an internal error) unless every expected
-  // job was.
+  // Waits for the writer, lists what is written; throws the writer's failure, or
+  // std::logic_error (an internal error) unless every expected job was written.
   void complete() override;
-  // Lists what is written: a later --resume keeps it.
-  void keepFinished() override { flush(); }
+  // Waits for the writer (the jobs queued are written), lists what is written: a later --resume
+  // keeps it.
+  void keepFinished() override;
+  // After complete() or keepFinished() (the writer counts them).
   std::size_t finished() const override { return finished_; }
   double samples() const override { return samples_; }
   std::string keptWhere() const override;
 
  private:
+  struct Queued {
+    std::size_t job;
+    std::vector<float> values;  // gathered, then made into its rows
+  };
   struct Waiting {
     std::string line;
+    std::string hash;
     std::size_t job;
   };
+  void writeLoop();
+  // Whether the writer, asleep, should wake (under mutex_).
+  bool worthWaking() const;
+  // Waits until jobs are queued or the sink closes; nothing when closed and drained.
+  std::optional<Queued> next();
+  void writeRows(Queued& queued);
+  // Stops the writer once the queue is drained and joins it.
+  void close();
   // Syncs the rows written since the last flush, then lists them in one append.
   void flush();
 
   static constexpr std::size_t kBatch = 256;
+  static constexpr std::size_t kMaxQueuedBytes = 32u << 20;
+  static constexpr std::size_t kSpares = 16;  // buffers kept for reuse
+  // The writer sleeps until this many jobs or bytes are queued (or the sink closes): one wake-up,
+  // a futex call on each side, for several jobs.
+  static constexpr std::size_t kWakeJobs = 8;
+  static constexpr std::size_t kWakeBytes = 1u << 20;
   NpyStaging& arrays_;
   const JobPlan& plan_;
+  const OutputRows& rows_;
   AppendFile journal_;
   std::size_t expected_;
   std::vector<Waiting> waiting_;  // written, not yet synced and listed
   std::size_t finished_ = 0;      // jobs listed
   double samples_ = 0;
+  JobHashTally& listed_;  // the caller's; the writer adds to it until close()
+
+  std::mutex mutex_;  // guards what follows, shared with the writer
+  std::condition_variable changed_;
+  std::deque<Queued> queue_;
+  std::size_t queuedBytes_ = 0;
+  std::vector<std::vector<float>> spare_;  // written buffers, for the next outputs
+  bool producerWaits_ = false;             // write() waits for room
+  bool writerWaits_ = false;               // the writer sleeps until worthWaking()
+  bool closing_ = false;
+  std::exception_ptr failure_;  // the writer's; it stops at the first
+  std::thread writer_;
 };
 
 }  // namespace facemote::cli

@@ -99,10 +99,31 @@ void mergeManifests(const Directory& root, std::span<const std::string> sources,
   merged.commit();
 }
 
+// Whether the journals `sources` of the staging directory list every job of the run once, each
+// of outputs.npy, with exactly the (job, hash) pairs of `vouched`. Throws as checkStagedJobs for
+// a job listed twice or missing.
+bool listsVouched(const Directory& staging, std::span<const std::string> sources, std::size_t jobs,
+                  const JobHashTally& vouched) {
+  JobHashTally listed;
+  bool outputsOnly = true;
+  ListingCheck check(
+      jobs,
+      [&](const ManifestRecord& record) -> std::string {
+        outputsOnly = outputsOnly && record.output == kOutputsArray;
+        listed.add(record.job, record.hash);
+        return "";
+      },
+      false);
+  check.addAll(staging, sources);
+  return outputsOnly && listed == vouched;
+}
+
 // Checks the journals listed in `sources` of the staging directory: every job of the run once,
-// its rows of outputs.npy (job_offsets.npy says which) holding its hash.
+// its rows of outputs.npy (job_offsets.npy says which) holding its hash; with `vouched`, the rows
+// of a journal that lists exactly those pairs are not read again.
 void checkStagedJobs(const Directory& staging, std::span<const std::string> sources,
-                     std::size_t jobs) {
+                     std::size_t jobs, const JobHashTally* vouched) {
+  if (vouched != nullptr && listsVouched(staging, sources, jobs, *vouched)) return;
   const SharedNpyFile outputs = SharedNpyFile::openExisting(staging, std::string(kOutputsArray));
   const SharedNpyFile offsets = SharedNpyFile::openExisting(staging, std::string(kJobOffsetsArray));
   if (offsets.dtype() != NpyDtype::kInt64 || offsets.elementCount() != jobs + 1) {
@@ -127,7 +148,7 @@ void checkStagedJobs(const Directory& staging, std::span<const std::string> sour
 
 // A NumPy dataset's finish: the staged jobs checked, then the dataset put in place. A complete
 // dataset (dataset.json, no staging) is finished already.
-FinishResult finishNpyDataset(const Directory& root) {
+FinishResult finishNpyDataset(const Directory& root, const JobHashTally* vouched) {
   if (existsAt(root, kDatasetFile)) {  // written last: every array is in place
     const std::string path = root.pathOf(kDatasetFile);
     const nlohmann::json dataset =
@@ -140,17 +161,17 @@ FinishResult finishNpyDataset(const Directory& root) {
   if (!identity) throw InputError(staging.path(), 0, "holds no run.json: no shard has started");
   const std::size_t jobs = runJobs(*identity, staging.pathOf(kRunFile));
   const std::size_t shards = shardCountIn(staging).value_or(1);
-  checkStagedJobs(staging, manifestSources(staging, shards), jobs);
+  checkStagedJobs(staging, manifestSources(staging, shards), jobs, shards == 1 ? vouched : nullptr);
   publishStaging(root);
   return {jobs, shards};
 }
 
 }  // namespace
 
-FinishResult finishDataset(const std::string& dir) {
+FinishResult finishDataset(const std::string& dir, const JobHashTally* vouched) {
   const Directory root = Directory::open(dir);
   if (existsAt(root, kStagingDir) || (existsAt(root, kDatasetFile) && !existsAt(root, kRunFile))) {
-    return finishNpyDataset(root);
+    return finishNpyDataset(root, vouched);
   }
   const std::optional<RunIdentity> identity = readRunIdentity(root);
   if (!identity) {

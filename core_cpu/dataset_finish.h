@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <string>
 
+#include "core_cpu/npy_staging.h"
+
 namespace facemote {
 
 struct FinishResult {
@@ -20,6 +22,12 @@ struct FinishResult {
 // holding its hash, and then the staged arrays and dataset.json are put in place
 // (publishStaging, core_cpu/npy_staging.h); a complete dataset is finished already. Throws
 // InputError naming the file and line, or the first missing job.
-FinishResult finishDataset(const std::string& dir);
+//
+// `vouched`, from the unsharded run that wrote a NumPy dataset and finishes it in the same
+// process: the (job, hash) pairs it wrote or its resume checked. When the staged journal lists
+// every job once with exactly those pairs, its rows are not read and hashed again (they are the
+// bytes hashed as they were written, synced before being listed); otherwise every job's rows are
+// checked as without it.
+FinishResult finishDataset(const std::string& dir, const JobHashTally* vouched = nullptr);
 
 }  // namespace facemote

@@ -1,5 +1,7 @@
 #include "core_cpu/dataset_layout.h"
 
+#include <stdexcept>
+
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
 
@@ -29,6 +31,62 @@ std::vector<float> affectedValues(const Clip& out) {
   for (int f = 0; f < out.frames; ++f)
     for (int fap : faps) values.push_back(fapFileValue(out.value(f, fap)));
   return values;
+}
+
+void gatherAffected(const Clip& out, std::vector<float>& into) {
+  const std::vector<int>& faps = affectedFaps();
+  into.resize(static_cast<std::size_t>(out.frames) * faps.size());
+  float* at = into.data();
+  for (int f = 0; f < out.frames; ++f) {
+    const float* frame = &out.values[Clip::index(f, 1)];
+    for (int fap : faps) *at++ = frame[fap - 1];
+  }
+}
+
+OutputRows::OutputRows(std::span<const Clip> clips, bool widened) {
+  if (!widened) return;
+  const std::vector<int>& faps = affectedFaps();
+  for (const Clip& clip : clips) {
+    Input input;
+    gatherAffected(clip, input.written);
+    for (float& v : input.written) v = writtenValue(v);  // inputs are finite (validateClip)
+    input.masked.reserve(input.written.size());
+    for (int f = 0; f < clip.frames; ++f)
+      for (int fap : faps) input.masked.push_back(clip.masked(f, fap) ? 1 : 0);
+    inputs_.push_back(std::move(input));
+  }
+}
+
+void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
+  bool finite = true;
+  for (float& v : values) {
+    finite &= std::isfinite(v);  // not &&: no branch in the loop
+    v = writtenValue(v);
+  }
+  // widenMasks masks in every value that is not finite (it differs from the input's), and
+  // fapFileValue refuses it.
+  if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
+  if (!inputs_.empty()) widen(inputs_.at(clip), values);
+}
+
+// widenMasks, column by column, on written values: a value is masked in where the input's is,
+// where it differs from the input's, and on the frame after such a run; a masked-out one holds
+// the last masked-in one (0 before it). Comparing written values is widenMasks's own test.
+void OutputRows::widen(const Input& input, std::span<float> values) const {
+  const std::size_t columns = affectedFaps().size();
+  if (values.size() != input.written.size())
+    throw std::logic_error("OutputRows: an output's frames differ from its clip's");
+  const std::size_t frames = values.size() / columns;
+  for (std::size_t k = 0; k < columns; ++k) {
+    bool differedBefore = false;
+    float held = 0.0f;
+    for (std::size_t i = k; i < frames * columns; i += columns) {
+      const bool differs = values[i] != input.written[i];
+      if (input.masked[i] != 0 || differs || differedBefore) held = values[i];
+      differedBefore = differs;
+      values[i] = held;
+    }
+  }
 }
 
 std::unique_ptr<bool[]> maskValues(const Clip& clip) {

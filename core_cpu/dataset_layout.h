@@ -2,6 +2,7 @@
 // The layout of a NumPy dataset (docs/datasets.md, "NumPy datasets"): which FAPs vary between a
 // clip and its outputs (the affected ones; the rest, the masks and FAP 1/2's fields are the
 // input's, stored once per clip), and where each job's and clip's rows start.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -22,6 +23,45 @@ std::vector<std::uint64_t> rowOffsets(std::span<const int> frames);
 // The values of `out`'s affected FAPs, frame-major (frames x affectedFaps().size()), each as its
 // FAP file holds it (fapFileValue): the row block of one job in outputs.npy.
 std::vector<float> affectedValues(const Clip& out);
+
+// The value a FAP file holds for a finite `value` (fapFileValue: rounded half away from zero, -0
+// as 0), without its conversions to double: exact for every finite float, and cheap enough to run
+// on every value of a dataset.
+inline float writtenValue(float value) {
+  // |value| >= 2^23 is an integer already; branch-free, so that a loop of it vectorizes.
+  const float truncated =
+      std::fabs(value) < 8388608.0f ? static_cast<float>(static_cast<std::int32_t>(value)) : value;
+  // value - truncated is exact (the fraction's bits); the step is 0 or 1 as a number, not a
+  // branch, which would mispredict on half the values.
+  const float step = static_cast<float>(std::fabs(value - truncated) >= 0.5f);
+  return truncated + std::copysign(step, value) + 0.0f;
+}
+
+// `out`'s affected values as computed, frame-major (frames x affectedFaps().size()), into `into`
+// (resized): what OutputRows turns into a job's rows.
+void gatherAffected(const Clip& out, std::vector<float>& into);
+
+// How a job's gathered values become its rows of outputs.npy, the values its FAP file holds.
+// With `widened` (--masks widen, the default) the backend ran the job on
+// maskEveryAffectedFrame(input) and the rows are affectedValues(widenMasks(input, computed)),
+// made here from the computed values and the input alone, without the widened clip; otherwise
+// (--masks keep) they are affectedValues(computed). Holds, when widened, each input's written
+// affected values and masks (51 x 5 bytes a frame).
+class OutputRows {
+ public:
+  OutputRows(std::span<const Clip> clips, bool widened);
+  // Turns `values` (gathered from an output of clip `clip`) into its rows, in place. Throws
+  // std::invalid_argument for a value that is not finite, as fapFileValue does.
+  void make(std::uint32_t clip, std::span<float> values) const;
+
+ private:
+  struct Input {
+    std::vector<float> written;        // frames x 51: writtenValue of the input's values
+    std::vector<std::uint8_t> masked;  // frames x 51: the input's mask
+  };
+  void widen(const Input& input, std::span<float> values) const;
+  std::vector<Input> inputs_;  // one per clip when widened, else none
+};
 
 // A clip's mask, frame-major (frames x 68 bools; a std::vector<bool> has no span): its block in
 // masks.npy.

@@ -53,12 +53,17 @@ Clip widenMasks(const Clip& input, const Clip& computed) {
 
 void WidenedMasksBackend::run(std::span<const Clip> clips, std::span<const Job> jobs,
                               const Model& model, const JobSink& sink) {
+  runComputed(clips, jobs, model, [&](std::size_t job, const Clip& computed) {
+    sink(job, widenMasks(clips[jobs[job].clip], computed));
+  });
+}
+
+void WidenedMasksBackend::runComputed(std::span<const Clip> clips, std::span<const Job> jobs,
+                                      const Model& model, const JobSink& sink) {
   std::vector<Clip> everyFrame;
   everyFrame.reserve(clips.size());
   for (const Clip& clip : clips) everyFrame.push_back(maskEveryAffectedFrame(clip));
-  inner_->run(everyFrame, jobs, model, [&](std::size_t job, const Clip& computed) {
-    sink(job, widenMasks(clips[jobs[job].clip], computed));
-  });
+  inner_->run(everyFrame, jobs, model, sink);
 }
 
 }  // namespace facemote

@@ -36,6 +36,11 @@ class WidenedMasksBackend final : public Backend {
   const Backend& inner() const { return *inner_; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
+  // As run(), but hands each output as `inner` computed it, before widenMasks: for a sink that
+  // makes the widened values itself and needs no widened clip (OutputRows,
+  // core_cpu/dataset_layout.h).
+  void runComputed(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                   const JobSink& sink);
 
  private:
   std::unique_ptr<Backend> inner_;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <xxhash.h>
 
 #include <cerrno>
 #include <vector>
@@ -69,6 +70,11 @@ void publishArray(const Directory& root, const Directory& staging, const std::st
 std::string npyJournalLine(std::size_t job, const std::string& hash) {
   return "{\"job\":" + std::to_string(job) + ",\"output\":\"" + std::string(kOutputsArray) +
          "\",\"hash\":\"" + hash + "\"}\n";
+}
+
+void JobHashTally::add(std::size_t job, std::string_view hash) {
+  ++count_;
+  sum_ += XXH3_64bits_withSeed(hash.data(), hash.size(), job);
 }
 
 bool rowsHold(const SharedNpyFile& outputs, std::uint64_t first, std::uint64_t rows,

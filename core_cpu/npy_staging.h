@@ -26,6 +26,20 @@ inline constexpr std::size_t kMaxDatasetFile = 256u << 20;
 // bytes): {"job":J,"output":"outputs.npy","hash":"xxh3-128:..."} and a newline.
 std::string npyJournalLine(std::size_t job, const std::string& hash);
 
+// An order-free digest of (job, hash) pairs: what an unsharded run vouches for (the jobs it
+// wrote, hashing the very bytes it wrote and synced, and the jobs its resume read back and
+// checked), so that its finish can tell its journal lists exactly those hashes without reading
+// outputs.npy again (finishDataset, core_cpu/dataset_finish.h). 16 bytes whatever the jobs.
+class JobHashTally {
+ public:
+  void add(std::size_t job, std::string_view hash);
+  bool operator==(const JobHashTally&) const = default;
+
+ private:
+  std::uint64_t count_ = 0;
+  std::uint64_t sum_ = 0;  // of a 64-bit hash of each pair, modulo 2^64
+};
+
 // Whether rows [first, first + rows) of `outputs` (a 2-D array) hash to `hash`.
 bool rowsHold(const SharedNpyFile& outputs, std::uint64_t first, std::uint64_t rows,
               const std::string& hash);

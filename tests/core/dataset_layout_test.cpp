@@ -1,16 +1,18 @@
 // The NumPy dataset's layout: the affected columns are the FAP table's, each job's values are
 // exactly what its FAP file holds (checked by formatting and parsing real outputs), masks and row
-// offsets, and the rounding a FAP file applies.
+// offsets, the rounding a FAP file applies, and the rows OutputRows makes from computed outputs.
 #include "core_cpu/dataset_layout.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "core_cpu/fap_io.h"
+#include "core_cpu/mask_widening.h"
 #include "core_cpu/modifier.h"
 #include "core_cpu/tables.h"
 #include "tests/test_data.h"
@@ -75,6 +77,72 @@ TEST(AffectedValues, AreWhatTheFapFileHolds) {
         ASSERT_EQ(mask[i], clip.mask.test(i)) << path << " mask bit " << i;
     }
   }
+}
+
+// writtenValue is fapFileValue, bit for bit, on every finite float in a sweep of bit patterns and
+// on every half and its neighbours up to 2^24.
+TEST(WrittenValue, IsFapFileValueBitForBit) {
+  const auto same = [](float v) {
+    const float a = writtenValue(v);
+    const float b = fapFileValue(v);
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  for (std::uint64_t bits = 0; bits < (std::uint64_t{1} << 32); bits += 997) {
+    float v;
+    const auto pattern = static_cast<std::uint32_t>(bits);
+    std::memcpy(&v, &pattern, sizeof v);
+    if (std::isfinite(v)) {
+      ASSERT_TRUE(same(v)) << bits;
+    }
+  }
+  for (float half = 0.5f; half < 16777216.0f; half += 1.0f) {
+    for (float v : {half, std::nextafter(half, 0.0f), std::nextafter(half, 1e30f)}) {
+      ASSERT_TRUE(same(v)) << v;
+      ASSERT_TRUE(same(-v)) << -v;
+    }
+  }
+  EXPECT_FALSE(std::signbit(writtenValue(-0.0f)));
+  EXPECT_FALSE(std::signbit(writtenValue(-0.3f)));
+}
+
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+// OutputRows makes, from an output as computed, exactly the rows the clip would give: with
+// widened masks those of widenMasks' clip (the backend ran on maskEveryAffectedFrame), without
+// them the output's own; on every real clip under settings that move values and some that do not.
+TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
+  const Model model{defaultTables(), std::nullopt};
+  const std::vector<Effort> settings{
+      {0, 0, 0, 0}, {-1, 0, -1, 0}, {0.5f, 1, 0, 0}, {0.3f, -0.7f, 0.9f, -1}, {1, 1, 1, 1}};
+  std::vector<Clip> clips;
+  for (const std::string& path : test::realClips()) clips.push_back(readFap(path));
+  const OutputRows widened(clips, true);
+  const OutputRows kept(clips, false);
+  for (std::uint32_t c = 0; c < clips.size(); ++c) {
+    const Clip everyFrame = maskEveryAffectedFrame(clips[c]);
+    for (const Effort& effort : settings) {
+      const Clip computed = modifyClip(everyFrame, effort, model);
+      std::vector<float> rows;
+      gatherAffected(computed, rows);
+      widened.make(c, rows);
+      ASSERT_TRUE(sameBits(rows, affectedValues(widenMasks(clips[c], computed)))) << c;
+      const Clip out = modifyClip(clips[c], effort, model);
+      gatherAffected(out, rows);
+      kept.make(c, rows);
+      ASSERT_TRUE(sameBits(rows, affectedValues(out))) << c;
+    }
+  }
+}
+
+TEST(OutputRows, RefuseAValueThatIsNotFinite) {
+  const std::vector<Clip> clips{readFap(test::realClips().front())};
+  const OutputRows widened(clips, true);
+  std::vector<float> rows;
+  gatherAffected(clips.front(), rows);
+  rows.back() = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(widened.make(0, rows), std::invalid_argument);
 }
 
 }  // namespace

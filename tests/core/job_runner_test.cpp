@@ -7,11 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "cli/npy_sink.h"
+#include "core_cpu/dataset_dir.h"
+#include "core_cpu/dataset_finish.h"
 #include "core_cpu/directory.h"
+#include "core_cpu/run_identity.h"
 #include "tests/core/dataset_test_support.h"
+#include "tests/core/error_support.h"
 #include "tests/core/modifier_test_support.h"
 #include "tests/test_data.h"
 
@@ -136,7 +141,10 @@ TEST(NpyDatasetSink, RefusesToCompleteShortAndListsWhatWasWritten) {
   const fs::path dir = test::tempDir();
   const Directory staging = Directory::open(dir.string());
   NpyStaging arrays(staging, plan);
-  NpyDatasetSink sink(arrays, staging, plan, "manifest.jsonl", false, plan.jobs.size());
+  const OutputRows rows(plan.clips, false);
+  JobHashTally listed;
+  NpyDatasetSink sink(arrays, staging, plan, rows, "manifest.jsonl", false, plan.jobs.size(),
+                      listed);
   for (std::size_t job : {0, 2, 4}) {
     sink.write(job, modifyClip(plan.clips[plan.jobs[job].clip], plan.jobs[job].effort,
                                test::defaultModel()));
@@ -161,6 +169,75 @@ TEST(NpyDatasetSink, RefusesToCompleteShortAndListsWhatWasWritten) {
     EXPECT_TRUE(arrays.holds(job, hash)) << job;
   }
   EXPECT_FALSE(arrays.holds(1, "xxh3-128:00000000000000000000000000000000"));
+}
+
+// The writer thread's failure (here a value that is not finite, which no FAP file can hold)
+// comes back to the backend's thread, and the jobs written before it are still listed.
+TEST(NpyDatasetSink, AWriterFailureComesBackAndWhatWasWrittenIsListed) {
+  const JobPlan plan = twoClipPlan();
+  const fs::path dir = test::tempDir();
+  const Directory staging = Directory::open(dir.string());
+  NpyStaging arrays(staging, plan);
+  const OutputRows rows(plan.clips, false);
+  JobHashTally listed;
+  NpyDatasetSink sink(arrays, staging, plan, rows, "manifest.jsonl", false, plan.jobs.size(),
+                      listed);
+  const auto output = [&](std::size_t job) {
+    return modifyClip(plan.clips[plan.jobs[job].clip], plan.jobs[job].effort, test::defaultModel());
+  };
+  sink.write(0, output(0));
+  Clip bad = output(1);
+  bad.value(0, affectedFaps().front()) = std::numeric_limits<float>::infinity();
+  std::string error;
+  try {
+    sink.write(1, bad);
+    for (std::size_t job = 2; job < plan.jobs.size(); ++job) sink.write(job, output(job));
+    sink.complete();
+  } catch (const std::invalid_argument& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("not finite"), std::string::npos) << error;
+  sink.keepFinished();
+  EXPECT_EQ(sink.finished(), 1u);
+  const std::string journal = test::readText(dir / "manifest.jsonl");
+  EXPECT_EQ(journal.rfind("{\"job\":0,", 0), 0u) << journal;
+  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 1);
+  JobHashTally expected;
+  expected.add(0, journal.substr(journal.find("xxh3-128:"), 9 + 32));
+  EXPECT_TRUE(listed == expected);
+}
+
+// An unsharded run's finish with what it vouches for (the pairs its sink listed): the listing is
+// checked and, when it is exactly those pairs, the rows are not read again; any other tally makes
+// the finish read and hash every job's rows, and a damaged row is then found.
+TEST(NpyFinish, TrustsTheRowsOnlyOfAJournalOfExactlyTheVouchedPairs) {
+  const JobPlan plan = twoClipPlan();
+  const fs::path dir = test::tempDir();
+  fs::create_directory(dir / ".dataset-staging");
+  const Directory staging = Directory::open((dir / ".dataset-staging").string());
+  recordRunIdentity(staging, RunIdentity{{"command", "augment"}, {"jobs", plan.jobs.size()}});
+  writeFileAt(staging, kDatasetFile, npyDatasetJson(plan, nlohmann::ordered_json::object()));
+  NpyStaging arrays(staging, plan);
+  const OutputRows rows(plan.clips, false);
+  JobHashTally listed;
+  {
+    NpyDatasetSink sink(arrays, staging, plan, rows, "manifest.jsonl", false, plan.jobs.size(),
+                        listed);
+    for (std::size_t job = 0; job < plan.jobs.size(); ++job) {
+      sink.write(job, modifyClip(plan.clips[plan.jobs[job].clip], plan.jobs[job].effort,
+                                 test::defaultModel()));
+    }
+    sink.complete();
+  }
+  // Job 0's rows, changed behind the journal's back (nothing does this in a real run).
+  arrays.writeJob(0, std::vector<float>(plan.clips[0].frames * affectedFaps().size(), 0.0f));
+  const JobHashTally none;
+  const std::string error = test::inputErrorOf([&] { finishDataset(dir.string(), &none); });
+  EXPECT_NE(error.find("job 0: its rows of"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(dir / "dataset.json"));
+  EXPECT_EQ(finishDataset(dir.string(), &listed).jobs, plan.jobs.size());  // rows not read
+  EXPECT_TRUE(fs::exists(dir / "dataset.json"));
+  EXPECT_FALSE(fs::exists(dir / ".dataset-staging"));
 }
 
 }  // namespace
