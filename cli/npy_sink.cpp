@@ -254,6 +254,7 @@ void NpyDatasetSink::write(std::size_t job, const Clip& out) {
     if (!spare_.empty()) {
       values = std::move(spare_.back());
       spare_.pop_back();
+      spareBytes_ -= values.capacity() * sizeof(float);
     }
   }
   gatherAffected(out, values);  // the one copy on the backend's thread
@@ -296,7 +297,11 @@ void NpyDatasetSink::writeLoop() {
       writeRows(*queued);
       const std::lock_guard lock(mutex_);
       queuedBytes_ -= queued->values.size() * sizeof(float);
-      if (spare_.size() < kSpares) spare_.push_back(std::move(queued->values));
+      const std::size_t bytes = queued->values.capacity() * sizeof(float);
+      if (spareBytes_ + bytes <= kMaxQueuedBytes) {  // reused: no allocation, zeroing or faults
+        spareBytes_ += bytes;
+        spare_.push_back(std::move(queued->values));
+      }
       if (producerWaits_) changed_.notify_all();
     }
   } catch (...) {

@@ -61,7 +61,8 @@ class NpyStaging {
 };
 
 // Writes on a thread of its own: the backend's thread only gathers each output's affected
-// values and queues them (at most kMaxQueuedBytes, or one job), and the writer makes their rows
+// values and queues them (at most kMaxQueuedBytes, or one job; as much again of written buffers
+// is kept for reuse), and the writer makes their rows
 // (OutputRows), writes them in place, hashes them and keeps the journal, so on the CPU backend
 // the kernel and the writing run on two cores.
 class NpyDatasetSink final : public OutputSink {
@@ -110,7 +111,6 @@ class NpyDatasetSink final : public OutputSink {
 
   static constexpr std::size_t kBatch = 256;
   static constexpr std::size_t kMaxQueuedBytes = 32u << 20;
-  static constexpr std::size_t kSpares = 16;  // buffers kept for reuse
   // The writer sleeps until this many jobs or bytes are queued (or the sink closes): one wake-up,
   // a futex call on each side, for several jobs.
   static constexpr std::size_t kWakeJobs = 8;
@@ -130,6 +130,7 @@ class NpyDatasetSink final : public OutputSink {
   std::deque<Queued> queue_;
   std::size_t queuedBytes_ = 0;
   std::vector<std::vector<float>> spare_;  // written buffers, for the next outputs
+  std::size_t spareBytes_ = 0;             // their capacity: at most kMaxQueuedBytes
   bool producerWaits_ = false;             // write() waits for room
   bool writerWaits_ = false;               // the writer sleeps until worthWaking()
   bool closing_ = false;
