@@ -35,6 +35,12 @@ both perclip augment "$xface/anger.fap" "$xface/happy-for.fap" --count 4 --per-c
   --design lhs --time=-1:0 --backend cpu
 both sweep sweep "$xface/beg.fap" "$xface/disgust.fap" --space 0,1 --time -1:1:3 --backend cpu
 both vulkan augment "$xface/beg.fap" "$xface/joy.fap" --count 5 --backend vulkan
+# --masks keep: the rows are the outputs as the backend computed them (under the default, widen,
+# the writer applies widenMasks' rule itself); they too hold what the FAP files of the jobs hold.
+"$bin" augment "$xface/beg.fap" "$xface/joy.fap" "$xface/fear.fap" --count 6 --seed 3 --backend cpu \
+  -o "$tmp/keep.npy" --format npy --masks keep 2>"$tmp/err" || fail "keep npy: $(cat "$tmp/err")"
+"$py" "$here/dataset_check.py" "$example" "$tmp/keep.npy" "$tmp/shared.fap" >/dev/null \
+  || fail "keep: the dataset differs from the FAP outputs"
 
 # dataset.json: schema, columns, clips, shapes, provenance.
 meta="$tmp/shared.npy/dataset.json"

@@ -136,19 +136,26 @@ TEST(JobRunner, RepeatedJobIsAnInternalError) {
       << outcome.error;
 }
 
-TEST(NpyDatasetSink, RefusesToCompleteShortAndListsWhatWasWritten) {
+// The two-clip plan's staging in a new directory, and a sink writing into it.
+struct SinkRig {
+  explicit SinkRig(const fs::path& at = test::tempDir()) : dir(at) {}
   const JobPlan plan = twoClipPlan();
-  const fs::path dir = test::tempDir();
+  const fs::path dir;
   const Directory staging = Directory::open(dir.string());
-  NpyStaging arrays(staging, plan);
-  const OutputRows rows(plan.clips, false);
+  NpyStaging arrays{staging, plan};
+  const OutputRows rows{plan.clips, false};
   JobHashTally listed;
-  NpyDatasetSink sink(arrays, staging, plan, rows, "manifest.jsonl", false, plan.jobs.size(),
-                      listed);
-  for (std::size_t job : {0, 2, 4}) {
-    sink.write(job, modifyClip(plan.clips[plan.jobs[job].clip], plan.jobs[job].effort,
-                               test::defaultModel()));
+  NpyDatasetSink sink{arrays, staging,          plan,  rows, "manifest.jsonl",
+                      false,  plan.jobs.size(), listed};
+  Clip output(std::size_t job) const {
+    return modifyClip(plan.clips[plan.jobs[job].clip], plan.jobs[job].effort, test::defaultModel());
   }
+};
+
+TEST(NpyDatasetSink, RefusesToCompleteShortAndListsWhatWasWritten) {
+  SinkRig rig;
+  auto& [plan, dir, staging, arrays, rows, listed, sink] = rig;
+  for (std::size_t job : {0, 2, 4}) sink.write(job, rig.output(job));
   try {
     sink.complete();
     FAIL() << "a sink short of jobs completed";
@@ -174,17 +181,9 @@ TEST(NpyDatasetSink, RefusesToCompleteShortAndListsWhatWasWritten) {
 // The writer thread's failure (here a value that is not finite, which no FAP file can hold)
 // comes back to the backend's thread, and the jobs written before it are still listed.
 TEST(NpyDatasetSink, AWriterFailureComesBackAndWhatWasWrittenIsListed) {
-  const JobPlan plan = twoClipPlan();
-  const fs::path dir = test::tempDir();
-  const Directory staging = Directory::open(dir.string());
-  NpyStaging arrays(staging, plan);
-  const OutputRows rows(plan.clips, false);
-  JobHashTally listed;
-  NpyDatasetSink sink(arrays, staging, plan, rows, "manifest.jsonl", false, plan.jobs.size(),
-                      listed);
-  const auto output = [&](std::size_t job) {
-    return modifyClip(plan.clips[plan.jobs[job].clip], plan.jobs[job].effort, test::defaultModel());
-  };
+  SinkRig rig;
+  auto& [plan, dir, staging, arrays, rows, listed, sink] = rig;
+  const auto output = [&](std::size_t job) { return rig.output(job); };
   sink.write(0, output(0));
   Clip bad = output(1);
   bad.value(0, affectedFaps().front()) = std::numeric_limits<float>::infinity();
