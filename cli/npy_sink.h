@@ -62,9 +62,8 @@ class NpyStaging {
 
 // Writes on a thread of its own: the backend's thread only gathers each output's affected
 // values and queues them (at most kMaxQueuedBytes, or one job; as much again of written buffers
-// is kept for reuse), and the writer makes their rows
-// (OutputRows), writes them in place, hashes them and keeps the journal, so on the CPU backend
-// the kernel and the writing run on two cores.
+// is kept for reuse), and the writer makes their rows (OutputRows), writes them in place, hashes
+// them and keeps the journal, so on the CPU backend the kernel and the writing run on two cores.
 class NpyDatasetSink final : public OutputSink {
  public:
   // Appends to the journal `journal` in `staging` (created, or opened when it exists and
