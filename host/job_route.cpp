@@ -5,10 +5,20 @@
 
 namespace facemote::vk {
 
-std::uint32_t sustainGroupCount(float repeats) {
+std::uint32_t sustainPassCount(float repeats) {
   const auto whole = static_cast<std::uint32_t>(std::floor(repeats));
-  const std::uint32_t passes = whole + (repeats > static_cast<float>(whole) ? 1 : 0);
-  return (passes + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
+  return whole + (repeats > static_cast<float>(whole) ? 1 : 0);
+}
+
+std::uint32_t sustainGroupCount(float repeats) {
+  return (sustainPassCount(repeats) + gpu::kSustainFuse - 1) / gpu::kSustainFuse;
+}
+
+std::uint32_t sustainStages(std::uint32_t passes) {
+  for (std::uint32_t stages : kSustainStageCounts) {
+    if (passes != 0 && passes <= stages) return stages;
+  }
+  return gpu::kSustainFuse;
 }
 
 std::uint32_t sustainSpreadSteps(const gpu::JobDesc& d) {
@@ -30,6 +40,7 @@ void routeJob(gpu::JobDesc& d) {
             (d.flow < 0 ? gpu::kRouteFree : 0u) | (d.time > 0 ? gpu::kRouteQuick : 0u);
   }
   const bool fused = (route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0;
+  if (fused && envelope) route |= static_cast<std::uint32_t>(reach - 1) << gpu::kRouteRadiusShift;
   d.sustainGroups = sustainGroupCount(d.repeats);
   const bool odd = d.sustainGroups % 2 == 1;
   if (d.time < 0) {
@@ -43,15 +54,54 @@ void routeJob(gpu::JobDesc& d) {
   d.route = route;
 }
 
+bool fusedEnvelope(const gpu::JobDesc& d) {
+  return (d.route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0 && (d.time > 0 || d.flow < 0);
+}
+
+namespace {
+
+// The sort key of orderForFused: 0 for a part fused.comp serves without an envelope or not at
+// all, 1 + r0 with one.
+std::uint32_t fusedKey(const gpu::JobDesc& d) {
+  return fusedEnvelope(d) ? 1 + (d.route >> gpu::kRouteRadiusShift) : 0;
+}
+
+// Widens `range` to hold part p.
+void include(PartRange& range, std::uint32_t p) {
+  if (range.count == 0) range.first = p;
+  range.count = p + 1 - range.first;
+}
+
+}  // namespace
+
+void orderForFused(std::span<gpu::JobDesc> parts) {
+  std::stable_sort(parts.begin(), parts.end(), [](const gpu::JobDesc& a, const gpu::JobDesc& b) {
+    return fusedKey(a) < fusedKey(b);
+  });
+}
+
 ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp) {
   ChunkWork work;
   work.clamp = clamp;
-  for (const gpu::JobDesc& d : parts) {
+  for (std::uint32_t p = 0; p < parts.size(); ++p) {
+    const gpu::JobDesc& d = parts[p];
     work.routes |= d.route;
+    if (fusedEnvelope(d)) {
+      const std::uint32_t r0 = d.route >> gpu::kRouteRadiusShift;
+      work.fusedRadii |= std::uint32_t{1} << r0;
+      include(work.fusedParts.at(r0), p);
+    } else if ((d.route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0) {
+      include(work.fusedPlain, p);
+    }
     work.frames = std::max(work.frames, d.frames);
     if ((d.route & gpu::kRouteAnalyze) != 0) {
       const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, d.frames);
       work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
+    }
+    const std::uint32_t passes = sustainPassCount(d.repeats);
+    for (std::uint32_t g = 0; g < d.sustainGroups; ++g) {
+      const std::uint32_t inGroup = std::min(passes - g * gpu::kSustainFuse, gpu::kSustainFuse);
+      work.groupPasses.at(g) = std::max(work.groupPasses.at(g), inGroup);
     }
     const std::uint32_t copyBack = (d.route & gpu::kRouteCopyBack) != 0 ? 1 : 0;
     work.sustainSteps =

@@ -2,6 +2,7 @@
 // The route each job part takes through the passes, decided here once (the kRoute* flags in
 // shaders/modifier_layout.h), and what a chunk's parts ask of the passes. Pure logic: no Vulkan,
 // unit-tested without a device (tests/host/job_route_test.cpp).
+#include <array>
 #include <cstdint>
 #include <span>
 
@@ -21,17 +22,50 @@ std::uint32_t sustainSpreadSteps(const gpu::JobDesc& d);
 
 // Sets d.route and d.sustainGroups from the part's job-level fields (time, flow, radius,
 // repeats): fused at the narrowest reach that holds its envelope (kFusedReach, then
-// kFusedReachWide), else the separate passes; then Sustained, reading y where an odd group count
-// ends in the output (fused parts) or copying back (the others).
+// kFusedReachWide; with its r0 from kRouteRadiusShift up when it has one), else the separate
+// passes; then Sustained, reading y where an odd group count ends in the output (fused parts) or
+// copying back (the others).
 void routeJob(gpu::JobDesc& d);
+
+// Whether a routed part runs fused.comp with an envelope: the pipeline of its r0 serves it.
+bool fusedEnvelope(const gpu::JobDesc& d);
+
+// The box passes `repeats` takes in all: ceil(repeats), the last one fractional.
+std::uint32_t sustainPassCount(float repeats);
+
+// sustain.comp's cascade stages for a group of `passes` box passes: the fewest of
+// kSustainStageCounts that hold them (kSustainFuse for 0: the dispatch runs no cascade).
+std::uint32_t sustainStages(std::uint32_t passes);
+
+// The cascade sizes sustain.comp is built with: even (each pair of stages lags 3 frames), with a
+// lag that is not a whole number of quads (its delay line would be empty).
+inline constexpr std::array<std::uint32_t, 5> kSustainStageCounts{2, 4, 6, 10, gpu::kSustainFuse};
+
+// Orders a chunk's routed parts so that those fused.comp serves with an envelope come last,
+// grouped by r0 (stable): each r0's dispatch then covers its own parts only. The JobDescs say
+// where each part's data lies, so their order changes no output.
+void orderForFused(std::span<gpu::JobDesc> parts);
+
+// Parts [first, first + count) of a chunk.
+struct PartRange {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+};
 
 // What a chunk asks of the passes.
 struct ChunkWork {
-  std::uint32_t routes = 0;        // every part's route flags, or-ed: a pass none names is skipped
+  std::uint32_t routes = 0;      // every part's route flags, or-ed: a pass none names is skipped
+  std::uint32_t fusedRadii = 0;  // bit r0 set: a fused part with an envelope has that r0
+  // The parts from the first to the last fused part with envelope r0 (fusedParts[r0]) and
+  // without an envelope (fusedPlain; count 0: none).
+  std::array<PartRange, gpu::kFusedReachWide> fusedParts{};
+  PartRange fusedPlain;
   bool clamp = false;              // the model has ranges: clamp.comp runs
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
   std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups, copy back, spread passes
+  // The most box passes a part runs in sustain.comp's group g (at most kSustainFuse; 0: none).
+  std::array<std::uint32_t, gpu::kSustainLevelPasses / gpu::kSustainFuse> groupPasses{};
 
   bool runs(std::uint32_t route) const { return (routes & route) != 0; }
 };

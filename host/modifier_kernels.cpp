@@ -24,21 +24,31 @@ namespace {
 // more, which it keeps in an array: one of 0 would not compile.
 constexpr std::uint32_t kSustainLag = 3 * gpu::kSustainFuse / 2;
 static_assert(gpu::kSustainFuse % 2 == 0 && kSustainLag % gpu::kQuad != 0);
+// The same for each smaller cascade sustain.comp is built with (host/job_route.h).
+constexpr bool stageCountsFit() {
+  for (std::uint32_t stages : kSustainStageCounts) {
+    if (stages % 2 != 0 || 3 * stages / 2 % gpu::kQuad == 0 || stages > gpu::kSustainFuse)
+      return false;
+  }
+  return kSustainStageCounts.back() == gpu::kSustainFuse;
+}
+static_assert(stageCountsFit());
 static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQuad == 0 &&
               gpu::kFusedReachWide % gpu::kQuad == 0);
 
 // The pipeline of `pass`; a failure names the pass. Specialization constant 1 is the layout, 2
-// fused.comp's reach (the other passes have no constant 2: Vulkan ignores it there).
+// the variant: fused.comp's r0, sustain.comp's stages (the other passes have no constant 2:
+// Vulkan ignores it there).
 ComputePipeline makePass(const Context& context, PassKind pass,
                          std::span<const std::uint32_t> spirv, std::uint32_t workgroupSize,
-                         bool channelLayout, std::uint32_t reach, VkPipelineCache cache) {
+                         bool channelLayout, std::uint32_t variant, VkPipelineCache cache) {
   const std::uint32_t layout = channelLayout ? 1u : 0u;
   try {
     return ComputePipeline(context,
                            KernelSpec{spirv,
                                       gpu::kStorageBindings,
                                       workgroupSize,
-                                      {layout, reach},
+                                      {layout, variant},
                                       sizeof(gpu::PassConstants),
                                       gpu::kTexelBindings},
                            cache);
@@ -79,10 +89,10 @@ std::string millisecondsText(double ms) {
   return text.data();
 }
 
-// Each pipeline's SPIR-V, in Pass order, then fused.comp again for kFusedWide.
-const std::array<std::span<const std::uint32_t>, kPassKinds + 1>& passSpirv() {
-  static const std::array<std::span<const std::uint32_t>, kPassKinds + 1> kSpirv{
-      kFusedSpv, kModulateSpv, kAnalyzeSpv, kFreeSpv, kQuickSpv, kSustainSpv, kClampSpv, kFusedSpv};
+// Each pipeline's SPIR-V, in Pass order.
+const std::array<std::span<const std::uint32_t>, kPassKinds>& passSpirv() {
+  static const std::array<std::span<const std::uint32_t>, kPassKinds> kSpirv{
+      kFusedSpv, kModulateSpv, kAnalyzeSpv, kFreeSpv, kQuickSpv, kSustainSpv, kClampSpv};
   return kSpirv;
 }
 
@@ -108,32 +118,76 @@ ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroup
       note_(cache.note),
       cache_(context, spirvKey(), std::move(cache)) {}
 
-const ComputePipeline& ModifierKernels::pipeline(int which) {
-  std::optional<ComputePipeline>& made = pipelines_[static_cast<std::size_t>(which)];
+const ComputePipeline& ModifierKernels::pipeline(Pass pass, std::uint32_t variant) {
+  std::optional<ComputePipeline>& made = pipelines_[static_cast<std::size_t>(pass)].at(variant);
   if (made) return *made;
-  const bool wide = which == kFusedWide;
-  const auto pass = static_cast<PassKind>(wide ? kFused : which);
   const auto start = std::chrono::steady_clock::now();
-  made.emplace(makePass(*context_, pass, passSpirv()[static_cast<std::size_t>(which)],
-                        workgroupSize_, channelLayout_,
-                        wide ? gpu::kFusedReachWide : gpu::kFusedReach, cache_.handle()));
+  made.emplace(makePass(*context_, static_cast<PassKind>(pass),
+                        passSpirv()[static_cast<std::size_t>(pass)], workgroupSize_, channelLayout_,
+                        variant, cache_.handle()));
   ++created_;
   if (note_) {
     const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-    note_(std::string("created the ") + passName(static_cast<int>(pass)) + (wide ? " (wide)" : "") +
-          " pipeline in " + millisecondsText(took.count()));
+    const std::string what = pass == kFused     ? " (r0 " + std::to_string(variant) + ")"
+                             : pass == kSustain ? " (" + std::to_string(variant) + " stages)"
+                                                : "";
+    note_(std::string("created the ") + passName(pass) + " pipeline in " +
+          millisecondsText(took.count()) + what);
   }
   return *made;
 }
 
+std::uint32_t ModifierKernels::madeVariant(Pass pass, std::uint32_t fallback) const {
+  const auto& variants = pipelines_[static_cast<std::size_t>(pass)];
+  for (std::uint32_t v = 0; v < variants.size(); ++v) {
+    if (variants[v]) return v;
+  }
+  return fallback;
+}
+
+std::uint32_t ModifierKernels::sustainVariant(std::uint32_t step, const ChunkWork& work) const {
+  // A step past every part's groups (copy back, spread passes) runs no cascade: any will do.
+  if (step < work.groupPasses.size() && work.groupPasses[step] > 0)
+    return sustainStages(work.groupPasses[step]);
+  return madeVariant(kSustain, gpu::kSustainFuse);
+}
+
+namespace {
+
+// The smallest range holding both.
+PartRange spanning(PartRange a, PartRange b) {
+  if (a.count == 0) return b;
+  if (b.count == 0) return a;
+  const std::uint32_t first = std::min(a.first, b.first);
+  return {first, std::max(a.first + a.count, b.first + b.count) - first};
+}
+
+}  // namespace
+
+void ModifierKernels::recordFused(CommandBuffer& commands, const DescriptorSet& set,
+                                  const ChunkWork& work) {
+  // Parts without an envelope alone: any r0's pipeline serves them; prefer one made already.
+  const std::uint32_t radii =
+      work.fusedRadii != 0 ? work.fusedRadii : std::uint32_t{1} << madeVariant(kFused, 0);
+  bool plain = work.fusedPlain.count != 0;
+  // The dispatches serve disjoint parts and read only the input: no barrier between them.
+  for (std::uint32_t r = 0; r < gpu::kFusedReachWide; ++r) {
+    if ((radii >> r & 1u) == 0) continue;
+    const PartRange parts =
+        plain ? spanning(work.fusedParts[r], work.fusedPlain) : work.fusedParts[r];
+    recordWindows(commands, set, pipeline(kFused, r), kFused, parts, plain ? 1 : 0, work);
+    plain = false;
+  }
+}
+
 void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet& set,
-                                    const ComputePipeline& pipeline, Pass pass, std::uint32_t parts,
+                                    const ComputePipeline& pipeline, Pass pass, PartRange parts,
                                     std::uint32_t step, const ChunkWork& work) const {
   std::uint32_t window =
       windowFrames(pass == kFused, pass == kSustain, pass == kAnalyze, work.analyzeTaps);
   if (maxWindowFrames_ != 0) window = std::min(window, maxWindowFrames_);
   const std::uint32_t local = pipeline.workgroupSize();
-  const Grid grid = gridFor(groupCount(std::uint64_t{parts} * gpu::kChannels, local),
+  const Grid grid = gridFor(groupCount(std::uint64_t{parts.count} * gpu::kChannels, local),
                             context_->info().maxWorkGroupCount);
   for (std::uint32_t begin = 0; begin < work.frames; begin += window) {
     // modulate.comp accumulates each channel's statistics window by window: orders one
@@ -141,16 +195,15 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
     // disjoint frames and read only what earlier passes wrote, so they need no barrier.
     if (pass == kModulate && begin > 0) commands.computeToCompute();
     const std::uint32_t end = begin + std::min(window, work.frames - begin);
-    commands.dispatch(pipeline, set, grid, gpu::PassConstants{parts, begin, end, step});
+    commands.dispatch(pipeline, set, grid,
+                      gpu::PassConstants{parts.count, begin, end, step, parts.first});
   }
 }
 
 void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
                              const ChunkWork& work, const TimestampPool* marks,
                              std::uint32_t firstMark) {
-  const bool fused = work.runs(gpu::kRouteFused);
-  const bool fusedWide = work.runs(gpu::kRouteFusedWide);
-  const std::array<bool, kPassCount> run{fused || fusedWide,
+  const std::array<bool, kPassCount> run{work.runs(gpu::kRouteFused | gpu::kRouteFusedWide),
                                          work.runs(gpu::kRouteModulate),
                                          work.runs(gpu::kRouteAnalyze),
                                          work.runs(gpu::kRouteFree),
@@ -173,12 +226,12 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       // (modulate, after fused, only writes other parts: the barrier is harmless there).
       if (!first) commands.computeToCompute();
       first = false;
-      // The two fused pipelines serve disjoint parts and both read only the input: no barrier.
-      if (pass != kFused || fused) {
-        recordWindows(commands, set, pipeline(p), pass, parts, step, work);
-      }
-      if (pass == kFused && fusedWide) {
-        recordWindows(commands, set, pipeline(kFusedWide), pass, parts, step, work);
+      if (pass == kFused) {
+        recordFused(commands, set, work);
+      } else {
+        const std::uint32_t variant = pass == kSustain ? sustainVariant(step, work) : 0;
+        recordWindows(commands, set, pipeline(pass, variant), pass, PartRange{0, parts}, step,
+                      work);
       }
     }
   }

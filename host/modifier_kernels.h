@@ -14,6 +14,7 @@
 #include "host/vk/pipeline_cache.h"
 #include "host/vk/timestamp.h"
 #include "host/vulkan_options.h"
+#include "shaders/modifier_layout.h"
 
 namespace facemote::vk {
 
@@ -24,9 +25,9 @@ inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
 // Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
-// The passes' pipelines, each created on its first use and then kept (a small run needs two or
-// three of the eight: docs/vulkan.md, "Lazy pipelines"). All share one descriptor layout, the
-// kBinding* of shaders/modifier_layout.h.
+// The passes' pipelines, each created on its first use and then kept (a small run needs one to
+// three: docs/vulkan.md, "Lazy pipelines"); fused.comp's one per envelope r0 a run meets. All share
+// one descriptor layout, the kBinding* of shaders/modifier_layout.h.
 class ModifierKernels {
  public:
   // `channelLayout`: the data is in DataLayout::kChannel (quads are vec4s there), else
@@ -59,14 +60,21 @@ class ModifierKernels {
  private:
   enum Pass { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
   static_assert(kPassCount == kPassKinds);
-  static constexpr int kFusedWide = kPassCount;  // fused.comp at reach kFusedReachWide
 
-  // The pipeline of `which` (a Pass, or kFusedWide), created now if it is the first use.
-  const ComputePipeline& pipeline(int which);
-  // Dispatches `pass` over every window of `work.frames` frames, each within kLoopBudget and
-  // starting on a quad.
+  // The pipeline of `pass` in `variant` (specialization constant 2: fused.comp's r0,
+  // sustain.comp's stages; 0 for the others), created now if it is the first use.
+  const ComputePipeline& pipeline(Pass pass, std::uint32_t variant = 0);
+  // The lowest variant of `pass` made so far, else `fallback`.
+  std::uint32_t madeVariant(Pass pass, std::uint32_t fallback) const;
+  // sustain.comp's stages for dispatch `step`: as few as its parts' passes in that group need.
+  std::uint32_t sustainVariant(std::uint32_t step, const ChunkWork& work) const;
+  // Dispatches fused.comp once for each r0 of `work.fusedRadii` over that r0's parts, the first
+  // also serving the parts without an envelope (with no r0, the lowest made serves those alone).
+  void recordFused(CommandBuffer& commands, const DescriptorSet& set, const ChunkWork& work);
+  // Dispatches `pass` for `parts` over every window of `work.frames` frames, each within
+  // kLoopBudget and starting on a quad.
   void recordWindows(CommandBuffer& commands, const DescriptorSet& set,
-                     const ComputePipeline& pipeline, Pass pass, std::uint32_t parts,
+                     const ComputePipeline& pipeline, Pass pass, PartRange parts,
                      std::uint32_t step, const ChunkWork& work) const;
 
   const Context* context_;
@@ -76,7 +84,9 @@ class ModifierKernels {
   DescriptorLayout descriptors_;  // identical to each pipeline's own, so compatible with all
   std::function<void(const std::string&)> note_;  // hears of each pipeline created
   PipelineCache cache_;  // declared before the pipelines: outlives their creation
-  std::array<std::optional<ComputePipeline>, kPassCount + 1> pipelines_;
+  // By pass and variant (the r0 of fused.comp reaches kFusedReachWide - 1, the most).
+  std::array<std::array<std::optional<ComputePipeline>, gpu::kFusedReachWide>, kPassCount>
+      pipelines_;
   std::uint32_t created_ = 0;
 };
 

@@ -226,6 +226,7 @@ class VulkanBackend::Engine::Run {
       slot.written = chunk.inputs;
     }
     describeParts(chunk, clips_, jobs_, model_, layout, descs_);
+    orderForFused(descs_);
     std::copy(descs_.begin(), descs_.end(), buffers.jobs().begin());
     writeStats(chunk, jobs_, ranges_, buffers.stats());
     if (profile_) profile_->packNs += nsSince(start);

@@ -1,22 +1,24 @@
 #version 450
 // Steps M, A, F and T(Quick) in one pass, for the parts the host routed here (kRouteFused or
-// kRouteFusedWide, by the reach their envelope needs):
-// each input quad is read once and each output quad written once. y = a * x + b on the fly; the
-// peak of y is max(|a * xmin + b|, |a * xmax + b|), y being affine in x (the input's range from
-// the stats, written by the host). The envelope of frame f needs |y| of frames f - r0 - 1 ..
-// f + r0 + 1: a window of |y| of frames 4q - kReach .. 4q + 3 + kReach slides over the
-// channel a quad at a time, in registers (every index is a constant once the loops unroll), and
-// each frame's inner and outer maxima are picked from it by r0. Frames outside the clip count as
-// |y| = 0 (no |y| is below it), so the result does not depend on where a dispatch's window starts.
+// kRouteFusedWide) whose envelope radius r0 = floor(radius) is this pipeline's kRadius (the host
+// builds one pipeline per r0 a run meets; parts without an envelope run in the dispatch whose
+// PassConstants::step is 1): each input quad is read once and each output quad written once.
+// y = a * x + b on the fly; the peak of y is max(|a * xmin + b|, |a * xmax + b|), y being affine
+// in x (the input's range from the stats, written by the host). The envelope of frame f needs |y|
+// of frames f - r0 - 1 .. f + r0 + 1: a window of |y| of frames 4q - kReach .. 4q + 3 + kReach
+// slides over the channel a quad at a time, in registers (every index is a constant once the
+// loops unroll), and the four frames' window maxima share their common core (envelopeMaxima).
+// Frames outside the clip count as |y| = 0 (no |y| is below it), so the result does not depend
+// on where a dispatch's window starts.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "modifier_common.glsl"
 
-// The window's half-width: kFusedReach or kFusedReachWide; this pipeline serves the parts whose
-// route names it.
-layout(constant_id = 2) const uint kReach = kFusedReach;
-const uint kRoute = kReach == kFusedReach ? kRouteFused : kRouteFusedWide;
-const uint kReachQuads = kReach / kQuad;
+// The envelope's r0 this pipeline serves (0 .. kFusedReachWide - 1), and the window's
+// half-width: r0 + 1 rounded up to a quad.
+layout(constant_id = 2) const uint kRadius = 0u;
+const uint kReachQuads = (kRadius + kQuad) / kQuad;
+const uint kReach = kReachQuads * kQuad;
 const uint kSpan = 2u * kReach + kQuad;
 
 float magnitudes[kSpan];    // |y| of frames 4q - kReach .. 4q + 3 + kReach
@@ -50,17 +52,36 @@ void push(Stream s, int p) {
   ys[kReachQuads] = y;
 }
 
-// E of frame 4q + j from the window: its max |y| within r0 and within r0 + 1 (envelopeOf).
-float envelopeAt(uint j, int r0, float phi) {
-  uint c = kReach + j;
-  float inner = magnitudes[c];
-  float rim = 0.0;  // max |y| at distance r0 + 1
-  [[unroll]] for (uint k = 1u; k <= kReach; ++k) {
-    float m = max(magnitudes[c - k], magnitudes[c + k]);
-    inner = int(k) <= r0 ? max(inner, m) : inner;
-    rim = int(k) == r0 + 1 ? m : rim;
+// The max of magnitudes[lo .. hi] (0 when empty: every magnitude is at least 0).
+float windowMax(uint lo, uint hi) {
+  float m = 0.0;
+  [[unroll]] for (uint i = lo; i <= hi; ++i) m = max(m, magnitudes[i]);
+  return m;
+}
+
+// The quad's max |y| within r0 of each frame (`inner`) and within r0 + 1 (`outer`), van Herk's
+// way: frame j's window is [lo + j, lo + j + 2 r0], so all four share the core [lo + 3, lo + 2 r0]
+// and differ by a suffix of [lo, lo + 2] and a prefix of [lo + 2 r0 + 1, lo + 2 r0 + 3]: about
+// 2 r0 + 20 maxima a quad, where each frame's own window would take 2 r0 + 2. Exact: a max of the
+// same values in any order is the same float.
+void envelopeMaxima(out vec4 inner, out vec4 outer) {
+  const uint lo = kReach - kRadius;  // frame 0's window starts at frame 4q - r0
+  if (kRadius == 0u) {
+    inner = vec4(magnitudes[lo], magnitudes[lo + 1u], magnitudes[lo + 2u], magnitudes[lo + 3u]);
+  } else {
+    const uint hi = lo + 2u * kRadius;    // frame 0's window ends at frame 4q + r0
+    float core = windowMax(lo + 3u, hi);  // empty (0) when r0 = 1
+    float left2 = magnitudes[lo + 2u];
+    float left1 = max(magnitudes[lo + 1u], left2);
+    float right1 = magnitudes[hi + 1u];
+    float right2 = max(right1, magnitudes[hi + 2u]);
+    inner = vec4(max(max(magnitudes[lo], left1), core), max(max(left1, core), right1),
+                 max(max(left2, core), right2), max(core, max(right2, magnitudes[hi + 3u])));
   }
-  return envelopeOf(inner, max(inner, rim), phi);
+  [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
+    float rim = max(magnitudes[lo + j - 1u], magnitudes[lo + j + 2u * kRadius + 1u]);
+    outer[j] = max(inner[j], rim);
+  }
 }
 
 // Step M alone, for parts that use no envelope.
@@ -79,18 +100,18 @@ void streamEnvelope(Stream s, uint ch, bool free, bool toEnvelope, uint qBegin, 
   float strength = free ? -d.flow * model.freeAmplitude : 0.0;
   float phase = regionPhase(model.region[ch]);
   float gain = max(d.time, 0.0) * (model.nMax - 1.0);
-  int r0 = int(floor(d.radius));
-  float phi = d.radius - float(r0);
+  float phi = d.radius - float(kRadius);
   vec3 cosTurn, sinTurn;
   sineTurns(d, cosTurn, sinTurn);
   [[unroll]] for (uint i = 0u; i < kSpan; ++i) magnitudes[i] = 0.0;
   for (int p = int(qBegin) - int(kReachQuads); p < int(qBegin + kReachQuads); ++p) push(s, p);
   for (uint q = qBegin; q < qEnd; ++q) {
     push(s, int(q + kReachQuads));
-    vec4 out4;
+    vec4 out4, inner, outer;
     vec4 sines = free ? quadSines(d, q, phase, cosTurn, sinTurn) : vec4(0.0);
+    envelopeMaxima(inner, outer);
     [[unroll]] for (uint j = 0u; j < kQuad; ++j) {
-      float e = envelopeAt(j, r0, phi);
+      float e = envelopeOf(inner[j], outer[j], phi);
       float g = gateBy(e, epsI, inverseEpsI);
       float y = freeMoved(ys[0][j], strength, e, g, sines[j]);  // strength 0 unless free
       out4[j] = quickened(y, e, gain * g);
@@ -104,7 +125,8 @@ void main() {
   Stream s;
   if (!invocation(l, s.d)) return;
   s.local = l.local;
-  if (!routed(s.d, kRoute) || modulatedBySustain(s.d, l.ch)) return;
+  if (!routed(s.d, kRouteFused | kRouteFusedWide) || modulatedBySustain(s.d, l.ch)) return;
+  if (partNeedsEnvelope(s.d) ? fusedRadius(s.d) != kRadius : pass.step == 0u) return;
   uint begin, end;
   frameWindow(s.d, begin, end);
   if (begin >= end) return;

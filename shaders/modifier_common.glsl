@@ -91,9 +91,9 @@ JobDesc loadJob(uint i) {
 bool invocation(out Lane lane, out JobDesc d) {
   uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   uint id = group * gl_WorkGroupSize.x + gl_LocalInvocationID.x;
-  lane.job = id / kChannels;
+  lane.job = pass.firstPart + id / kChannels;
   lane.local = id % kChannels;
-  if (lane.job >= pass.jobCount) return false;
+  if (id / kChannels >= pass.jobCount) return false;
   d = loadJob(lane.job);
   lane.ch = d.firstChannel + lane.local;
   return lane.local < d.channels;
@@ -187,6 +187,16 @@ bool freeChannel(JobDesc d, uint ch) {
 // Whether channel ch needs step A's envelope: for Quick, or for its Free movement.
 bool needsEnvelope(JobDesc d, uint ch) {
   return d.time > 0.0 || freeChannel(d, ch);
+}
+
+// Whether any channel of the part needs the envelope (routeJob's test on the host).
+bool partNeedsEnvelope(JobDesc d) {
+  return d.time > 0.0 || d.flow < 0.0;
+}
+
+// The r0 = floor(radius) a fused part with an envelope carries in its route (routeJob).
+uint fusedRadius(JobDesc d) {
+  return d.route >> kRouteRadiusShift;
 }
 
 // A fused part's channel whose y is a * x + b alone and which Sustained then filters:

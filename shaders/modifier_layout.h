@@ -60,6 +60,12 @@ FM_CONST uint kRouteSustainFromEnvelope = 256u;
 // An odd number of groups that started in the output ended in the envelope: sustain.comp's step
 // sustainGroups copies it back.
 FM_CONST uint kRouteCopyBack = 512u;
+// A fused part with an envelope carries its r0 = floor(radius) in the route's bits from here up
+// (0 .. kFusedReachWide - 1): fused.comp is specialized per r0, so that its envelope's window
+// maxima are fixed shapes (no selects), and the host dispatches one pipeline per r0 its chunk
+// holds. A fused part without an envelope has 0 there and runs in whichever of those dispatches has
+// PassConstants::step = 1.
+FM_CONST uint kRouteRadiusShift = 16u;
 
 // Frames per quad: the streaming passes (fused.comp, sustain.comp) move a channel's frames four at
 // a time, and a part's rows are padded to whole quads (the padding holds zeros in the input).
@@ -111,11 +117,12 @@ static_assert(offsetof(JobDesc, sustainGroups) == 21 * 4 &&
               offsetof(JobDesc, spreadWhole) == 22 * 4);
 #endif
 
-// The widest half-windows fused.comp's envelope reaches, in frames (multiples of kQuad): it keeps
-// |y| of frames f - reach .. f + reach in registers, and is built twice (specialization
-// constant 2). A part is fused (kRouteFused) when it needs no envelope or r0 + 1 <= 8, which
-// covers every Time at 25 fps (r <= 7.5); else fused wide (kRouteFusedWide) when r0 + 1 <= 24,
-// which covers every Time below 76 fps (r <= 0.3 fps) and Quick below 115 fps (r <= 0.2 fps).
+// The half-windows fused.comp's envelope reaches, in frames (multiples of kQuad): it keeps |y| of
+// frames f - reach .. f + reach in registers, reach = r0 + 1 rounded up to a quad (its
+// specialization constant 2 is r0). A part is fused (kRouteFused) when it needs no envelope or
+// r0 + 1 <= 8, which covers every Time at 25 fps (r <= 7.5); else fused wide (kRouteFusedWide)
+// when r0 + 1 <= 24, which covers every Time below 76 fps (r <= 0.3 fps) and Quick below 115 fps
+// (r <= 0.2 fps). fused.comp serves both alike; the names are the reach classes.
 FM_CONST uint kFusedReach = 8;
 FM_CONST uint kFusedReachWide = 24;
 
@@ -174,13 +181,17 @@ static_assert(sizeof(ModelTables) == 4 * (2 * kChannels * kElements + 4 * kChann
 // all (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS, shared by every loop of the shader and silent), so
 // the host splits long channels into frame windows that stay within that budget.
 struct PassConstants {
-  uint jobCount;    // JobDescs (job parts) in this dispatch; invocation i serves part i / kChannels
+  uint jobCount;    // JobDescs (job parts) in this dispatch: invocation i serves part firstPart +
+                    // i / kChannels
   uint frameBegin;  // the frame window of this dispatch
   uint frameEnd;
-  uint step;  // sustain.comp: the group of kSustainFuse box passes it runs (0-based); else 0
+  // sustain.comp: the group of kSustainFuse box passes it runs (0-based); fused.comp: 1 when the
+  // dispatch also serves the fused parts without an envelope (one dispatch a chunk); else 0
+  uint step;
+  uint firstPart;  // the dispatch's first JobDesc (fused.comp serves each r0's parts apart)
 };
 #ifdef __cplusplus
-static_assert(sizeof(PassConstants) == 4 * 4);
+static_assert(sizeof(PassConstants) == 5 * 4);
 static_assert(sizeof(PassConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 #endif
 

@@ -4,9 +4,10 @@
 // Dispatch `step` runs box passes [step * F, step * F + F) (F = kSustainFuse) of every part that
 // has them, as a cascade of F stages in registers: each stage keeps its last taps and pair sums and
 // hands each output straight to the next, so a channel is read once and written once per dispatch,
-// a quad of frames at a time. Every lane runs all F stages: a stage past the part's last pass has
-// weight 0, which passes its input through exactly (with the stage's lag), so the cascade's lag
-// is the same for every part.
+// a quad of frames at a time. Every lane runs all kStages stages (F, or as few as the dispatch's
+// parts need in this group: the host's pipeline for the step): a stage past the part's last pass
+// has weight 0, which passes its input through exactly (with the stage's lag), so the cascade's
+// lag is the same for every part.
 // Dispatches go from one buffer into the other, so a step's frame windows are independent. A part
 // starts where its route says (kRouteSustainFromEnvelope; a channel modulatedBySustain starts in
 // the input, a * x + b applied on load); one routed kRouteCopyBack (it starts in the output, with
@@ -24,9 +25,13 @@
 #extension GL_EXT_control_flow_attributes : require
 #include "modifier_common.glsl"
 
+// The cascade's stages: kSustainFuse, or fewer in a pipeline the host makes for a dispatch whose
+// parts all run fewer passes in it (an even count whose lag is not a multiple of a quad).
+layout(constant_id = 2) const uint kStages = kSustainFuse;
+
 // Pass first + k has the parity of k (first is a multiple of kSustainFuse, which is even): an
 // even pass averages taps f-2..f+1 and lags its input by 1 frame, an odd one f-1..f+2, by 2.
-const int kLag = 3 * int(kSustainFuse) / 2;
+const int kLag = 3 * int(kStages) / 2;
 const int kLagQuads = (kLag + int(kQuad) - 1) / int(kQuad);
 // Frames the cascade's output waits so that it fills whole quads (host/modifier_kernels.cpp
 // asserts it is not 0).
@@ -35,12 +40,12 @@ const int kDelay = kLagQuads * int(kQuad) - kLag;
 // Stage k's state after its input frame i: the taps x[i-2], x[i-1], x[i] and the pair sums
 // x[i-2] + x[i-1] and x[i-1] + x[i], so that the box sum of x[i-2..i+1] at the next frame costs
 // two adds.
-float w1[kSustainFuse], w2[kSustainFuse], w3[kSustainFuse];
-float pairs0[kSustainFuse], pairs1[kSustainFuse];
-float quarters[kSustainFuse];  // the weight / 4: 1/4 for a whole pass, less for the last, 0 past
-float keeps[kSustainFuse];     // 1 - the weight: no select needed, weight 0 passes the tap through
-float pending[kDelay];         // the cascade's last kDelay outputs
-float held;                    // the cascade's input, its last frame repeated past `last`
+float w1[kStages], w2[kStages], w3[kStages];
+float pairs0[kStages], pairs1[kStages];
+float quarters[kStages];  // the weight / 4: 1/4 for a whole pass, less for the last, 0 past
+float keeps[kStages];     // 1 - the weight: no select needed, weight 0 passes the tap through
+float pending[kDelay];    // the cascade's last kDelay outputs
+float held;               // the cascade's input, its last frame repeated past `last`
 
 // Stage k takes input x of frame i (with `fill`, its first frame: the taps before it are x, the
 // clamped edge) and returns its output, frame i - lag: the box average (taps f-2..f+1 when even,
@@ -78,7 +83,7 @@ vec4 cascadeQuad(vec4 x, int t, int start, int last, bool edges) {
     int i = t * int(kQuad) + j;
     if (edges) held = i <= last ? x[j] : held;
     float v = edges ? held : x[j];
-    [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
+    [[unroll]] for (uint k = 0u; k < kStages; ++k) {
       v = edges ? edgeStage(k, v, i, start, last) : innerStage(k, v);
       i -= (k & 1u) == 0u ? 1 : 2;
     }
@@ -109,7 +114,7 @@ vec4 sourceQuad(Source src, JobDesc d, uint local, uint q) {
 // between without.
 void cascade(JobDesc d, uint local, Source src, uint first, uint whole, float fraction, int start,
              int last, uint qBegin, uint qEnd) {
-  [[unroll]] for (uint k = 0u; k < kSustainFuse; ++k) {
+  [[unroll]] for (uint k = 0u; k < kStages; ++k) {
     uint p = first + k;
     float weight = p < whole ? 1.0 : p == whole ? fraction : 0.0;
     quarters[k] = 0.25 * weight;

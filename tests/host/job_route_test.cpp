@@ -162,5 +162,54 @@ TEST(JobRouteTest, AChunksWorkIsWhatItsPartsRoutesAsk) {
   EXPECT_FALSE(fusedOnly.runs(kRouteModulate) || fusedOnly.clamp);
 }
 
+// fused.comp is specialized per envelope r0: a fused part with an envelope carries floor(radius)
+// in its route, one without carries 0; orderForFused groups a chunk's parts by it (plain and
+// unfused parts first), and chunkWork gives each r0's dispatch exactly its parts.
+TEST(JobRouteTest, FusedPartsAreGroupedByTheirEnvelopeRadius) {
+  EXPECT_EQ(part(1, 0, 2.5f).route >> kRouteRadiusShift, 2u);
+  EXPECT_EQ(part(0, -1, 23.9f).route >> kRouteRadiusShift, 23u);
+  EXPECT_EQ(part(0, 0, 7.5f).route >> kRouteRadiusShift, 0u) << "no envelope";
+  EXPECT_EQ(part(1, 0, 40.0f).route >> kRouteRadiusShift, 0u) << "separate passes";
+  std::vector<JobDesc> parts{part(1, 0, 7.5f), part(0, 0, 5.0f),  part(0, -1, 2.0f),
+                             part(1, 0, 7.2f), part(1, 0, 40.0f), part(-1, -1, 2.9f, 12.0f)};
+  for (std::uint32_t p = 0; p < parts.size(); ++p) parts[p].statsBase = p;  // who is who
+  orderForFused(parts);
+  std::vector<std::uint32_t> order;
+  for (const JobDesc& d : parts) order.push_back(d.statsBase);
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{1, 4, 2, 5, 0, 3}));
+  const ChunkWork work = chunkWork(parts, false);
+  EXPECT_EQ(work.fusedRadii, (1u << 2) | (1u << 7));
+  EXPECT_EQ(work.fusedPlain.first, 0u);
+  EXPECT_EQ(work.fusedPlain.count, 1u) << "the part without an envelope (the unfused one is not)";
+  EXPECT_EQ(work.fusedParts[2].first, 2u);
+  EXPECT_EQ(work.fusedParts[2].count, 2u);
+  EXPECT_EQ(work.fusedParts[7].first, 4u);
+  EXPECT_EQ(work.fusedParts[7].count, 2u);
+  EXPECT_EQ(work.fusedParts[3].count, 0u);
+}
+
+// sustain.comp's cascade is sized to the most passes any part runs in a group: the fewest of
+// kSustainStageCounts that hold them.
+TEST(JobRouteTest, EachSustainGroupGetsTheSmallestCascadeThatHoldsItsPasses) {
+  EXPECT_EQ(sustainStages(1), 2u);
+  EXPECT_EQ(sustainStages(2), 2u);
+  EXPECT_EQ(sustainStages(3), 4u);
+  EXPECT_EQ(sustainStages(7), 10u) << "8 stages would lag a whole number of quads";
+  EXPECT_EQ(sustainStages(11), 12u);
+  EXPECT_EQ(sustainStages(12), 12u);
+  EXPECT_EQ(sustainStages(0), kSustainFuse) << "no cascade: any size";
+  EXPECT_EQ(sustainPassCount(3.0f), 3u);
+  EXPECT_EQ(sustainPassCount(3.2f), 4u) << "the fractional pass";
+  std::vector<JobDesc> parts{part(-0.3f, 0, 6.0f, 3.6f), part(-1, 0, 7.5f, 26.5f)};
+  ChunkWork work = chunkWork(parts, false);
+  EXPECT_EQ(work.groupPasses[0], 12u);
+  EXPECT_EQ(work.groupPasses[1], 12u);
+  EXPECT_EQ(work.groupPasses[2], 3u) << "26.5 passes: 12, 12 and 3 (the last fractional)";
+  EXPECT_EQ(work.groupPasses[3], 0u);
+  work = chunkWork(std::vector<JobDesc>{parts[0]}, false);
+  EXPECT_EQ(work.groupPasses[0], 4u);
+  EXPECT_EQ(work.groupPasses[1], 0u);
+}
+
 }  // namespace
 }  // namespace facemote::vk

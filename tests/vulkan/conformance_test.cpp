@@ -16,6 +16,7 @@
 #include "core_cpu/fap_io.h"
 #include "core_cpu/ranges.h"
 #include "core_cpu/synth.h"
+#include "host/job_route.h"
 #include "host/modifier_model.h"
 #include "host/vulkan_backend.h"
 #include "tests/test_data.h"
@@ -205,6 +206,30 @@ TEST_P(VulkanConformanceTest, RadiusBeyondTheFusedWindow) {
     EXPECT_EQ(path(e, clips[2].fps), "fused") << "25 fps, time " << e.time;
   }
   check("beyond the fused window", clips, grid, plainModel());
+}
+
+// fused.comp is specialized per envelope r0 (0 .. kFusedReachWide - 1): clips at 4 to 96 fps
+// under Quick, Free and both reach every one of them, each window's shape (r0 0 and 1 have no
+// common core), in parts that share chunks with parts of other radii and with plain ones.
+TEST_P(VulkanConformanceTest, EveryFusedRadius) {
+  std::vector<Clip> clips;
+  for (int fps = 4; fps <= 96; fps += 4)
+    clips.push_back(synthesizeClip(SynthOptions{.seed = 40u + static_cast<std::uint64_t>(fps),
+                                                .frames = 61 + fps,
+                                                .fps = static_cast<double>(fps)}));
+  const std::vector<Effort> grid{{0, 0, 1, 0},     {0, 0, 0.5f, 0},
+                                 {0.3f, 0, 0, -1}, {0, 0.4f, -0.5f, -0.6f},
+                                 {0, 0, 0.2f, -1}, {0.5f, -0.5f, 0, 0}};
+  const Constants& k = plainModel().tables.constants;
+  std::uint32_t radii = 0;
+  for (const Clip& c : clips) {
+    for (const Effort& e : grid) {
+      const gpu::JobDesc d = describeJob(e, c.fps, k);
+      if (fusedEnvelope(d)) radii |= 1u << (d.route >> gpu::kRouteRadiusShift);
+    }
+  }
+  EXPECT_EQ(radii, (1u << gpu::kFusedReachWide) - 1) << "r0s reached, as bits";
+  check("every fused radius", clips, grid, plainModel());
 }
 
 // Above 61 fps Sustained's passes past level 0 spread their taps (docs/algorithm.md, Step T):

@@ -49,8 +49,11 @@ std::vector<Clip> someClips() {
           synthesizeClip({.seed = 4, .frames = 500, .fps = 30.0})};
 }
 
-const std::vector<Effort> kEfforts{{1, -1, 0, 1}, {0, 0, 0, -1}, {0, 0, 1, 0},
-                                   {0, 0, -1, 0}, {1, 1, 1, -1}, {-1, -1, -1, -1}};
+// Sustained at 1.2, 3.6 and 6.6 passes (at 25 fps) too: a chunk of one of them runs
+// sustain.comp's 2-, 4- and 10-stage cascades, the batch the 12-stage one.
+const std::vector<Effort> kEfforts{{1, -1, 0, 1},       {0, 0, 0, -1},       {0, 0, 1, 0},
+                                   {0, 0, -1, 0},       {1, 1, 1, -1},       {-1, -1, -1, -1},
+                                   {0, 0, -0.1f, 0.5f}, {0, 0.5f, -0.3f, 0}, {0.5f, 0, -0.55f, -1}};
 
 // Every clip under every one of kEfforts, clip-major.
 std::vector<Job> everyEffort(const std::vector<Clip>& clips) {
