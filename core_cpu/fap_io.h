@@ -1,6 +1,7 @@
 #pragma once
 // Reading every FAP text dialect seen in the wild, and writing the one every reader accepts.
 // docs/fap-format.md describes both.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -36,6 +37,20 @@ std::string formatFap(const Clip& clip);
 // A value as formatFap writes it: rounded half away from zero ("-0" never appears, so -0.4 gives
 // +0). Exact in float: every rounded float is a float. Throws std::invalid_argument if not finite.
 float fapFileValue(float value);
+
+// Below this a float may have a fraction; from 2^23 on every float is an integer.
+inline constexpr float kFractionalBelow = 8388608.0f;
+// `value`, |value| < kFractionalBelow, rounded half away from zero. Exact without a double or a
+// libm call (a hot path: every value written): the fraction value - trunc(value) is a float.
+inline std::int32_t roundedHalfAway(float value) {
+  const auto whole = static_cast<std::int32_t>(value);  // toward zero
+  const float fraction = value - static_cast<float>(whole);
+  return whole + (fraction >= 0.5f ? 1 : fraction <= -0.5f ? -1 : 0);
+}
+// fapFileValue without its check: NaN and the infinities come back as they are.
+inline float writtenValue(float value) {
+  return std::abs(value) < kFractionalBelow ? static_cast<float>(roundedHalfAway(value)) : value;
+}
 // Writes formatFap(clip) to `path` atomically (temporary name in the same directory, then rename).
 void writeFap(const Clip& clip, const std::string& path);
 

@@ -1,4 +1,6 @@
 // Writing the portable FAP dialect (docs/fap-format.md): what every reader in the wild accepts.
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -38,26 +40,22 @@ void appendShortest(std::string& out, double value) {
   out.append(buf, end);
 }
 
-// Rounded half away from zero, written as an integer ("-0" never appears).
-void appendRounded(std::string& out, float value, int frame, int fap) {
+// The most bytes one rounded value takes: FLT_MAX in fixed notation is 39 digits, and a sign.
+constexpr std::size_t kMaxValueBytes = 40;
+
+// Writes fapFileValue(value) as an integer at `at` ("-0" never appears) and returns the end.
+char* writeRounded(char* at, float value, int frame, int fap) {
   if (!std::isfinite(value)) {
     throw std::invalid_argument("formatFap: frame " + std::to_string(frame) + " FAP " +
                                 std::to_string(fap) + " is not finite");
   }
-  const double rounded = fapFileValue(value);
-  char buf[64];
-  // An integer prints the same digits as the fixed-point double, several times faster.
-  const auto [end, ec] =
-      std::abs(rounded) < 1e18
-          ? std::to_chars(buf, buf + sizeof buf, static_cast<std::int64_t>(rounded))
-          : std::to_chars(buf, buf + sizeof buf, rounded, std::chars_format::fixed, 0);
-  out.append(buf, end);
-}
-
-void appendInteger(std::string& out, int value) {
-  char buf[16];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  out.append(buf, end);
+  if (std::abs(value) < kFractionalBelow) {
+    return std::to_chars(at, at + kMaxValueBytes, roundedHalfAway(value)).ptr;
+  }
+  const double whole = value;  // an integer already
+  return std::abs(whole) < 1e18
+             ? std::to_chars(at, at + kMaxValueBytes, static_cast<std::int64_t>(whole)).ptr
+             : std::to_chars(at, at + kMaxValueBytes, whole, std::chars_format::fixed, 0).ptr;
 }
 
 void requireWritable(const Clip& clip) {
@@ -75,32 +73,72 @@ void requireWritable(const Clip& clip) {
   }
 }
 
-void appendFrame(std::string& out, const Clip& clip, int f) {
+// Which FAPs frame `f` has masked in, and how many values its value line holds.
+struct FrameMask {
+  std::array<bool, kFapCount> in{};  // [fap - 1]
+  int fields = 0;
+};
+
+FrameMask frameMask(const Clip& clip, int f) {
+  FrameMask mask;
   for (int fap = 1; fap <= kFapCount; ++fap) {
-    out += clip.masked(f, fap) ? '1' : '0';
-    out += fap < kFapCount ? ' ' : '\n';
+    mask.in[fap - 1] = clip.masked(f, fap);
+    mask.fields += mask.in[fap - 1] ? fapFieldCount(fap) : 0;
   }
-  appendInteger(out, f);
-  const VisemeFields viseme = clip.viseme(f);
-  const ExpressionFields expression = clip.expression(f);
+  return mask;
+}
+
+constexpr std::size_t kMaxFrameNumberBytes = 10;  // INT_MAX
+
+// The most bytes a frame's two lines take.
+std::size_t maxFrameBytes(const FrameMask& mask) {
+  return 2 * kFapCount + kMaxFrameNumberBytes +
+         static_cast<std::size_t>(mask.fields) * (1 + kMaxValueBytes) + 1;
+}
+
+// Writes frame `f`'s mask line and value line at `at`, which has maxFrameBytes(mask) of room,
+// and returns the end.
+char* writeFrame(char* at, const Clip& clip, int f, const FrameMask& mask) {
   for (int fap = 1; fap <= kFapCount; ++fap) {
-    if (!clip.masked(f, fap)) continue;
-    const float* fields = fap == 1   ? viseme.data()
+    *at++ = mask.in[fap - 1] ? '1' : '0';
+    *at++ = fap < kFapCount ? ' ' : '\n';
+  }
+  at = std::to_chars(at, at + kMaxFrameNumberBytes, f).ptr;
+  const VisemeFields viseme = mask.in[0] ? clip.viseme(f) : VisemeFields{};
+  const ExpressionFields expression = mask.in[1] ? clip.expression(f) : ExpressionFields{};
+  for (int fap = 1; fap <= kFapCount; ++fap) {
+    if (!mask.in[fap - 1]) continue;
+    const float* values = fap == 1   ? viseme.data()
                           : fap == 2 ? expression.data()
                                      : &clip.values[Clip::index(f, fap)];
     for (int field = 0; field < fapFieldCount(fap); ++field) {
-      out += ' ';
-      appendRounded(out, fields[field], f, fap);
+      *at++ = ' ';
+      at = writeRounded(at, values[field], f, fap);
     }
   }
-  out += '\n';
+  *at++ = '\n';
+  return at;
+}
+
+// Appends every frame's text. Frames are written through a pointer into room made ahead (grown
+// by doubling, so each byte is zeroed about once), not appended a byte or a number at a time.
+void appendFrames(std::string& out, const Clip& clip) {
+  std::size_t used = out.size();
+  out.resize(used + static_cast<std::size_t>(clip.frames) * (2 * kFapCount + 256));
+  for (int f = 0; f < clip.frames; ++f) {
+    const FrameMask mask = frameMask(clip, f);
+    const std::size_t need = maxFrameBytes(mask);
+    if (out.size() - used < need) out.resize(std::max(2 * out.size(), used + need));
+    used = static_cast<std::size_t>(writeFrame(out.data() + used, clip, f, mask) - out.data());
+  }
+  out.resize(used);
 }
 
 }  // namespace
 
 float fapFileValue(float value) {
   if (!std::isfinite(value)) throw std::invalid_argument("fapFileValue: value is not finite");
-  return static_cast<float>(std::round(static_cast<double>(value)) + 0.0);
+  return writtenValue(value);
 }
 
 std::string formatFap(const Clip& clip) {
@@ -110,8 +148,7 @@ std::string formatFap(const Clip& clip) {
   out += ' ' + oneToken(clip.name, "facemote") + ' ';
   appendShortest(out, clip.fps);
   out += ' ' + std::to_string(clip.frames) + '\n';
-  out.reserve(out.size() + static_cast<size_t>(clip.frames) * (2 * kFapCount + 256));
-  for (int f = 0; f < clip.frames; ++f) appendFrame(out, clip, f);
+  appendFrames(out, clip);
   return out;
 }
 

@@ -4,18 +4,10 @@
 #include <vector>
 
 #include "core_cpu/error.h"
+#include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
 
 namespace facemote {
-namespace {
-
-// The integer the writer writes (round half away from zero).
-double written(float v) {
-  return std::round(static_cast<double>(v));
-}
-
-}  // namespace
-
 MaskPolicy parseMaskPolicy(std::string_view text, std::string_view option) {
   if (text == "widen") return MaskPolicy::kWiden;
   if (text == "keep") return MaskPolicy::kKeep;
@@ -40,7 +32,8 @@ Clip widenMasks(const Clip& input, const Clip& computed) {
     bool differedBefore = false;
     float held = 0.0f;
     for (int f = 0; f < input.frames; ++f) {
-      const bool differs = written(computed.value(f, fap)) != written(input.value(f, fap));
+      const bool differs =
+          writtenValue(computed.value(f, fap)) != writtenValue(input.value(f, fap));
       const bool in = input.masked(f, fap) || differs || differedBefore;  // the return frame too
       differedBefore = differs;
       out.setMasked(f, fap, in);
