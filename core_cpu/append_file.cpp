@@ -37,17 +37,26 @@ AppendFile AppendFile::openExisting(const Directory& dir, const std::string& nam
 }
 
 AppendFile::~AppendFile() {
-  if (fd_.get() >= 0 && reserved_ > 0) {
+  if (fd_.get() >= 0 && allocatedEnd_ > size_) {
     ::ftruncate(fd_.get(), static_cast<off_t>(size_));  // frees the blocks past the end
   }
 }
 
 void AppendFile::reserve(std::size_t bytes) {
   if (!canReserve_ || bytes == 0) return;
-  const auto offset = static_cast<off_t>(size_ + reserved_);
+  const std::uint64_t offset = size_ + reserved_;
+  const std::uint64_t end = offset + bytes;
+  if (end <= allocatedEnd_) {  // in the block the last call allocated: no call (one a line before)
+    reserved_ += bytes;
+    return;
+  }
+  // To the end of its block: the file system allocates whole blocks anyway, so the same space is
+  // set aside as for `bytes` alone.
+  const std::uint64_t blockEnd = (end + kBlockBytes - 1) / kBlockBytes * kBlockBytes;
   int result;
   do {
-    result = ::fallocate(fd_.get(), FALLOC_FL_KEEP_SIZE, offset, static_cast<off_t>(bytes));
+    result = ::fallocate(fd_.get(), FALLOC_FL_KEEP_SIZE, static_cast<off_t>(offset),
+                         static_cast<off_t>(blockEnd - offset));
   } while (result != 0 && errno == EINTR);
   if (result != 0) {
     const int err = errno;
@@ -58,6 +67,7 @@ void AppendFile::reserve(std::size_t bytes) {
     throw IoError(path_, "cannot reserve space for " + std::to_string(bytes) + " bytes", err);
   }
   reserved_ += bytes;
+  allocatedEnd_ = blockEnd;
 }
 
 void AppendFile::append(std::string_view text) {
@@ -70,6 +80,7 @@ void AppendFile::append(std::string_view text) {
   // Whatever part of `text` reached the file goes; so does the reservation past the end.
   const bool cut = ::ftruncate(fd_.get(), static_cast<off_t>(size_)) == 0;
   reserved_ = 0;
+  allocatedEnd_ = 0;
   throw IoError(path_,
                 "cannot append " + std::to_string(text.size()) + " bytes" +
                     (cut ? "" : " (and cannot cut the file back to its last whole append)"),

@@ -27,7 +27,8 @@ class AppendFile {
   // Sets aside space for `bytes` more beyond what is written and reserved, so that appends of
   // that much later find it even when the disk has filled meanwhile (fallocate, keeping the
   // size; where the file system cannot, it does nothing and appends may fail for want of
-  // space). Throws IoError (ENOSPC when the disk is full); nothing changes then.
+  // space). Reserving within the block the last reservation ended in makes no system call.
+  // Throws IoError (ENOSPC when the disk is full); nothing changes then.
   void reserve(std::size_t bytes);
   // Writes `text` at the end, in one write. On a failure (a full disk, an I/O error, a short
   // write) the file is cut back to its size before, and IoError is thrown.
@@ -42,7 +43,9 @@ class AppendFile {
   UniqueFd fd_;
   std::string path_;
   std::uint64_t size_ = 0;
-  std::uint64_t reserved_ = 0;  // beyond size_
+  std::uint64_t reserved_ = 0;      // beyond size_
+  std::uint64_t allocatedEnd_ = 0;  // where the space fallocate set aside ends (0: none known)
+  static constexpr std::uint64_t kBlockBytes = 4096;  // the page, and the usual block
   bool canReserve_ = true;
 };
 

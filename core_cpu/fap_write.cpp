@@ -1,5 +1,4 @@
 // Writing the portable FAP dialect (docs/fap-format.md): what every reader in the wild accepts.
-#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -73,41 +72,32 @@ void requireWritable(const Clip& clip) {
   }
 }
 
-// Which FAPs frame `f` has masked in, and how many values its value line holds.
-struct FrameMask {
-  std::array<bool, kFapCount> in{};  // [fap - 1]
-  int fields = 0;
-};
-
-FrameMask frameMask(const Clip& clip, int f) {
-  FrameMask mask;
-  for (int fap = 1; fap <= kFapCount; ++fap) {
-    mask.in[fap - 1] = clip.masked(f, fap);
-    mask.fields += mask.in[fap - 1] ? fapFieldCount(fap) : 0;
-  }
-  return mask;
+// Which FAPs frame `f` has masked in ([fap - 1]).
+std::array<bool, kFapCount> frameMask(const Clip& clip, int f) {
+  std::array<bool, kFapCount> in{};
+  for (int fap = 1; fap <= kFapCount; ++fap) in[fap - 1] = clip.masked(f, fap);
+  return in;
 }
 
 constexpr std::size_t kMaxFrameNumberBytes = 10;  // INT_MAX
+// The most bytes a frame's two lines take: every FAP masked in, every value at its longest.
+constexpr std::size_t kMaxFrameBytes =
+    2 * kFapCount + kMaxFrameNumberBytes +
+    (kFapCount - 2 + kVisemeFields + kExpressionFields) * (1 + kMaxValueBytes) + 1;
 
-// The most bytes a frame's two lines take.
-std::size_t maxFrameBytes(const FrameMask& mask) {
-  return 2 * kFapCount + kMaxFrameNumberBytes +
-         static_cast<std::size_t>(mask.fields) * (1 + kMaxValueBytes) + 1;
-}
-
-// Writes frame `f`'s mask line and value line at `at`, which has maxFrameBytes(mask) of room,
-// and returns the end.
-char* writeFrame(char* at, const Clip& clip, int f, const FrameMask& mask) {
+// Writes frame `f`'s mask line and value line at `at`, which has kMaxFrameBytes of room, and
+// returns the end.
+char* writeFrame(char* at, const Clip& clip, int f) {
+  const std::array<bool, kFapCount> in = frameMask(clip, f);
   for (int fap = 1; fap <= kFapCount; ++fap) {
-    *at++ = mask.in[fap - 1] ? '1' : '0';
+    *at++ = in[fap - 1] ? '1' : '0';
     *at++ = fap < kFapCount ? ' ' : '\n';
   }
   at = std::to_chars(at, at + kMaxFrameNumberBytes, f).ptr;
-  const VisemeFields viseme = mask.in[0] ? clip.viseme(f) : VisemeFields{};
-  const ExpressionFields expression = mask.in[1] ? clip.expression(f) : ExpressionFields{};
+  const VisemeFields viseme = in[0] ? clip.viseme(f) : VisemeFields{};
+  const ExpressionFields expression = in[1] ? clip.expression(f) : ExpressionFields{};
   for (int fap = 1; fap <= kFapCount; ++fap) {
-    if (!mask.in[fap - 1]) continue;
+    if (!in[fap - 1]) continue;
     const float* values = fap == 1   ? viseme.data()
                           : fap == 2 ? expression.data()
                                      : &clip.values[Clip::index(f, fap)];
@@ -120,18 +110,15 @@ char* writeFrame(char* at, const Clip& clip, int f, const FrameMask& mask) {
   return at;
 }
 
-// Appends every frame's text. Frames are written through a pointer into room made ahead (grown
-// by doubling, so each byte is zeroed about once), not appended a byte or a number at a time.
+// Appends every frame's text: each frame is written through a pointer into a buffer on the
+// stack and appended whole, not a byte or a number at a time.
 void appendFrames(std::string& out, const Clip& clip) {
-  std::size_t used = out.size();
-  out.resize(used + static_cast<std::size_t>(clip.frames) * (2 * kFapCount + 256));
+  out.reserve(out.size() + static_cast<std::size_t>(clip.frames) * (2 * kFapCount + 256));
+  std::array<char, kMaxFrameBytes> frame;
   for (int f = 0; f < clip.frames; ++f) {
-    const FrameMask mask = frameMask(clip, f);
-    const std::size_t need = maxFrameBytes(mask);
-    if (out.size() - used < need) out.resize(std::max(2 * out.size(), used + need));
-    used = static_cast<std::size_t>(writeFrame(out.data() + used, clip, f, mask) - out.data());
+    const char* end = writeFrame(frame.data(), clip, f);
+    out.append(frame.data(), static_cast<std::size_t>(end - frame.data()));
   }
-  out.resize(used);
 }
 
 }  // namespace
