@@ -2,7 +2,6 @@
 // The layout of a NumPy dataset (docs/datasets.md, "NumPy datasets"): which FAPs vary between a
 // clip and its outputs (the affected ones; the rest, the masks and FAP 1/2's fields are the
 // input's, stored once per clip), and where each job's and clip's rows start.
-#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -23,19 +22,6 @@ std::vector<std::uint64_t> rowOffsets(std::span<const int> frames);
 // The values of `out`'s affected FAPs, frame-major (frames x affectedFaps().size()), each as its
 // FAP file holds it (fapFileValue): the row block of one job in outputs.npy.
 std::vector<float> affectedValues(const Clip& out);
-
-// The value a FAP file holds for a finite `value` (fapFileValue: rounded half away from zero, -0
-// as 0), without its conversions to double: exact for every finite float, and cheap enough to run
-// on every value of a dataset.
-inline float writtenValue(float value) {
-  // |value| >= 2^23 is an integer already; branch-free, so that a loop of it vectorizes.
-  const float truncated =
-      std::fabs(value) < 8388608.0f ? static_cast<float>(static_cast<std::int32_t>(value)) : value;
-  // value - truncated is exact (the fraction's bits); the step is 0 or 1 as a number, not a
-  // branch, which would mispredict on half the values.
-  const float step = static_cast<float>(std::fabs(value - truncated) >= 0.5f);
-  return truncated + std::copysign(step, value) + 0.0f;
-}
 
 // `out`'s affected values as computed, frame-major (frames x affectedFaps().size()), into `into`
 // (resized): what OutputRows turns into a job's rows.

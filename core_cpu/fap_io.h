@@ -47,9 +47,17 @@ inline std::int32_t roundedHalfAway(float value) {
   const float fraction = value - static_cast<float>(whole);
   return whole + (fraction >= 0.5f ? 1 : fraction <= -0.5f ? -1 : 0);
 }
-// fapFileValue without its check: NaN and the infinities come back as they are.
+// fapFileValue without its check (NaN and the infinities come back as they are), and without its
+// conversions to double: exact for every finite float, cheap enough for every value of a dataset.
 inline float writtenValue(float value) {
-  return std::abs(value) < kFractionalBelow ? static_cast<float>(roundedHalfAway(value)) : value;
+  // |value| >= 2^23 is an integer already; branch-free, so that a loop of it vectorizes.
+  const float truncated = std::fabs(value) < kFractionalBelow
+                              ? static_cast<float>(static_cast<std::int32_t>(value))
+                              : value;
+  // value - truncated is exact (the fraction's bits); the step is 0 or 1 as a number, not a
+  // branch, which would mispredict on half the values.
+  const float step = static_cast<float>(std::fabs(value - truncated) >= 0.5f);
+  return truncated + std::copysign(step, value) + 0.0f;  // + 0.0f: -0 as 0
 }
 // Writes formatFap(clip) to `path` atomically (temporary name in the same directory, then rename).
 void writeFap(const Clip& clip, const std::string& path);
