@@ -213,7 +213,7 @@ std::string npyDatasetJson(const JobPlan& plan, const nlohmann::ordered_json& de
 }
 
 NpyStaging::NpyStaging(const Directory& staging, const JobPlan& plan)
-    : plan_(plan), jobRows_(jobRowOffsets(plan)) {
+    : jobRows_(jobRowOffsets(plan)) {
   for (ArraySpec& spec : arraySpecs(plan, jobRows_)) {
     arrays_.push_back(SharedNpyFile::openOrCreate(staging, spec.name, spec.dtype,
                                                   std::move(spec.shape), spec.fill));

@@ -33,7 +33,7 @@ void checkNpyOutputs(const std::string& dir, std::span<const std::string> inputs
 std::string npyDatasetJson(const JobPlan& plan, const nlohmann::ordered_json& description);
 
 // Every array of the dataset in the staging directory, opened, or created (and filled with what
-// the plan knows: inputs, masks, parameters, offsets) when absent. `plan` must outlive it.
+// the plan knows: inputs, masks, parameters, offsets) when absent.
 class NpyStaging {
  public:
   // Throws InputError (another layout there, a link), IoError (a full disk, an I/O failure).
@@ -47,7 +47,6 @@ class NpyStaging {
   void sync() const { arrays_.front().sync(); }
 
  private:
-  const JobPlan& plan_;
   std::vector<std::uint64_t> jobRows_;  // job j's rows in outputs.npy: [jobRows_[j], [j + 1])
   std::vector<SharedNpyFile> arrays_;   // outputs.npy first
 };

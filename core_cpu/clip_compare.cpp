@@ -24,7 +24,8 @@ void addDifferingFrame(FapDifference& d, int frame, int previous, std::size_t& s
 }
 
 FapDifference compareFap(const Clip& a, const Clip& b, int fap, int frames) {
-  FapDifference d{.fap = fap};
+  FapDifference d;
+  d.fap = fap;
   double sum = 0;
   int previous = -2;
   std::size_t spanCount = 0;

@@ -16,7 +16,7 @@ namespace facemote {
 namespace {
 
 // What a holding player (MPEG-4) shows of `fap`, as written integers.
-std::vector<double> holdingReading(const Clip& clip, int fap) {
+std::vector<double> writtenHoldingReading(const Clip& clip, int fap) {
   std::vector<double> shown(clip.frames);
   double held = 0;
   for (int f = 0; f < clip.frames; ++f) {
@@ -62,13 +62,16 @@ TEST(MaskWidening, BothPlayersShowTheWholeModifiedMovement) {
       const Clip out = runOne(widened, input, effort);
       const Clip computed = modifyClip(maskEveryAffectedFrame(input), effort, test::defaultModel());
       for (int fap : affectedFaps()) {
-        if (holdingReading(input, fap) != zeroReading(input, fap)) continue;  // input ambiguous
-        const std::vector<double> held = holdingReading(out, fap);
+        if (writtenHoldingReading(input, fap) != zeroReading(input, fap))
+          continue;  // input ambiguous
+        const std::vector<double> held = writtenHoldingReading(out, fap);
         ASSERT_EQ(held, zeroReading(out, fap)) << input.name << ", " << fapInfo(fap).name;
         for (int f = 0; f < input.frames; ++f) {
           ASSERT_EQ(held[f], std::round(computed.value(f, fap)))
               << input.name << ", " << fapInfo(fap).name << ", frame " << f;
-          if (input.masked(f, fap)) ASSERT_TRUE(out.masked(f, fap));
+          if (input.masked(f, fap)) {
+            ASSERT_TRUE(out.masked(f, fap));
+          }
         }
       }
     }
@@ -79,12 +82,12 @@ TEST(MaskWidening, KeepingTheMasksLeavesTheBlinkHeldOpenInAHoldingPlayer) {
   const Clip& beg = test::realClipData()[1];
   CpuBackend keep;
   const Clip out = runOne(keep, beg, presetByName("indirect-sustained"));
-  const std::vector<double> held = holdingReading(out, test::kCloseTLEyelid);
+  const std::vector<double> held = writtenHoldingReading(out, test::kCloseTLEyelid);
   EXPECT_NE(held, zeroReading(out, test::kCloseTLEyelid));
   EXPECT_GT(held.back(), 100);  // the smoothed blink's last written value, kept to the end
   WidenedMasksBackend widened(std::make_unique<CpuBackend>());
   const Clip fixed = runOne(widened, beg, presetByName("indirect-sustained"));
-  EXPECT_EQ(holdingReading(fixed, test::kCloseTLEyelid).back(), 0);
+  EXPECT_EQ(writtenHoldingReading(fixed, test::kCloseTLEyelid).back(), 0);
   int masked = 0;
   for (int f = 0; f < beg.frames; ++f) masked += fixed.masked(f, test::kCloseTLEyelid);
   EXPECT_LT(masked, beg.frames) << "the mask should return to the input's once the blink ends";

@@ -14,8 +14,9 @@ namespace {
 
 using test::channel;
 using test::effortWith;
-
-constexpr int kSpace = 0, kWeight = 1, kTime = 2;  // and flow = 3
+using test::kSpace;
+using test::kTime;
+using test::kWeight;
 
 struct ChannelScale {
   double peak;      // P = max |x|

@@ -12,12 +12,15 @@ namespace {
 using test::channel;
 using test::effortWith;
 using test::kCloseTLEyelid;
+using test::kFlow;
 using test::kOpenJaw;
 using test::kRaiseLIEyebrow;
+using test::kSpace;
 using test::kSqueezeLEyebrow;
+using test::kTime;
+using test::kWeight;
 
 constexpr std::array<float, 5> kStrengths{0.0f, 0.25f, 0.5f, 0.75f, 1.0f};
-constexpr int kTime = 2, kSpace = 0, kWeight = 1, kFlow = 3;
 
 // Channel `fap` of `clip` modified by parameter p at value v.
 std::vector<double> modified(const Clip& clip, int fap, int p, float v) {

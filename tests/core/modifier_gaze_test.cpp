@@ -88,8 +88,9 @@ TEST(SpaceGaze, EyePairsMoveTogether) {
     }
     const Clip out = modifyClip(real, {-1, 0, 0, 0}, test::defaultModel());
     for (int f = 0; f < real.frames; ++f) {
-      if (real.value(f, kYawL) == real.value(f, kYawR))
+      if (real.value(f, kYawL) == real.value(f, kYawR)) {
         ASSERT_EQ(out.value(f, kYawL), out.value(f, kYawR)) << real.name << ", frame " << f;
+      }
     }
   }
 }

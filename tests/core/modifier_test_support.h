@@ -22,6 +22,9 @@ inline constexpr int kCloseTLEyelid = 19;
 inline constexpr int kRaiseLIEyebrow = 31;
 inline constexpr int kSqueezeLEyebrow = 37;
 
+// The Effort parameters by index, as effortWith takes them.
+inline constexpr int kSpace = 0, kWeight = 1, kTime = 2, kFlow = 3;
+
 inline Model defaultModel() {
   return Model{defaultTables(), std::nullopt};
 }

@@ -38,7 +38,9 @@ TEST(Resample, OtherRatesKeepTheSpanAndTheValuesWhereFramesCoincide) {
         if (position != std::floor(position)) continue;
         for (int fap = 3; fap <= kFapCount; ++fap) {
           ASSERT_EQ(out.value(j, fap), clip.value(static_cast<int>(position), fap));
-          if (clip.masked(static_cast<int>(position), fap)) ASSERT_TRUE(out.masked(j, fap));
+          if (clip.masked(static_cast<int>(position), fap)) {
+            ASSERT_TRUE(out.masked(j, fap));
+          }
         }
       }
     }
@@ -69,7 +71,9 @@ TEST(Resample, AHoldingPlayerShowsTheInterpolatedInputAndMasksStayNearTheInputs)
               << clip.name << ", FAP " << fap << ", frame " << j << " at " << fps << " fps";
           if (clip.masked(f0, fap) || clip.masked(f1, fap)) continue;
           // Masked in away from the input's masked-in frames only to land on the input's value.
-          if (out.masked(j, fap)) ASSERT_EQ(out.value(j, fap), in[f0]) << clip.name;
+          if (out.masked(j, fap)) {
+            ASSERT_EQ(out.value(j, fap), in[f0]) << clip.name;
+          }
         }
       }
     }

@@ -28,7 +28,9 @@ TEST(Tables, DefaultsHoldTheDocumentedValues) {
   // The one offset: Direct narrows the eyes at rest (docs/tables.md, "Space and gaze").
   EXPECT_EQ(t.b[5], (ElementRow{0, 128, 0, 0, 0, 0, 0, 0}));  // eyelid
   for (int i = 0; i < kPrimaryCount; ++i) {
-    if (i != 5) EXPECT_EQ(t.b[i], ElementRow{}) << i;
+    if (i != 5) {
+      EXPECT_EQ(t.b[i], ElementRow{}) << i;
+    }
     EXPECT_EQ(t.a[i][kQuick], 1.0) << i;  // Quick's lowering is eq. 3 itself
   }
   EXPECT_EQ(t.weights[40], (PrimaryWeights{0.4, 0, 0, 0, 0.4, 0, 0.2, 0}));  // lift_l_cheek

@@ -14,6 +14,7 @@
 namespace facemote::preview {
 namespace {
 
+using support::face;
 using support::Image;
 using support::only;
 
@@ -24,10 +25,6 @@ const uint32_t kIris = support::pixelOf(palette::kIris);
 const uint32_t kSkin = support::pixelOf(palette::kSkin);
 const uint32_t kHair = support::pixelOf(palette::kHair);
 const uint32_t kBackground = support::pixelOf(palette::kBackground);
-
-const FaceModel& face() {
-  return defaultFaceModel();
-}
 
 uint32_t pixelAt(const Image& image, const glm::dvec2& p) {
   return image.at(static_cast<int>(p.x), static_cast<int>(p.y));

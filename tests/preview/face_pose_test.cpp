@@ -16,11 +16,8 @@
 namespace facemote::preview {
 namespace {
 
+using support::face;
 using support::only;
-
-const FaceModel& face() {
-  return defaultFaceModel();
-}
 
 // Points the jaw carries (2.1 itself with weight 1), or weight 0.
 double jawWeight(int point) {

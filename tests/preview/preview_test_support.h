@@ -13,6 +13,11 @@
 
 namespace facemote::preview::support {
 
+// The default face the tests draw and pose.
+inline const FaceModel& face() {
+  return defaultFaceModel();
+}
+
 struct Image {
   int width = 0, height = 0;
   std::vector<uint32_t> pixels;  // 0x00RRGGBB, row-major

@@ -67,15 +67,15 @@ void runInto(VulkanBackend& backend, const std::vector<Clip>& clips, const std::
   });
 }
 
-Outputs runAll(VulkanBackend& backend, const std::vector<Clip>& clips,
-               const std::vector<Job>& jobs) {
+Outputs runEveryJob(VulkanBackend& backend, const std::vector<Clip>& clips,
+                    const std::vector<Job>& jobs) {
   Outputs out;
   runInto(backend, clips, jobs, out);
   EXPECT_EQ(out.size(), jobs.size());
   return out;
 }
 
-bool sameBits(const Clip& a, const Clip& b) {
+bool sameClipBits(const Clip& a, const Clip& b) {
   return a.frames == b.frames && a.values.size() == b.values.size() &&
          std::memcmp(a.values.data(), b.values.data(), a.values.size() * sizeof(float)) == 0;
 }
@@ -83,7 +83,7 @@ bool sameBits(const Clip& a, const Clip& b) {
 // Every delivered output is the uninjected run's, bit for bit.
 void expectSameOutputs(const Outputs& got, const Outputs& expected) {
   for (const auto& [job, clip] : got) {
-    EXPECT_TRUE(sameBits(clip, expected.at(job))) << "job " << job << " differs";
+    EXPECT_TRUE(sameClipBits(clip, expected.at(job))) << "job " << job << " differs";
   }
 }
 
@@ -136,13 +136,13 @@ TEST_F(VulkanFaultTest, AFailedAllocationIsRetriedWithSmallerChunksAndGivesTheSa
   VulkanOptions options;
   options.profile = true;  // counts the chunks
   VulkanBackend reference(context(), options);
-  const Outputs expected = runAll(reference, clips, jobs);
+  const Outputs expected = runEveryJob(reference, clips, jobs);
   // 64 KiB: the whole batch's input alone is 51 x 900 floats (179 KiB), so the first plan fails;
   // the model (a few KiB) and the smaller chunks' buffers fit.
   const FaultyDevice device(FaultInjection{.failAllocationsFromBytes = 64 << 10});
   ASSERT_TRUE(device.made());
   VulkanBackend retried(device.context(), options);
-  const Outputs got = runAll(retried, clips, jobs);
+  const Outputs got = runEveryJob(retried, clips, jobs);
   EXPECT_GT(retried.profile().chunks, reference.profile().chunks) << "no smaller chunks were used";
   expectSameOutputs(got, expected);
 }
@@ -213,7 +213,7 @@ TEST_P(VulkanFaultInFlightTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsComplete
   ASSERT_FALSE(plan.chunks[0].parts.back().lastOfJob) << "no job is split across chunks";
   // Submissions a run makes besides its chunks' (a staged model upload a set, on discrete GPUs).
   const std::uint32_t before = context().faults().submissions();
-  const Outputs expected = runAll(reference, clips, jobs);
+  const Outputs expected = runEveryJob(reference, clips, jobs);
   const auto setup =
       static_cast<std::uint32_t>(context().faults().submissions() - before - plan.chunks.size());
   for (std::uint32_t lost = 1; lost <= plan.chunks.size(); ++lost) {
