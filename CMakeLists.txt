@@ -18,6 +18,7 @@ option(FACEMOTE_BUILD_PLOTS "Build the channel plots and the face preview (cairo
 option(FACEMOTE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FACEMOTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FACEMOTE_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
+option(FACEMOTE_UNITY_BUILD "Compile the command's and the tests' sources in batches (docs/testing.md)" ON)
 if(FACEMOTE_BUILD_CLI AND NOT FACEMOTE_BUILD_PLOTS)
   message(FATAL_ERROR "FACEMOTE_BUILD_CLI needs FACEMOTE_BUILD_PLOTS (facemote plot, preview)")
 endif()
@@ -45,6 +46,15 @@ if(FACEMOTE_FUZZ)
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()
+
+# facemote_unity_build(TARGET): compiles TARGET's sources eight to a translation unit. The command's
+# and the tests' sources each include CLI11, nlohmann/json or GoogleTest, whose inline code every
+# unit compiles again; batched, a cold build of them takes a quarter of the CPU time
+# (docs/testing.md). Their files must not define the same internal names (rename one).
+function(facemote_unity_build target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${FACEMOTE_UNITY_BUILD}
+                                             UNITY_BUILD_BATCH_SIZE 8)
+endfunction()
 
 # Shared test data lives beside the checkout (../shared); tests read it there, never a copy.
 set(FACEMOTE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data/fap" CACHE PATH "Shared FAP test data")
