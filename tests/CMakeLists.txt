@@ -33,6 +33,7 @@ endif()
 add_executable(facemote_core_tests ${core_tests} "${PROJECT_SOURCE_DIR}/cli/progress.cpp"
                "${PROJECT_SOURCE_DIR}/cli/job_runner.cpp" "${PROJECT_SOURCE_DIR}/cli/npy_sink.cpp"
                "${PROJECT_SOURCE_DIR}/cli/auto_choice.cpp")
+facemote_unity_build(facemote_core_tests)
 target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
                       facemote_default_tables GTest::gtest_main facemote_warnings
                       $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote::plot>)
@@ -55,6 +56,7 @@ facemote_label_tests(facemote_core_tests core nodevice)
 # The host layers' logic that needs no device (planning, routes, group counts).
 file(GLOB host_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/host/*_test.cpp")
 add_executable(facemote_host_tests ${host_tests})
+facemote_unity_build(facemote_host_tests)
 target_link_libraries(facemote_host_tests PRIVATE facemote::vulkan GTest::gtest_main
                                                   facemote_warnings)
 gtest_discover_tests(facemote_host_tests DISCOVERY_TIMEOUT 60)
@@ -64,6 +66,7 @@ facemote_label_tests(facemote_host_tests vulkan nodevice)
 if(FACEMOTE_BUILD_PLOTS)
   file(GLOB preview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/preview/*_test.cpp")
   add_executable(facemote_preview_tests ${preview_tests})
+  facemote_unity_build(facemote_preview_tests)
   target_link_libraries(facemote_preview_tests PRIVATE facemote::preview facemote_test_data
                         facemote_default_face GTest::gtest_main facemote_warnings)
   if(lsan_env)
@@ -77,6 +80,7 @@ endif()
 
 file(GLOB vulkan_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*_test.cpp")
 add_executable(facemote_vulkan_tests ${vulkan_tests})
+facemote_unity_build(facemote_vulkan_tests)
 target_link_libraries(facemote_vulkan_tests PRIVATE facemote::vulkan facemote_test_data
                                                     GTest::gtest_main facemote_warnings)
 gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
@@ -104,7 +108,18 @@ if(FACEMOTE_BUILD_CLI)
   set_tests_properties(cli.slurm PROPERTIES TIMEOUT 240 LABELS "cli;root;slurm")
   if(FACEMOTE_SANITIZE)  # the commands that draw with cairo
     set_tests_properties(cli.plot cli.preview cli.usability PROPERTIES ENVIRONMENT "${lsan_env}")
+    # Lighter under ASan, every code path still run (the release pass runs them whole): 12 kills
+    # per format instead of 24; a 10 x 10 grid of thread counts (600 jobs, 3 batches) instead of
+    # 20 x 20 (2,400, 9). They were 63 s and 36 s of the ASan suite's 427 s (docs/testing.md).
+    set_tests_properties(cli.resume PROPERTIES ENVIRONMENT "RESUME_KILLS=12")
+    set_tests_properties(cli.threads PROPERTIES ENVIRONMENT "THREADS_STEPS=10")
   endif()
+  # The longest tests first (seconds under ASan): a fresh clone has no ctest timing data to order
+  # them by, and one started last keeps a core busy after the others have finished.
+  set_tests_properties(cli.resume PROPERTIES COST 60)
+  set_tests_properties(cli.threads cli.full_disk PROPERTIES COST 30)
+  set_tests_properties(cli.slurm cli.shards cli.preview cli.dataset cli.bounds cli.sweep
+                       PROPERTIES COST 12)
 endif()
 
 add_subdirectory(package)

@@ -6,6 +6,8 @@
 # naming what differs; a resume of a complete run does nothing; without --resume a started
 # directory is refused.
 # Usage: resume.sh FACEMOTE_BINARY SHARED_DATA_DIR
+# RESUME_KILLS (default 24) kills per format: the ASan pass sets 12 (tests/CMakeLists.txt), still
+# a kill while starting and, but for a chance of about 1 in 90, while resumes check and while they run.
 set -euo pipefail
 bin=$1
 data=$2
@@ -18,6 +20,7 @@ sweep=("$bin" sweep "$data/xface" --space -1:1:7 --time -1:1:6 --flow -1:1:5 --b
 total_jobs=1260
 # The runs write to the same path ($out): provenance.json records the command line, -o DIR too.
 out="$tmp/run/out"
+kills_per_format=${RESUME_KILLS:-24}
 seed=${RESUME_SEED:-$RANDOM}
 RANDOM=$seed
 echo "resume.sh: kill delays seeded with $seed (RESUME_SEED=$seed to repeat)"
@@ -72,7 +75,7 @@ kill_cycles() {
 
 # The NumPy dataset of the same jobs: killed and resumed in its staging directory, it lands
 # whole and bitwise the uninterrupted dataset, its staging gone.
-kill_cycles 24 dataset.json "${sweep[@]}" --format npy
+kill_cycles "$kills_per_format" dataset.json "${sweep[@]}" --format npy
 [ -e "$out/.dataset-staging" ] && fail "the finished dataset kept its staging directory"
 [ "$(ls -A "$out" | wc -l)" -eq 12 ] || fail "the dataset holds $(ls -A "$out")"
 # Resumed when complete: nothing changes; with other jobs, or without --resume, refused.
@@ -95,7 +98,7 @@ expect_exit 2 'options.masks: "widen" there, "keep" now' \
 expect_exit 2 "add --resume" "${sweep[@]}" --format npy -o "$tmp/staged" --shard 0/2
 expect_exit 2 "holds a NumPy dataset (.dataset-staging)" "${sweep[@]}" -o "$tmp/staged" --resume
 snapshot "$tmp/staged" | cmp -s - "$tmp/before" || fail "a refused shard changed the staging"
-kill_cycles 24 complete.json "${sweep[@]}"
+kill_cycles "$kills_per_format" complete.json "${sweep[@]}"
 
 # A complete run resumed: nothing runs, nothing changes.
 snapshot "$out" >"$tmp/before"

@@ -5,6 +5,8 @@
 # one-thread run's error, exit code and finished count, leaving no temporaries; a bad count is
 # refused (exit 2).
 # Usage: threads.sh FACEMOTE_BINARY SHARED_DATA_DIR
+# THREADS_STEPS (default 20) values of Space and of Time in the thread-count grid: the ASan pass
+# sets 10 (tests/CMakeLists.txt), 600 jobs in 3 batches, so still several batches in flight.
 set -euo pipefail
 bin=$(realpath "$1")
 data=$2
@@ -27,10 +29,11 @@ check_consistent() {
 }
 
 # 6 clips x 400 sets = 2,400 jobs (9 batches): one thread, eight, and the default (every core).
-grid=("$data/xface" --space -1:1:20 --time -1:1:20 --backend cpu)
+steps=${THREADS_STEPS:-20}
+grid=("$data/xface" --space "-1:1:$steps" --time "-1:1:$steps" --backend cpu)
 for threads in 1 8 0; do
   "$bin" sweep "${grid[@]}" -o "t$threads" --threads "$threads" 2>err || fail "--threads $threads: $(cat err)"
-  check_consistent "t$threads" 2400
+  check_consistent "t$threads" $((6 * steps * steps))
 done
 for threads in 8 0; do
   diff -r -x provenance.json "t1" "t$threads" >/dev/null || fail "--threads $threads: outputs differ from one thread's"
