@@ -7,9 +7,24 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-# stage NAME: prints how long the previous stage took, so CI logs show where the time goes.
+# stage NAME: prints how long the previous stage took, wall and CPU (user + sys of the commands
+# it ran, which a loaded machine moves far less), so CI logs show where the time goes.
+cpu_file=$(mktemp)
+trap 'rm -f "$cpu_file"' EXIT
+# cpu_now: sets cpu to the children's user + sys so far, in ms (`times` run in this shell: in a
+# command substitution it would report the forked subshell's).
+cpu_now() {
+  times >"$cpu_file"
+  cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, t, /[ms]/); n += t[1] * 60000 + t[2] * 1000 } }
+             END { printf "%d", n }' "$cpu_file")
+}
 stage_start=$SECONDS
-stage() { echo "== (${1:-end}; the stage before took $((SECONDS - stage_start)) s)"; stage_start=$SECONDS; }
+cpu_now; stage_cpu=$cpu
+stage() {
+  cpu_now
+  echo "== (${1:-end}; the stage before took $((SECONDS - stage_start)) s, $(((cpu - stage_cpu) / 1000)) s CPU)"
+  stage_start=$SECONDS; stage_cpu=$cpu
+}
 presets=(default asan)
 [ "${1:-}" = "--fast" ] && presets=(default)
 for preset in "${presets[@]}"; do
