@@ -49,8 +49,8 @@ endif()
 
 # facemote_unity_build(TARGET): compiles TARGET's sources eight to a translation unit. The command's
 # and the tests' sources each include CLI11, nlohmann/json or GoogleTest, whose inline code every
-# unit compiles again; batched, a cold build of them takes a quarter of the CPU time
-# (docs/testing.md). Their files must not define the same internal names (rename one).
+# unit compiles again; batched, seven of the command's sources took 27 s of CPU against 15-27 s
+# each alone (docs/testing.md). Their files must not define the same internal names (rename one).
 function(facemote_unity_build target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ${FACEMOTE_UNITY_BUILD}
                                              UNITY_BUILD_BATCH_SIZE 8)

@@ -25,11 +25,9 @@ std::vector<std::uint64_t> rowOffsets(std::span<const int> frames) {
 }
 
 std::vector<float> affectedValues(const Clip& out) {
-  const std::vector<int>& faps = affectedFaps();
   std::vector<float> values;
-  values.reserve(static_cast<std::size_t>(out.frames) * faps.size());
-  for (int f = 0; f < out.frames; ++f)
-    for (int fap : faps) values.push_back(fapFileValue(out.value(f, fap)));
+  gatherAffected(out, values);
+  for (float& v : values) v = fapFileValue(v);
   return values;
 }
 

@@ -26,9 +26,23 @@ std::uint32_t sustainSpreadSteps(const gpu::JobDesc& d) {
   return passes + passes % 2;
 }
 
+namespace {
+
+// Whether the part needs step A's envelope: for Quick, or for its Free movement.
+bool needsEnvelope(const gpu::JobDesc& d) {
+  return d.time > 0 || d.flow < 0;
+}
+
+// Whether `route` sends the part through fused.comp.
+bool fusedRoute(std::uint32_t route) {
+  return (route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0;
+}
+
+}  // namespace
+
 void routeJob(gpu::JobDesc& d) {
   // fused.comp's envelope reaches r0 + 1 frames either side.
-  const bool envelope = d.time > 0 || d.flow < 0;
+  const bool envelope = needsEnvelope(d);
   const double reach = std::floor(d.radius) + 1;
   std::uint32_t route = 0;
   if (!envelope || reach <= gpu::kFusedReach) {
@@ -39,7 +53,7 @@ void routeJob(gpu::JobDesc& d) {
     route = gpu::kRouteModulate | (envelope ? gpu::kRouteAnalyze : 0u) |
             (d.flow < 0 ? gpu::kRouteFree : 0u) | (d.time > 0 ? gpu::kRouteQuick : 0u);
   }
-  const bool fused = (route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0;
+  const bool fused = fusedRoute(route);
   if (fused && envelope) route |= static_cast<std::uint32_t>(reach - 1) << gpu::kRouteRadiusShift;
   d.sustainGroups = sustainGroupCount(d.repeats);
   const bool odd = d.sustainGroups % 2 == 1;
@@ -55,7 +69,7 @@ void routeJob(gpu::JobDesc& d) {
 }
 
 bool fusedEnvelope(const gpu::JobDesc& d) {
-  return (d.route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0 && (d.time > 0 || d.flow < 0);
+  return fusedRoute(d.route) && needsEnvelope(d);
 }
 
 namespace {
@@ -90,7 +104,7 @@ ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp) {
       const std::uint32_t r0 = d.route >> gpu::kRouteRadiusShift;
       work.fusedRadii |= std::uint32_t{1} << r0;
       include(work.fusedParts.at(r0), p);
-    } else if ((d.route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0) {
+    } else if (fusedRoute(d.route)) {
       include(work.fusedPlain, p);
     }
     work.frames = std::max(work.frames, d.frames);
