@@ -7,13 +7,10 @@
 #include "core_cpu/effort.h"
 #include "core_cpu/error.h"
 #include "core_cpu/sweep_plan.h"
+#include "core_cpu/text_format.h"
 
 namespace facemote {
 namespace {
-
-std::string quoted(std::string_view s) {
-  return "'" + std::string(s) + "'";
-}
 
 std::string shortest(float value) {
   char buffer[32];
@@ -34,7 +31,7 @@ std::uint64_t parseInteger(std::string_view text, std::string_view option, std::
   if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value < lo ||
       value > hi) {
     throw InputError(std::string(option) + ": expected an integer from " + std::to_string(lo) +
-                     " to " + std::to_string(hi) + ", got " + quoted(text));
+                     " to " + std::to_string(hi) + ", got " + singleQuoted(text));
   }
   return value;
 }
@@ -57,7 +54,8 @@ DesignKind parseDesignKind(std::string_view text, std::string_view option) {
   for (DesignKind kind : {DesignKind::kSobol, DesignKind::kLatinHypercube, DesignKind::kUniform}) {
     if (text == designName(kind)) return kind;
   }
-  throw InputError(std::string(option) + ": expected sobol, lhs or uniform, got " + quoted(text));
+  throw InputError(std::string(option) + ": expected sobol, lhs or uniform, got " +
+                   singleQuoted(text));
 }
 
 ParameterRange parseParameterRange(std::string_view text, std::string_view option) {
@@ -68,12 +66,12 @@ ParameterRange parseParameterRange(std::string_view text, std::string_view optio
   }
   if (text.find(':', colon + 1) != std::string_view::npos) {
     throw InputError(std::string(option) + ": expected LO:HI or a single value, got " +
-                     quoted(text));
+                     singleQuoted(text));
   }
   const ParameterRange range{parseRangeEnd(text.substr(0, colon), option),
                              parseRangeEnd(text.substr(colon + 1), option)};
   if (range.lo > range.hi) {
-    throw InputError(std::string(option) + ": " + quoted(text) + " has LO greater than HI");
+    throw InputError(std::string(option) + ": " + singleQuoted(text) + " has LO greater than HI");
   }
   return range;
 }
@@ -81,10 +79,10 @@ ParameterRange parseParameterRange(std::string_view text, std::string_view optio
 void validateRange(const ParameterRange& range, std::string_view option) {
   const std::string text = shortest(range.lo) + ":" + shortest(range.hi);
   if (!(range.lo >= -1 && range.hi <= 1)) {  // also refuses NaN
-    throw InputError(std::string(option) + ": " + quoted(text) + " is outside [-1, 1]");
+    throw InputError(std::string(option) + ": " + singleQuoted(text) + " is outside [-1, 1]");
   }
   if (range.lo > range.hi) {
-    throw InputError(std::string(option) + ": " + quoted(text) + " has LO greater than HI");
+    throw InputError(std::string(option) + ": " + singleQuoted(text) + " has LO greater than HI");
   }
 }
 

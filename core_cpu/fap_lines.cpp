@@ -8,8 +8,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <system_error>
 
+#include "core_cpu/errno_text.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 
@@ -18,10 +18,6 @@ namespace {
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::size_t kReadBlockBytes = 64 * 1024;
-
-std::string errnoText(int err) {
-  return std::error_code(err, std::generic_category()).message();
-}
 
 InputError tooLarge(const std::string& path, const std::string& found) {
   return InputError(path, 0,

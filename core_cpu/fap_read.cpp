@@ -34,7 +34,7 @@ void splitTokens(std::string_view s, std::vector<std::string_view>& out) {
 }
 
 // A token as an error message shows it: quoted, shortened, non-ASCII bytes escaped.
-std::string quoted(std::string_view token) {
+std::string quotedToken(std::string_view token) {
   constexpr size_t kMaxShown = 24;
   std::string out = "\"";
   for (size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
@@ -71,7 +71,7 @@ std::optional<double> parseFinite(std::string_view token) {
   return value && std::isfinite(*value) ? value : std::nullopt;
 }
 
-std::optional<int64_t> parseCount(std::string_view token) {
+std::optional<int64_t> parseNonNegative(std::string_view token) {
   std::optional<int64_t> value = parseWhole<int64_t>(token);
   return value && *value >= 0 ? value : std::nullopt;
 }
@@ -123,13 +123,13 @@ Header parseHeader(const Line& line, const std::string& source) {
   if (!fps || !acceptedFps(*fps)) {
     throw InputError(
         source, line.number,
-        "expected fps as a number " + acceptedFpsText() + ", found " + quoted(fpsToken));
+        "expected fps as a number " + acceptedFpsText() + ", found " + quotedToken(fpsToken));
   }
-  std::optional<int64_t> frames = parseCount(countToken);
+  std::optional<int64_t> frames = parseNonNegative(countToken);
   if (!frames) {
     throw InputError(
         source, line.number,
-        "expected the frame count as a non-negative integer, found " + quoted(countToken));
+        "expected the frame count as a non-negative integer, found " + quotedToken(countToken));
   }
   header.fps = *fps;
   header.frames = *frames;
@@ -223,8 +223,9 @@ class FapParser {
     }
     if (tokens_.size() == kGretaMaskWidth) {
       if (tokens_.back() != "0") {
-        throw InputError(source_, line.number,
-                         "expected the 69th mask entry to be 0, found " + quoted(tokens_.back()));
+        throw InputError(
+            source_, line.number,
+            "expected the 69th mask entry to be 0, found " + quotedToken(tokens_.back()));
       }
       clip_.dialect.maskWidth = kGretaMaskWidth;
     }
@@ -233,18 +234,18 @@ class FapParser {
       if (entry != "0" && entry != "1") {
         throw InputError(source_, line.number,
                          "expected mask entry 0 or 1 for FAP " + std::to_string(fap) + ", found " +
-                             quoted(entry));
+                             quotedToken(entry));
       }
       clip_.setMasked(frame, fap, entry == "1");
     }
   }
 
   void readFrameNumber(const Line& line, int frame, int64_t headerFrames) {
-    std::optional<int64_t> number = parseCount(tokens_.front());
+    std::optional<int64_t> number = parseNonNegative(tokens_.front());
     if (number == frame) return;
     std::string message = "expected frame number " + std::to_string(frame) +
                           " (frames are numbered 0, 1, 2, ... in order), found " +
-                          quoted(tokens_.front());
+                          quotedToken(tokens_.front());
     if (number && *number >= headerFrames) {
       message += ", beyond the header's " + std::to_string(headerFrames) + " frames";
     }
@@ -297,12 +298,13 @@ class FapParser {
       std::string what = "FAP " + std::to_string(fap) + " (" + std::string(fapInfo(fap).name) + ")";
       if (fap <= 2) what += " field " + std::to_string(field + 1);
       const bool tooLong = token.size() > kMaxFapTokenBytes;
-      throw InputError(source_, line.number,
-                       "expected a finite number" +
-                           (tooLong ? " of at most " + std::to_string(kMaxFapTokenBytes) + " bytes"
-                                    : std::string()) +
-                           " for " + what + ", found " +
-                           (tooLong ? std::to_string(token.size()) + " bytes" : quoted(token)));
+      throw InputError(
+          source_, line.number,
+          "expected a finite number" +
+              (tooLong ? " of at most " + std::to_string(kMaxFapTokenBytes) + " bytes"
+                       : std::string()) +
+              " for " + what + ", found " +
+              (tooLong ? std::to_string(token.size()) + " bytes" : quotedToken(token)));
     }
     if (looksDecimal(token)) clip_.dialect.decimals = true;
     return *value;

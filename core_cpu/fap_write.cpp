@@ -11,7 +11,7 @@
 namespace facemote {
 namespace {
 
-bool isSpace(char c) {
+bool isSpaceOrNewline(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
@@ -27,7 +27,7 @@ std::string oneToken(std::string_view s, std::string_view fallback) {
       out += '_';
       i += kUtf8Bom.size() - 1;
     } else {
-      out += isSpace(s[i]) || c < 0x20 || c == 0x7f ? '_' : s[i];
+      out += isSpaceOrNewline(s[i]) || c < 0x20 || c == 0x7f ? '_' : s[i];
     }
   }
   return out.empty() ? std::string(fallback) : out;

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "core_cpu/directory.h"
+#include "core_cpu/errno_text.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 
@@ -16,10 +17,6 @@ namespace facemote {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string errnoText(int err) {
-  return std::error_code(err, std::generic_category()).message();
-}
 
 // The input that `file` is (the same device and inode, whatever its name), or nullptr.
 const std::string* inputAt(const struct stat& file, std::span<const std::string> inputs) {

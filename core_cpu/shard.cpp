@@ -9,7 +9,7 @@ namespace facemote {
 namespace {
 
 // A decimal integer in [0, limit], the whole of `text`; nullopt otherwise.
-std::optional<std::size_t> parseCount(std::string_view text, std::size_t limit) {
+std::optional<std::size_t> parseIntegerUpTo(std::string_view text, std::size_t limit) {
   std::size_t value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value > limit) {
@@ -22,7 +22,7 @@ std::optional<std::size_t> parseCount(std::string_view text, std::size_t limit) 
 std::optional<std::size_t> envCount(const EnvLookup& env, const char* name) {
   const char* value = env(name);
   if (value == nullptr) return std::nullopt;
-  const std::optional<std::size_t> count = parseCount(value, kMaxShards);
+  const std::optional<std::size_t> count = parseIntegerUpTo(value, kMaxShards);
   if (!count) {
     throw InputError(std::string("--shard auto: ") + name + "='" + value +
                      "': expected an integer from 0 to " + std::to_string(kMaxShards));
@@ -73,9 +73,10 @@ Shard parseShard(std::string_view text, std::optional<std::size_t> shards, const
   }
   if (text != "auto") {
     const std::size_t slash = text.find('/');
-    const auto k = parseCount(text.substr(0, slash), kMaxShards);
-    const auto n = slash == std::string_view::npos ? std::nullopt
-                                                   : parseCount(text.substr(slash + 1), kMaxShards);
+    const auto k = parseIntegerUpTo(text.substr(0, slash), kMaxShards);
+    const auto n = slash == std::string_view::npos
+                       ? std::nullopt
+                       : parseIntegerUpTo(text.substr(slash + 1), kMaxShards);
     if (!k || !n) {
       throw InputError("--shard: expected K/N (shard K of N, from 0) or auto, got '" +
                        std::string(text) + "'");

@@ -16,14 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string_view trim(std::string_view s) {
+// `s` without leading and trailing spaces and tabs.
+std::string_view trimBlanks(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   return s;
-}
-
-std::string quoted(std::string_view s) {
-  return "'" + std::string(s) + "'";
 }
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
@@ -36,28 +33,28 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
   }
 }
 
-std::size_t parseCount(std::string_view item, std::string_view text, std::string_view option) {
-  const std::string_view digits = trim(item);
+std::size_t parseStepCount(std::string_view item, std::string_view text, std::string_view option) {
+  const std::string_view digits = trimBlanks(item);
   std::size_t count = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), count);
   if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || count < 1 ||
       count > kMaxListValues) {
-    throw InputError(std::string(option) + ": the count in " + quoted(text) +
+    throw InputError(std::string(option) + ": the count in " + singleQuoted(text) +
                      " must be an integer from 1 to " + std::to_string(kMaxListValues));
   }
   return count;
 }
 
 // start:stop:count, both ends included; the last value is `stop` exactly.
-std::vector<float> parseRange(std::string_view text, std::string_view option) {
+std::vector<float> parseStartStopCount(std::string_view text, std::string_view option) {
   const std::vector<std::string_view> parts = split(text, ':');
   if (parts.size() != 3) {
     throw InputError(std::string(option) + ": expected a,b,c or start:stop:count, got " +
-                     quoted(text));
+                     singleQuoted(text));
   }
   const double start = parseEffortValue(parts[0], option);
   const double stop = parseEffortValue(parts[1], option);
-  const std::size_t count = parseCount(parts[2], text, option);
+  const std::size_t count = parseStepCount(parts[2], text, option);
   std::vector<float> values;
   for (std::size_t i = 0; i < count; ++i) {
     const double t = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
@@ -92,7 +89,7 @@ std::string noFapFilesText(std::size_t subdirectories, bool offerRecursive) {
 std::vector<float> parseValueList(std::string_view text, std::string_view option) {
   std::vector<float> values;
   if (text.find(':') != std::string_view::npos) {
-    values = parseRange(text, option);
+    values = parseStartStopCount(text, option);
   } else {
     for (std::string_view item : split(text, ','))
       values.push_back(static_cast<float>(parseEffortValue(item, option)));
@@ -105,7 +102,7 @@ std::vector<float> parseValueList(std::string_view text, std::string_view option
   for (float v : values) {
     if (!seen.insert(v + 0.0f).second) {
       throw InputError(std::string(option) + ": " + numberText(v) + " appears twice in " +
-                       quoted(text) + "; each value is swept once");
+                       singleQuoted(text) + "; each value is swept once");
     }
   }
   return values;

@@ -16,4 +16,8 @@ std::string numberText(double value, int digits) {
   return text;
 }
 
+std::string singleQuoted(std::string_view text) {
+  return "'" + std::string(text) + "'";
+}
+
 }  // namespace facemote

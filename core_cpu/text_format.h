@@ -13,5 +13,7 @@ std::string countText(std::size_t count, std::string_view noun, std::string_view
 // A number in the fewest characters that keep `digits` significant digits (%g): 1.5, 1024,
 // 1e-07, 3.4e+38; never "-0".
 std::string numberText(double value, int digits = 6);
+// `text` in single quotes, as options' messages show what was given: '0:1:x'.
+std::string singleQuoted(std::string_view text);
 
 }  // namespace facemote

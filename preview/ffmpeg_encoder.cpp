@@ -16,8 +16,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
-#include <system_error>
 #include <vector>
+
+#include "core_cpu/errno_text.h"
 
 extern char** environ;
 
@@ -29,10 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string errnoText(int err) {
-  return std::error_code(err, std::generic_category()).message();
 }
 
 // ".NAME.tmp-PID-N" beside the target, as writeFileAtomic names its temporaries.
