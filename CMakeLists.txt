@@ -47,13 +47,29 @@ if(FACEMOTE_FUZZ)
   endif()
 endif()
 
-# facemote_unity_build(TARGET): compiles TARGET's sources eight to a translation unit. The command's
-# and the tests' sources each include CLI11, nlohmann/json or GoogleTest, whose inline code every
-# unit compiles again; batched, seven of the command's sources took 27 s of CPU against 15-27 s
-# each alone (docs/testing.md). Their files must not define the same internal names (rename one).
+# facemote_unity_build(TARGET [BATCH N]): compiles TARGET's sources N (default 8) to a translation
+# unit, in the order of its source list. The command's and the tests' sources include CLI11,
+# nlohmann/json or GoogleTest, whose inline code every unit compiles again; batched, seven of the
+# command's sources took 27 s of CPU against 15-27 s each alone (docs/testing.md). The files of
+# one target must not define the same internal names (rename one, or share it in a header).
 function(facemote_unity_build target)
+  cmake_parse_arguments(PARSE_ARGV 1 unity "" "BATCH" "")
+  if(NOT unity_BATCH)
+    set(unity_BATCH 8)
+  endif()
   set_target_properties(${target} PROPERTIES UNITY_BUILD ${FACEMOTE_UNITY_BUILD}
-                                             UNITY_BUILD_BATCH_SIZE 8)
+                                             UNITY_BUILD_BATCH_SIZE ${unity_BATCH})
+endfunction()
+
+# facemote_sources_first(LIST NAME...): moves the sources NAME.cpp of the current directory to
+# the front of LIST, so that batching puts them in one unit: those that include nlohmann/json,
+# whose templates each unit that includes it compiles again.
+function(facemote_sources_first list)
+  list(TRANSFORM ARGN PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE first)
+  list(TRANSFORM first APPEND ".cpp")
+  set(sources ${${list}})
+  list(REMOVE_ITEM sources ${first})
+  set(${list} ${first} ${sources} PARENT_SCOPE)
 endfunction()
 
 # Shared test data lives beside the checkout (../shared); tests read it there, never a copy.

@@ -3,7 +3,8 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(facemote ${cli_sources})
-facemote_unity_build(facemote)
+# Two units, not four: each compiles CLI11 and nlohmann/json once more (docs/testing.md).
+facemote_unity_build(facemote BATCH 14)
 target_link_libraries(facemote PRIVATE facemote::core facemote::plot facemote::preview
                                        facemote::vulkan CLI11::CLI11 PkgConfig::XXHASH
                                        facemote_warnings)

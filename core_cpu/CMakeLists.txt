@@ -1,6 +1,9 @@
 # The definition of the product: FAP model, FAP I/O, the scalar reference modifier. No Vulkan.
 file(GLOB core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+facemote_sources_first(core_sources dataset_finish json_file manifest_reader npy_staging ranges
+                       run_identity tables)
 add_library(facemote_core STATIC ${core_sources})
+facemote_unity_build(facemote_core)
 add_library(facemote::core ALIAS facemote_core)
 set_target_properties(facemote_core PROPERTIES EXPORT_NAME core)
 # Includes name their path from the repository root ("core_cpu/clip.h"), here and installed.

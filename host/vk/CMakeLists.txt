@@ -1,6 +1,7 @@
 # The generic Vulkan layer: one Vulkan object per .h/.cpp pair, no knowledge of FAPs or Effort.
 file(GLOB vk_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(facemote_vk STATIC ${vk_sources} "${VOLK_SOURCE}")
+facemote_unity_build(facemote_vk)
 add_library(facemote::vk ALIAS facemote_vk)
 set_target_properties(facemote_vk PROPERTIES EXPORT_NAME vk)
 target_include_directories(facemote_vk PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
@@ -12,4 +13,5 @@ target_link_libraries(facemote_vk
   PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS}
   PRIVATE $<BUILD_INTERFACE:facemote_warnings>)
 # volk.c is third-party C: none of our warnings on it.
-set_source_files_properties("${VOLK_SOURCE}" PROPERTIES COMPILE_OPTIONS "-w")
+set_source_files_properties("${VOLK_SOURCE}" PROPERTIES COMPILE_OPTIONS "-w"
+                                                   SKIP_UNITY_BUILD_INCLUSION ON)
