@@ -4,11 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mapfile -t files < <(git ls-files '*.cpp' '*.h' '*.comp' '*.glsl')
-bad=()
-for f in "${files[@]}"; do
-  clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done
-if [ ${#bad[@]} -gt 0 ]; then
+# One clang-format for all files (one per file took 30 s in CI, nearly all of it start-up); it
+# names each file it would change in a "FILE:LINE:COL: error: code should be clang-formatted".
+if ! out=$(clang-format --dry-run --Werror "${files[@]}" 2>&1); then
+  mapfile -t bad < <(sed -n 's/^\(.*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' \
+    <<<"$out" | sort -u)
+  [ ${#bad[@]} -gt 0 ] || { printf 'clang-format failed:\n%s\n' "$out" >&2; exit 1; }
   printf 'clang-format would change:\n' >&2
   printf '  %s\n' "${bad[@]}" >&2
   exit 1
