@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (the asan preset: clang, ASan + UBSan, build-asan/) and runs each
-# for SECONDS (default 30) from its seed corpus: the FAP round trip from ../shared/data/fap, the
-# JSON loaders from data/tables/ and a small ranges document (docs/fuzzing.md). Seeds are read in
-# place, never copied; what the fuzzers add goes to build-asan/corpus/, and an input that breaks
-# a target to build-asan/artifacts/. Exit 0 when no target found anything, 1 otherwise.
+# Builds the libFuzzer targets (the asan preset: clang, ASan + UBSan, build-asan/) and runs each for
+# SECONDS (default 30), both at once, from its seed corpus: the FAP round trip from
+# ../shared/data/fap, the JSON loaders from data/tables/ and a small ranges document
+# (docs/fuzzing.md). Seeds are read in place, never copied; what the fuzzers add goes to
+# build-asan/corpus/, and an input that breaks a target to build-asan/artifacts/. Exit 0 when no
+# target found anything, 1 otherwise.
 # Usage: bash scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 seconds=${1:-30}
@@ -19,15 +20,26 @@ mkdir -p "$work/corpus/fap_roundtrip" "$work/corpus/json" "$work/seeds/json" "$w
 printf '{"version": 1, "ranges": {"open_jaw": [0, 320], "raise_b_midlip": [-100, 60]}}\n' \
   >"$work/seeds/json/ranges.json"
 
-failed=0
-# run TARGET SEED_DIR...: the first directory is where libFuzzer writes; the seeds are only read.
+# run TARGET SEED_DIR...: fuzzes TARGET into build-asan/fuzz-TARGET.log; the first directory is
+# where libFuzzer writes, the seeds are only read.
 run() {
   local target=$1; shift
-  echo "== $target, $seconds s"
   "$work/tests/fuzz/facemote_fuzz_$target" -max_total_time="$seconds" -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$target-" \
-    "$work/corpus/$target" "$@" || { echo "fuzz.sh: $target found a failure" >&2; failed=1; }
+    "$work/corpus/$target" "$@" >"$work/fuzz-$target.log" 2>&1
 }
-run fap_roundtrip "$shared"
-run json "$root/data/tables" "$work/seeds/json"
+# Both targets at once (each one process, one core): the stage takes SECONDS, not twice that.
+run fap_roundtrip "$shared" &
+roundtrip=$!
+run json "$root/data/tables" "$work/seeds/json" &
+json=$!
+failed=0
+for target in fap_roundtrip json; do
+  pid=$roundtrip; [ "$target" = json ] && pid=$json
+  status=0
+  wait "$pid" || status=$?
+  echo "== $target, $seconds s"
+  cat "$work/fuzz-$target.log"
+  [ "$status" -eq 0 ] || { echo "fuzz.sh: $target found a failure" >&2; failed=1; }
+done
 exit "$failed"
