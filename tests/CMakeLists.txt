@@ -83,7 +83,15 @@ add_executable(facemote_vulkan_tests ${vulkan_tests})
 facemote_unity_build(facemote_vulkan_tests)
 target_link_libraries(facemote_vulkan_tests PRIVATE facemote::vulkan facemote_test_data
                                                     GTest::gtest_main facemote_warnings)
-gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
+if(FACEMOTE_SANITIZE)
+  # Lighter under ASan, every path still run (the release pass runs it whole): 3 chunks in flight
+  # against 1 but not 2 as well in OutputAndOrderDoNotDependOnChunksInFlight, the ASan suite's
+  # longest tests (2 x 57-61 s of 452 s; docs/testing.md).
+  gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120
+                       PROPERTIES ENVIRONMENT "BATCHING_IN_FLIGHT=3")
+else()
+  gtest_discover_tests(facemote_vulkan_tests DISCOVERY_TIMEOUT 120)
+endif()
 facemote_label_tests(facemote_vulkan_tests vulkan)
 
 if(FACEMOTE_FUZZ)
@@ -108,10 +116,10 @@ if(FACEMOTE_BUILD_CLI)
   set_tests_properties(cli.slurm PROPERTIES TIMEOUT 240 LABELS "cli;root;slurm")
   if(FACEMOTE_SANITIZE)  # the commands that draw with cairo
     set_tests_properties(cli.plot cli.preview cli.usability PROPERTIES ENVIRONMENT "${lsan_env}")
-    # Lighter under ASan, every code path still run (the release pass runs them whole): 12 kills
-    # per format instead of 24; a 10 x 10 grid of thread counts (600 jobs, 3 batches) instead of
-    # 20 x 20 (2,400, 9). They were 63 s and 36 s of the ASan suite's 427 s (docs/testing.md).
-    set_tests_properties(cli.resume PROPERTIES ENVIRONMENT "RESUME_KILLS=12")
+    # Lighter under ASan, every code path still run (the release pass runs them whole): 6 kills
+    # per format instead of 24 (2 while resumes check, the rest anywhere); a 10 x 10 grid of thread
+    # counts (600 jobs, 3 batches) instead of 20 x 20 (2,400, 9). docs/testing.md has their times.
+    set_tests_properties(cli.resume PROPERTIES ENVIRONMENT "RESUME_KILLS=6")
     set_tests_properties(cli.threads PROPERTIES ENVIRONMENT "THREADS_STEPS=10")
   endif()
   # The longest tests first (seconds under ASan): a fresh clone has no ctest timing data to order

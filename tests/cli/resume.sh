@@ -6,8 +6,9 @@
 # naming what differs; a resume of a complete run does nothing; without --resume a started
 # directory is refused.
 # Usage: resume.sh FACEMOTE_BINARY SHARED_DATA_DIR
-# RESUME_KILLS (default 24) kills per format: the ASan pass sets 12 (tests/CMakeLists.txt), still
-# a kill while starting and, but for a chance of about 1 in 90, while resumes check and while they run.
+# RESUME_KILLS (default 24) kills per format: the ASan pass sets 6 (tests/CMakeLists.txt), still
+# a kill while starting, two within the first tenth of a resume (the 2nd and 5th runs: while it
+# checks) and three anywhere in one.
 set -euo pipefail
 bin=$1
 data=$2
@@ -54,9 +55,9 @@ kill_cycles() {
     [ "$left_ms" -ge 10 ] || left_ms=10
     "$@" -o "$out" "${args[@]}" 2>>"$tmp/log" &
     pid=$!
-    # A third of the kills within the first tenth (while a resume checks hashes), the others
-    # anywhere in the time the remaining jobs take.
-    if [ $((RANDOM % 3)) -eq 0 ]; then delay=$((RANDOM % (left_ms / 10 + 1))); else delay=$((RANDOM % left_ms)); fi
+    # Every third kill, from the second on, within the first tenth (while a resume checks
+    # hashes), the others anywhere in the time the remaining jobs take: both kinds from 3 kills on.
+    if [ $((attempt % 3)) -eq 2 ]; then delay=$((RANDOM % (left_ms / 10 + 1))); else delay=$((RANDOM % left_ms)); fi
     sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
     if kill -9 "$pid" 2>/dev/null; then kills=$((kills + 1)); fi
     wait "$pid" 2>/dev/null || true

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -103,6 +105,15 @@ Delivery runInOrder(VulkanBackend& backend, const std::vector<Clip>& clips,
   return d;
 }
 
+// The chunks-in-flight counts that OutputAndOrderDoNotDependOnChunksInFlight compares with one:
+// 2 and 3, or only 3 where BATCHING_IN_FLIGHT=3 (the ASan pass, tests/CMakeLists.txt: a run
+// with 3 sets takes the paths a run with 2 takes, and the release pass runs both).
+std::vector<std::uint32_t> inFlightCounts() {
+  const char* only = std::getenv("BATCHING_IN_FLIGHT");
+  if (only != nullptr && std::string_view(only) == "3") return {3};
+  return {2, 3};
+}
+
 // Chunks in flight (each in its own buffer set, packed and unpacked while another runs) change
 // neither a bit of any output nor the order the sink gets them in, mapped or staged, in big
 // chunks and in tiny ones (each set's share of the budget: more chunks than sets, and split jobs).
@@ -122,7 +133,7 @@ TEST_P(VulkanBatchingTest, OutputAndOrderDoNotDependOnChunksInFlight) {
       if (budget == 2048) {
         EXPECT_GT(serial.profile().chunks, 3u) << "fewer chunks than sets";
       }
-      for (const std::uint32_t inFlight : {2u, 3u}) {
+      for (const std::uint32_t inFlight : inFlightCounts()) {
         SCOPED_TRACE(std::to_string(inFlight) + " in flight, budget " + std::to_string(budget) +
                      (staged ? ", staged" : ", mapped"));
         options.chunksInFlight = inFlight;
