@@ -61,12 +61,15 @@ function(facemote_unity_build target)
                                              UNITY_BUILD_BATCH_SIZE ${unity_BATCH})
 endfunction()
 
-# facemote_sources_first(LIST NAME...): moves the sources NAME.cpp of the current directory to
-# the front of LIST, so that batching puts them in one unit: those that include nlohmann/json,
-# whose templates each unit that includes it compiles again.
+# facemote_sources_first(LIST NAME...): moves the sources NAME.cpp (paths from the current
+# directory) to the front of LIST, so that batching puts them in one unit: those that include
+# nlohmann/json, whose templates each unit that includes it compiles again.
 function(facemote_sources_first list)
-  list(TRANSFORM ARGN PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE first)
-  list(TRANSFORM first APPEND ".cpp")
+  set(first "")
+  foreach(name IN LISTS ARGN)
+    get_filename_component(path "${name}.cpp" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    list(APPEND first "${path}")
+  endforeach()
   set(sources ${${list}})
   list(REMOVE_ITEM sources ${first})
   set(${list} ${first} ${sources} PARENT_SCOPE)

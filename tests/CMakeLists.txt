@@ -30,10 +30,14 @@ if(NOT FACEMOTE_BUILD_PLOTS)
 endif()
 # The CLI's pieces with unit tests of their own (the CLI is no library): the progress line, the
 # job runner and the NumPy sink (tests/core/job_runner_test.cpp), and auto's backend choice.
-add_executable(facemote_core_tests ${core_tests} "${PROJECT_SOURCE_DIR}/cli/progress.cpp"
-               "${PROJECT_SOURCE_DIR}/cli/job_runner.cpp" "${PROJECT_SOURCE_DIR}/cli/npy_sink.cpp"
-               "${PROJECT_SOURCE_DIR}/cli/auto_choice.cpp")
-facemote_unity_build(facemote_core_tests)
+set(core_test_sources ${core_tests} "${PROJECT_SOURCE_DIR}/cli/progress.cpp"
+    "${PROJECT_SOURCE_DIR}/cli/job_runner.cpp" "${PROJECT_SOURCE_DIR}/cli/npy_sink.cpp"
+    "${PROJECT_SOURCE_DIR}/cli/auto_choice.cpp")
+# Those that include nlohmann/json in one unit, and ten to a unit: five units, not seven.
+facemote_sources_first(core_test_sources core/dataset_finish_test core/job_runner_test
+                       core/json_file_test core/tables_test ../cli/npy_sink)
+add_executable(facemote_core_tests ${core_test_sources})
+facemote_unity_build(facemote_core_tests BATCH 10)
 target_link_libraries(facemote_core_tests PRIVATE facemote::core facemote_test_data
                       facemote_default_tables GTest::gtest_main facemote_warnings
                       $<$<BOOL:${FACEMOTE_BUILD_PLOTS}>:facemote::plot>)
