@@ -34,12 +34,12 @@ if(FACEMOTE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FACEMOTE_FUZZ)
-  # libFuzzer targets in tests/fuzz, everything instrumented for them and for the sanitizers (the
-  # asan preset: one clang build runs the whole suite under ASan + UBSan and the fuzzers).
+  # libFuzzer targets in tests/fuzz, everything instrumented for the sanitizers (the asan preset:
+  # one clang build runs the whole suite under ASan + UBSan and the fuzzers); libFuzzer's coverage
+  # only where the fuzzers run, tests/fuzz/CMakeLists.txt.
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "FACEMOTE_FUZZ needs clang's libFuzzer: configure with --preset asan")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
   if(NOT FACEMOTE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)

@@ -1,7 +1,12 @@
 # libFuzzer targets (FACEMOTE_FUZZ, clang only: the asan preset, build-asan/). scripts/fuzz.sh
 # builds and runs them on their seed corpora; docs/fuzzing.md says what each checks.
+# libFuzzer's coverage (-fsanitize=fuzzer-no-link) on the code they run: their own sources and
+# facemote_core, all they link. Not on the other libraries, the command or the tests, which took
+# 14% more CPU to compile with it (docs/testing.md) and ran its counters in every ASan test.
+target_compile_options(facemote_core PRIVATE -fsanitize=fuzzer-no-link)
 foreach(target fap_roundtrip json)
   add_executable(facemote_fuzz_${target} ${target}_fuzz.cpp)
+  target_compile_options(facemote_fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_libraries(facemote_fuzz_${target} PRIVATE facemote::core facemote_warnings)
   target_link_options(facemote_fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
