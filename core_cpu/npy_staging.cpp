@@ -63,6 +63,9 @@ void publishArray(const Directory& root, const Directory& staging, const std::st
     ::unlinkat(root.fd(), temporary.c_str(), 0);
     throw IoError(root.pathOf(name), "cannot rename the staged array over it", err);
   }
+  // Where a killed publish had already put this array in place, both names are links to the one
+  // staged file, and rename(2) then does nothing, leaving the temporary: remove it.
+  ::unlinkat(root.fd(), temporary.c_str(), 0);
 }
 
 }  // namespace
