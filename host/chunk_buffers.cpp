@@ -55,7 +55,7 @@ ChunkBuffers::ChunkBuffers(const Context& context, const ChunkCapacity& capacity
       input_(makeData(context, capacity.inputFloats)),
       output_(makeData(context, capacity.outputFloats)),
       envelope_(makeData(context, capacity.outputFloats)),
-      jobs_(context, capacity.parts * sizeof(gpu::JobDesc)),
+      jobs_(context, VkDeviceSize{capacity.parts} * kPartBytes),
       stats_(context, VkDeviceSize{capacity.parts} * gpu::kChannels * sizeof(gpu::ChannelStats)),
       model_(context, sizeof(gpu::ModelTables)),
       inputTexels_(texelsOf(context, input_)),
@@ -94,7 +94,7 @@ void ChunkBuffers::writeModel(const gpu::ModelTables& model) {
 void ChunkBuffers::recordUpload(CommandBuffer& commands, std::uint64_t inputFloats,
                                 std::uint32_t parts) const {
   const VkDeviceSize inBytes = inputFloats * kFloat;
-  const VkDeviceSize jobBytes = VkDeviceSize{parts} * sizeof(gpu::JobDesc);
+  const VkDeviceSize jobBytes = VkDeviceSize{parts} * kPartBytes;
   const VkDeviceSize statBytes = VkDeviceSize{parts} * gpu::kChannels * sizeof(gpu::ChannelStats);
   hostIn().flush(0, inBytes);
   hostJobs().flush(0, jobBytes);

@@ -45,6 +45,11 @@ struct ChunkCapacity {
 // _HOST_MEMORY) when an allocation fails, so the caller can retry with smaller chunks.
 class ChunkBuffers {
  public:
+  // A JobDesc's words, and those a part takes in the Jobs binding: its JobDesc and one word of
+  // the sustain order.
+  static constexpr std::uint32_t kJobWords = sizeof(gpu::JobDesc) / 4;
+  static constexpr std::uint32_t kPartBytes = sizeof(gpu::JobDesc) + 4;
+
   // `staging` (stagedTransfers): go through staging buffers; also where a device buffer is not
   // mapped.
   ChunkBuffers(const Context& context, const ChunkCapacity& capacity, const gpu::ModelTables& model,
@@ -59,10 +64,16 @@ class ChunkBuffers {
   // Where the host writes the chunk's inputs and job parts, and reads its outputs.
   std::span<float> inputs() const { return hostIn().as<float>(); }
   std::span<gpu::JobDesc> jobs() const { return hostJobs().as<gpu::JobDesc>(); }
+  // The words after a chunk's `parts` JobDescs, where its sustain order goes (one a part at
+  // most; PassConstants::orderWords).
+  std::span<std::uint32_t> orderAfter(std::uint32_t parts) const {
+    return hostJobs().as<std::uint32_t>().subspan(parts * kJobWords, parts);
+  }
   std::span<gpu::ChannelStats> stats() const { return hostStats().as<gpu::ChannelStats>(); }
   std::span<const float> outputs() const { return hostOut().as<const float>(); }
 
-  // Flushes what the host wrote (the first `inputFloats`, and `parts` jobs and their stats) and,
+  // Flushes what the host wrote (the first `inputFloats`, and `parts` jobs, their order and
+  // stats) and,
   // when staged, records the copies to the device buffers and the barrier before the passes.
   void recordUpload(CommandBuffer& commands, std::uint64_t inputFloats, std::uint32_t parts) const;
   // Records what makes the first `outputFloats` outputs readable by the host after the wait.

@@ -112,16 +112,38 @@ ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp) {
       const double taps = std::min<double>(2.0 * std::floor(d.radius) + 1, d.frames);
       work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
     }
-    const std::uint32_t passes = sustainPassCount(d.repeats);
-    for (std::uint32_t g = 0; g < d.sustainGroups; ++g) {
-      const std::uint32_t inGroup = std::min(passes - g * gpu::kSustainFuse, gpu::kSustainFuse);
-      work.groupPasses.at(g) = std::max(work.groupPasses.at(g), inGroup);
-    }
+    if ((d.route & gpu::kRouteSustain) == 0) continue;
     const std::uint32_t copyBack = (d.route & gpu::kRouteCopyBack) != 0 ? 1 : 0;
-    work.sustainSteps =
-        std::max(work.sustainSteps, d.sustainGroups + copyBack + sustainSpreadSteps(d));
+    const std::uint32_t steps = d.sustainGroups + copyBack + sustainSpreadSteps(d);
+    work.sustainOrder.push_back({p, sustainPassCount(d.repeats), steps});
+    work.sustainSteps = std::max(work.sustainSteps, steps);
   }
+  std::stable_sort(work.sustainOrder.begin(), work.sustainOrder.end(),
+                   [](const SustainPart& a, const SustainPart& b) { return a.passes < b.passes; });
+  work.orderWords = static_cast<std::uint32_t>(parts.size() * (sizeof(gpu::JobDesc) / 4));
   return work;
+}
+
+std::vector<SustainDispatch> sustainDispatches(const ChunkWork& work, std::uint32_t step) {
+  const std::vector<SustainPart>& order = work.sustainOrder;
+  const std::uint64_t before = std::uint64_t{step} * gpu::kSustainFuse;  // passes of earlier groups
+  // Passes ascend, so the parts whose groups end before this step come first.
+  std::uint32_t past = 0;
+  bool pastWork = false;
+  for (; past < order.size() && order[past].passes <= before; ++past)
+    pastWork = pastWork || order[past].steps > step;
+  std::vector<SustainDispatch> dispatches;
+  if (pastWork) dispatches.push_back({{0, past}, 0});
+  for (std::uint32_t p = past; p < order.size(); ++p) {
+    const auto inGroup = static_cast<std::uint32_t>(
+        std::min<std::uint64_t>(order[p].passes - before, gpu::kSustainFuse));
+    const std::uint32_t stages = sustainStages(inGroup);
+    if (dispatches.empty() || dispatches.back().stages != stages) {
+      dispatches.push_back({{p, 0}, stages});
+    }
+    ++dispatches.back().places.count;
+  }
+  return dispatches;
 }
 
 }  // namespace facemote::vk

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "shaders/modifier_layout.h"
 
@@ -52,6 +53,14 @@ struct PartRange {
   std::uint32_t count = 0;
 };
 
+// A part sustain.comp serves: its index in the chunk, its box passes at level 0 and its steps
+// (groups, copy back, spread passes).
+struct SustainPart {
+  std::uint32_t part = 0;
+  std::uint32_t passes = 0;
+  std::uint32_t steps = 0;
+};
+
 // What a chunk asks of the passes.
 struct ChunkWork {
   std::uint32_t routes = 0;      // every part's route flags, or-ed: a pass none names is skipped
@@ -63,14 +72,28 @@ struct ChunkWork {
   bool clamp = false;              // the model has ranges: clamp.comp runs
   std::uint32_t frames = 0;        // the longest part's frames
   std::uint32_t analyzeTaps = 1;   // the most window taps one frame of analyze.comp reads
-  std::uint32_t sustainSteps = 0;  // sustain.comp dispatches: groups, copy back, spread passes
-  // The most box passes a part runs in sustain.comp's group g (at most kSustainFuse; 0: none).
-  std::array<std::uint32_t, gpu::kSustainLevelPasses / gpu::kSustainFuse> groupPasses{};
+  std::uint32_t sustainSteps = 0;  // sustain.comp steps: groups, copy back, spread passes
+  // The parts sustain.comp serves, fewest box passes first (stable): its lanes index this order
+  // (the host writes the parts' indices after the JobDescs, at word orderWords), so that in each
+  // group the parts of one cascade size are one range of it (sustainDispatches).
+  std::vector<SustainPart> sustainOrder;
+  std::uint32_t orderWords = 0;
 
   bool runs(std::uint32_t route) const { return (routes & route) != 0; }
 };
 
 // The work of a chunk whose parts are `parts` (routed JobDescs); `clamp`: the model has ranges.
 ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp);
+
+// One sustain.comp dispatch of a step: a range of ChunkWork::sustainOrder and the cascade size it
+// runs (0: the parts in it are past their groups, copying back or spreading: any size serves).
+struct SustainDispatch {
+  PartRange places;
+  std::uint32_t stages = 0;
+};
+
+// sustain.comp's dispatches at `step`: the parts past their groups that still have a step to run
+// (one range: the order's start), then one range per cascade size of the parts in group `step`.
+std::vector<SustainDispatch> sustainDispatches(const ChunkWork& work, std::uint32_t step);
 
 }  // namespace facemote::vk

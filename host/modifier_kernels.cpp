@@ -145,11 +145,14 @@ std::uint32_t ModifierKernels::madeVariant(Pass pass, std::uint32_t fallback) co
   return fallback;
 }
 
-std::uint32_t ModifierKernels::sustainVariant(std::uint32_t step, const ChunkWork& work) const {
-  // A step past every part's groups (copy back, spread passes) runs no cascade: any will do.
-  if (step < work.groupPasses.size() && work.groupPasses[step] > 0)
-    return sustainStages(work.groupPasses[step]);
-  return madeVariant(kSustain, gpu::kSustainFuse);
+void ModifierKernels::recordSustain(CommandBuffer& commands, const DescriptorSet& set,
+                                    const ChunkWork& work, std::uint32_t step) {
+  // The dispatches serve disjoint parts: no barrier between them.
+  for (const SustainDispatch& d : sustainDispatches(work, step)) {
+    // Parts past their groups run no cascade: any size will do; prefer one made already.
+    const std::uint32_t stages = d.stages != 0 ? d.stages : madeVariant(kSustain, gpu::kSustainFuse);
+    recordWindows(commands, set, pipeline(kSustain, stages), kSustain, d.places, step, work);
+  }
 }
 
 namespace {
@@ -196,7 +199,8 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
     if (pass == kModulate && begin > 0) commands.computeToCompute();
     const std::uint32_t end = begin + std::min(window, work.frames - begin);
     commands.dispatch(pipeline, set, grid,
-                      gpu::PassConstants{parts.count, begin, end, step, parts.first});
+                      gpu::PassConstants{parts.count, begin, end, step, parts.first,
+                                         work.orderWords});
   }
 }
 
@@ -228,10 +232,10 @@ void ModifierKernels::record(CommandBuffer& commands, const DescriptorSet& set, 
       first = false;
       if (pass == kFused) {
         recordFused(commands, set, work);
+      } else if (pass == kSustain) {
+        recordSustain(commands, set, work, step);
       } else {
-        const std::uint32_t variant = pass == kSustain ? sustainVariant(step, work) : 0;
-        recordWindows(commands, set, pipeline(pass, variant), pass, PartRange{0, parts}, step,
-                      work);
+        recordWindows(commands, set, pipeline(pass, 0), pass, PartRange{0, parts}, step, work);
       }
     }
   }

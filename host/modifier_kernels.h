@@ -66,8 +66,10 @@ class ModifierKernels {
   const ComputePipeline& pipeline(Pass pass, std::uint32_t variant = 0);
   // The lowest variant of `pass` made so far, else `fallback`.
   std::uint32_t madeVariant(Pass pass, std::uint32_t fallback) const;
-  // sustain.comp's stages for dispatch `step`: as few as its parts' passes in that group need.
-  std::uint32_t sustainVariant(std::uint32_t step, const ChunkWork& work) const;
+  // Dispatches sustain.comp's step `step`: once per cascade size its parts need in that group,
+  // each over its range of the sustain order (sustainDispatches).
+  void recordSustain(CommandBuffer& commands, const DescriptorSet& set, const ChunkWork& work,
+                     std::uint32_t step);
   // Dispatches fused.comp once for each r0 of `work.fusedRadii` over that r0's parts, the first
   // also serving the parts without an envelope (with no r0, the lowest made serves those alone).
   void recordFused(CommandBuffer& commands, const DescriptorSet& set, const ChunkWork& work);

@@ -227,15 +227,17 @@ class VulkanBackend::Engine::Run {
     }
     describeParts(chunk, clips_, jobs_, model_, layout, descs_);
     orderForFused(descs_);
+    const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
+    const ChunkWork work = chunkWork(descs_, model_.ranges.has_value());
     std::copy(descs_.begin(), descs_.end(), buffers.jobs().begin());
+    std::transform(work.sustainOrder.begin(), work.sustainOrder.end(),
+                   buffers.orderAfter(parts).begin(), [](const SustainPart& s) { return s.part; });
     writeStats(chunk, jobs_, ranges_, buffers.stats());
     if (profile_) profile_->packNs += nsSince(start);
-    const auto parts = static_cast<std::uint32_t>(chunk.parts.size());
     CommandBuffer& commands = slot.commands;
     commands.begin();
     buffers.recordUpload(commands, chunk.inputFloats, parts);
-    engine_.kernels_.record(commands, slot.set, parts, chunkWork(descs_, model_.ranges.has_value()),
-                            marks, markCount(c));
+    engine_.kernels_.record(commands, slot.set, parts, work, marks, markCount(c));
     buffers.recordDownload(commands, chunk.outputFloats);
     commands.end();
     start = std::chrono::steady_clock::now();

@@ -88,15 +88,23 @@ JobDesc loadJob(uint i) {
 // This invocation's lane and its job part; false past the end of the dispatch or the part's
 // channels. Groups are numbered row by row, so a 2-D grid (vk::gridFor's y spill) lifts
 // maxComputeWorkGroupCount[0].
-bool invocation(out Lane lane, out JobDesc d) {
+// `ordered` (sustain.comp): place firstPart + i of the chunk's sustain order serves the part
+// whose index it holds.
+bool servedLane(bool ordered, out Lane lane, out JobDesc d) {
   uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   uint id = group * gl_WorkGroupSize.x + gl_LocalInvocationID.x;
-  lane.job = pass.firstPart + id / kChannels;
+  uint place = pass.firstPart + id / kChannels;
   lane.local = id % kChannels;
   if (id / kChannels >= pass.jobCount) return false;
+  uint word = pass.orderWords + place;
+  lane.job = ordered ? jobWords[word / 4u][word % 4u] : place;
   d = loadJob(lane.job);
   lane.ch = d.firstChannel + lane.local;
   return lane.local < d.channels;
+}
+
+bool invocation(out Lane lane, out JobDesc d) {
+  return servedLane(false, lane, d);
 }
 
 // Whether the host routed the part through `flag` (a kRoute* flag).

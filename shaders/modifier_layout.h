@@ -182,16 +182,20 @@ static_assert(sizeof(ModelTables) == 4 * (2 * kChannels * kElements + 4 * kChann
 // the host splits long channels into frame windows that stay within that budget.
 struct PassConstants {
   uint jobCount;    // JobDescs (job parts) in this dispatch: invocation i serves part firstPart +
-                    // i / kChannels
+                    // i / kChannels (sustain.comp: the part at that place of the sustain order)
   uint frameBegin;  // the frame window of this dispatch
   uint frameEnd;
   // sustain.comp: the group of kSustainFuse box passes it runs (0-based); fused.comp: 1 when the
   // dispatch also serves the fused parts without an envelope (one dispatch a chunk); else 0
   uint step;
   uint firstPart;  // the dispatch's first JobDesc (fused.comp serves each r0's parts apart)
+  // Where the chunk's sustain order starts in the Jobs binding, in words: right after its
+  // JobDescs, the indices of the parts sustain.comp serves, fewest box passes first, so that the
+  // parts of one cascade size are one range of it (host/job_route.h, ChunkWork::sustainOrder).
+  uint orderWords;
 };
 #ifdef __cplusplus
-static_assert(sizeof(PassConstants) == 5 * 4);
+static_assert(sizeof(PassConstants) == 6 * 4);
 static_assert(sizeof(PassConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 #endif
 

@@ -1,13 +1,14 @@
 #version 450
 // Step T, Sustained: the window-4 box filter applied rho_0 times (level 0, at most
 // kSustainLevelPasses), the last pass fractional, then the spread passes of the levels above.
-// Dispatch `step` runs box passes [step * F, step * F + F) (F = kSustainFuse) of every part that
+// Step `step` runs box passes [step * F, step * F + F) (F = kSustainFuse) of every part that
 // has them, as a cascade of F stages in registers: each stage keeps its last taps and pair sums and
 // hands each output straight to the next, so a channel is read once and written once per dispatch,
-// a quad of frames at a time. Every lane runs all kStages stages (F, or as few as the dispatch's
-// parts need in this group: the host's pipeline for the step): a stage past the part's last pass
-// has weight 0, which passes its input through exactly (with the stage's lag), so the cascade's
-// lag is the same for every part.
+// a quad of frames at a time. The lanes index the chunk's sustain order (servedLane), where the
+// host sorted the parts by their passes, and a step is one dispatch per cascade size its parts
+// need, each over its own range of that order. Every lane runs all kStages stages of its
+// dispatch's pipeline (2 to F): a stage past the part's last pass has weight 0, which passes its
+// input through exactly (with the stage's lag), so the output does not depend on the size.
 // Dispatches go from one buffer into the other, so a step's frame windows are independent. A part
 // starts where its route says (kRouteSustainFromEnvelope; a channel modulatedBySustain starts in
 // the input, a * x + b applied on load); one routed kRouteCopyBack (it starts in the output, with
@@ -188,8 +189,7 @@ void spreadPass(JobDesc d, uint local, uint s, uint qBegin, uint qEnd) {
 void main() {
   Lane l;
   JobDesc d;
-  if (!invocation(l, d)) return;
-  if (!routed(d, kRouteSustain)) return;
+  if (!servedLane(true, l, d)) return;
   uint begin, end;
   frameWindow(d, begin, end);
   if (begin >= end) return;

@@ -188,8 +188,7 @@ TEST(JobRouteTest, FusedPartsAreGroupedByTheirEnvelopeRadius) {
   EXPECT_EQ(work.fusedParts[3].count, 0u);
 }
 
-// sustain.comp's cascade is sized to the most passes any part runs in a group: the fewest of
-// kSustainStageCounts that hold them.
+// A part's cascade in a group is the fewest of kSustainStageCounts that hold its passes there.
 TEST(JobRouteTest, EachSustainGroupGetsTheSmallestCascadeThatHoldsItsPasses) {
   EXPECT_EQ(sustainStages(1), 2u);
   EXPECT_EQ(sustainStages(2), 2u);
@@ -200,15 +199,45 @@ TEST(JobRouteTest, EachSustainGroupGetsTheSmallestCascadeThatHoldsItsPasses) {
   EXPECT_EQ(sustainStages(0), kSustainFuse) << "no cascade: any size";
   EXPECT_EQ(sustainPassCount(3.0f), 3u);
   EXPECT_EQ(sustainPassCount(3.2f), 4u) << "the fractional pass";
-  std::vector<JobDesc> parts{part(-0.3f, 0, 6.0f, 3.6f), part(-1, 0, 7.5f, 26.5f)};
-  ChunkWork work = chunkWork(parts, false);
-  EXPECT_EQ(work.groupPasses[0], 12u);
-  EXPECT_EQ(work.groupPasses[1], 12u);
-  EXPECT_EQ(work.groupPasses[2], 3u) << "26.5 passes: 12, 12 and 3 (the last fractional)";
-  EXPECT_EQ(work.groupPasses[3], 0u);
-  work = chunkWork(std::vector<JobDesc>{parts[0]}, false);
-  EXPECT_EQ(work.groupPasses[0], 4u);
-  EXPECT_EQ(work.groupPasses[1], 0u);
+}
+
+std::string describe(const std::vector<SustainDispatch>& dispatches) {
+  std::string text;
+  for (const SustainDispatch& d : dispatches) {
+    text += "[" + std::to_string(d.places.first) + "+" + std::to_string(d.places.count) + ": " +
+            std::to_string(d.stages) + "]";
+  }
+  return text;
+}
+
+// sustain.comp's lanes index the chunk's Sustained parts fewest passes first, so each group's
+// parts of one cascade size are one range: one dispatch each, none running stages it does not
+// need. Parts past their groups that still copy back or spread get a dispatch of their own.
+TEST(JobRouteTest, SustainDispatchesEachCascadeSizeOverItsOwnParts) {
+  std::vector<JobDesc> parts{part(-1, 0, 7.5f, 26.5f), part(0.5f, 0, 2.0f),
+                             part(-0.3f, 0, 6.0f, 3.6f), part(-0.1f, 0, 5.0f, 1.2f),
+                             part(-0.2f, 0, 5.5f, 3.0f)};
+  const ChunkWork work = chunkWork(parts, false);
+  ASSERT_EQ(work.sustainOrder.size(), 4u) << "the Quick part runs no Sustained";
+  const std::vector<std::uint32_t> order{work.sustainOrder[0].part, work.sustainOrder[1].part,
+                                         work.sustainOrder[2].part, work.sustainOrder[3].part};
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{3, 4, 2, 0})) << "by passes: 2, 3, 4, 27";
+  EXPECT_EQ(work.orderWords, 5u * 24u) << "right after the five JobDescs";
+  EXPECT_EQ(describe(sustainDispatches(work, 0)), "[0+1: 2][1+2: 4][3+1: 12]");
+  EXPECT_EQ(describe(sustainDispatches(work, 1)), "[3+1: 12]") << "the first three are done";
+  EXPECT_EQ(describe(sustainDispatches(work, 2)), "[3+1: 4]")
+      << "26.5 passes: 12, 12 and 3 (the last fractional)";
+  EXPECT_TRUE(sustainDispatches(work, 3).empty());
+  EXPECT_EQ(work.sustainSteps, 3u);
+
+  // A part past its groups that copies back (the separate passes' route, odd groups) has a step
+  // left: its own dispatch, of any size.
+  JobDesc copyBack = part(-0.5f, -0.5f, 30.0f, 5.0f);  // Free: an envelope too wide to fuse
+  ASSERT_NE(copyBack.route & gpu::kRouteCopyBack, 0u) << describe(copyBack);
+  const ChunkWork mixed = chunkWork(std::vector<JobDesc>{copyBack, parts[0]}, false);
+  EXPECT_EQ(describe(sustainDispatches(mixed, 0)), "[0+1: 6][1+1: 12]");
+  EXPECT_EQ(describe(sustainDispatches(mixed, 1)), "[0+1: 0][1+1: 12]");
+  EXPECT_EQ(describe(sustainDispatches(mixed, 2)), "[1+1: 4]");
 }
 
 }  // namespace
