@@ -56,8 +56,10 @@ calc() { awk "BEGIN { printf \"%.6g\", $* }"; }
 
 # Runs "$@" (a facemote command writing to out/), prints its wall seconds; its summary line
 # (samples) lands in last.err.
+# Each run starts with no dirty pages of an earlier one still being written back (sync).
 timed() {
   rm -rf out
+  sync
   local start end
   start=$(date +%s.%N)
   "$@" -o out --backend "$backend" 2>last.err >/dev/null || { cat last.err >&2; exit 1; }
@@ -70,6 +72,7 @@ bytes_of() { du -sb --apparent-size out | cut -f1; }
 # The durable sequential write rate of this disk for a file of $1 bytes, in bytes/s.
 disk_rate() {
   local mib=$((($1 + 1048575) / 1048576)) start end
+  sync
   start=$(date +%s.%N)
   dd if=/dev/zero of=disk.bin bs=1M count="$mib" conv=fsync status=none
   end=$(date +%s.%N)

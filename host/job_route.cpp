@@ -124,6 +124,22 @@ ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp) {
   return work;
 }
 
+void addPipelineNeeds(const gpu::JobDesc& d, PipelineNeeds& needs) {
+  needs.routes |= d.route;
+  if (fusedEnvelope(d)) {
+    needs.fusedRadii |= std::uint32_t{1} << (d.route >> gpu::kRouteRadiusShift);
+  } else if (fusedRoute(d.route)) {
+    needs.fusedPlain = true;
+  }
+  if ((d.route & gpu::kRouteSustain) == 0) return;
+  const std::uint32_t passes = sustainPassCount(d.repeats);
+  for (std::uint32_t g = 0; g < d.sustainGroups; ++g) {
+    const std::uint32_t inGroup = std::min(passes - g * gpu::kSustainFuse, gpu::kSustainFuse);
+    needs.sustainStages |= std::uint32_t{1} << sustainStages(inGroup);
+  }
+  if ((d.route & gpu::kRouteCopyBack) != 0 || sustainSpreadSteps(d) > 0) needs.sustainPast = true;
+}
+
 std::vector<SustainDispatch> sustainDispatches(const ChunkWork& work, std::uint32_t step) {
   const std::vector<SustainPart>& order = work.sustainOrder;
   const std::uint64_t before = std::uint64_t{step} * gpu::kSustainFuse;  // passes of earlier groups

@@ -85,6 +85,19 @@ struct ChunkWork {
 // The work of a chunk whose parts are `parts` (routed JobDescs); `clamp`: the model has ranges.
 ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp);
 
+// The pipeline variants (specialization constant 2) a run's parts use, gathered from their
+// JobDescs before the first chunk so that they can be created together (ModifierKernels::prepare).
+struct PipelineNeeds {
+  std::uint32_t routes = 0;         // every part's route flags, or-ed
+  std::uint32_t fusedRadii = 0;     // bit r0: a fused part with an envelope of that r0
+  bool fusedPlain = false;          // a fused part without an envelope
+  std::uint32_t sustainStages = 0;  // bit s: a group runs an s-stage cascade
+  bool sustainPast = false;         // a part copies back or spreads after its groups
+};
+
+// Adds what routed part `d` uses: its route's passes, its r0, its cascade size in each group.
+void addPipelineNeeds(const gpu::JobDesc& d, PipelineNeeds& needs);
+
 // One sustain.comp dispatch of a step: a range of ChunkWork::sustainOrder and the cascade size it
 // runs (0: the parts in it are past their groups, copying back or spreading: any size serves).
 struct SustainDispatch {

@@ -1,9 +1,12 @@
 #include "host/modifier_kernels.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <string>
+#include <thread>
 
 #include "core_cpu/error.h"
 #include "host/vk/group_count.h"
@@ -41,7 +44,8 @@ static_assert(gpu::kSustainHalo % gpu::kQuad == 0 && gpu::kFusedReach % gpu::kQu
 // Vulkan ignores it there).
 ComputePipeline makePass(const Context& context, PassKind pass,
                          std::span<const std::uint32_t> spirv, std::uint32_t workgroupSize,
-                         bool channelLayout, std::uint32_t variant, VkPipelineCache cache) {
+                         bool channelLayout, std::uint32_t variant, VkPipelineCache cache,
+                         VkResult fault) {
   const std::uint32_t layout = channelLayout ? 1u : 0u;
   try {
     return ComputePipeline(context,
@@ -51,7 +55,7 @@ ComputePipeline makePass(const Context& context, PassKind pass,
                                       {layout, variant},
                                       sizeof(gpu::PassConstants),
                                       gpu::kTexelBindings},
-                           cache);
+                           cache, fault);
   } catch (const VulkanError& e) {
     throw VulkanError(e.result(), std::string("cannot create the modifier's ") +
                                       passName(static_cast<int>(pass)) + " pipeline: " + e.what());
@@ -118,23 +122,102 @@ ModifierKernels::ModifierKernels(const Context& context, std::uint32_t workgroup
       note_(cache.note),
       cache_(context, spirvKey(), std::move(cache)) {}
 
-const ComputePipeline& ModifierKernels::pipeline(Pass pass, std::uint32_t variant) {
-  std::optional<ComputePipeline>& made = pipelines_[static_cast<std::size_t>(pass)].at(variant);
-  if (made) return *made;
+ComputePipeline ModifierKernels::make(Variant v, VkResult fault, double& ms) const {
   const auto start = std::chrono::steady_clock::now();
-  made.emplace(makePass(*context_, static_cast<PassKind>(pass),
-                        passSpirv()[static_cast<std::size_t>(pass)], workgroupSize_, channelLayout_,
-                        variant, cache_.handle()));
+  ComputePipeline made = makePass(*context_, static_cast<PassKind>(v.pass),
+                                  passSpirv()[static_cast<std::size_t>(v.pass)], workgroupSize_,
+                                  channelLayout_, v.variant, cache_.handle(), fault);
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return made;
+}
+
+const ComputePipeline& ModifierKernels::keep(Variant v, ComputePipeline made, double ms) {
+  std::optional<ComputePipeline>& slot = pipelines_[static_cast<std::size_t>(v.pass)].at(v.variant);
+  slot.emplace(std::move(made));
   ++created_;
   if (note_) {
-    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-    const std::string what = pass == kFused     ? " (r0 " + std::to_string(variant) + ")"
-                             : pass == kSustain ? " (" + std::to_string(variant) + " stages)"
-                                                : "";
-    note_(std::string("created the ") + passName(pass) + " pipeline in " +
-          millisecondsText(took.count()) + what);
+    const std::string what = v.pass == kFused     ? " (r0 " + std::to_string(v.variant) + ")"
+                             : v.pass == kSustain ? " (" + std::to_string(v.variant) + " stages)"
+                                                  : "";
+    note_(std::string("created the ") + passName(v.pass) + " pipeline in " + millisecondsText(ms) +
+          what);
   }
-  return *made;
+  return *slot;
+}
+
+const ComputePipeline& ModifierKernels::pipeline(Pass pass, std::uint32_t variant) {
+  const std::optional<ComputePipeline>& made =
+      pipelines_[static_cast<std::size_t>(pass)].at(variant);
+  if (made) return *made;
+  double ms = 0;
+  ComputePipeline created = make({pass, variant}, context_->faults().beforePipeline(), ms);
+  return keep({pass, variant}, std::move(created), ms);
+}
+
+void ModifierKernels::prepare(const PipelineNeeds& needs, bool clamp) {
+  std::vector<Variant> wanted;
+  const auto want = [&](Pass pass, std::uint32_t variant) {
+    if (!pipelines_[static_cast<std::size_t>(pass)].at(variant)) wanted.push_back({pass, variant});
+  };
+  // The choices record() makes, in the order it makes them.
+  for (std::uint32_t r = 0; r < gpu::kFusedReachWide; ++r) {
+    if ((needs.fusedRadii >> r & 1u) != 0) want(kFused, r);
+  }
+  if (needs.fusedPlain && needs.fusedRadii == 0) want(kFused, madeVariant(kFused, 0));
+  const std::array<std::pair<Pass, std::uint32_t>, 4> separate{{{kModulate, gpu::kRouteModulate},
+                                                                {kAnalyze, gpu::kRouteAnalyze},
+                                                                {kFree, gpu::kRouteFree},
+                                                                {kQuick, gpu::kRouteQuick}}};
+  for (const auto& [pass, route] : separate) {
+    if ((needs.routes & route) != 0) want(pass, 0);
+  }
+  for (std::uint32_t stages : kSustainStageCounts) {
+    if ((needs.sustainStages >> stages & 1u) != 0) want(kSustain, stages);
+  }
+  if (needs.sustainPast && needs.sustainStages == 0) {
+    want(kSustain, madeVariant(kSustain, gpu::kSustainFuse));
+  }
+  if (clamp) want(kClamp, 0);
+  createTogether(wanted);
+}
+
+void ModifierKernels::createTogether(std::span<const Variant> wanted) {
+  // Asked here, in order: which pipeline an injected fault hits does not depend on the threads.
+  std::vector<VkResult> faults;
+  for (std::size_t i = 0; i < wanted.size(); ++i)
+    faults.push_back(context_->faults().beforePipeline());
+  std::vector<std::optional<ComputePipeline>> made(wanted.size());
+  std::vector<double> ms(wanted.size());
+  std::vector<std::exception_ptr> errors(wanted.size());
+  std::atomic<std::size_t> next{0};
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t threads =
+      std::min<std::size_t>(wanted.size(), std::max(1u, std::thread::hardware_concurrency()));
+  const auto work = [&] {
+    for (std::size_t i = next++; i < wanted.size(); i = next++) {
+      try {
+        made[i].emplace(make(wanted[i], faults[i], ms[i]));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+  }  // joined
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    if (made[i]) keep(wanted[i], std::move(*made[i]), ms[i]);
+  }
+  if (note_ && wanted.size() > 1) {
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+    note_("created " + std::to_string(wanted.size()) + " pipelines in " +
+          millisecondsText(took.count()) + " on " + std::to_string(threads) + " threads");
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);  // the first in record()'s order
+  }
 }
 
 std::uint32_t ModifierKernels::madeVariant(Pass pass, std::uint32_t fallback) const {
@@ -150,7 +233,8 @@ void ModifierKernels::recordSustain(CommandBuffer& commands, const DescriptorSet
   // The dispatches serve disjoint parts: no barrier between them.
   for (const SustainDispatch& d : sustainDispatches(work, step)) {
     // Parts past their groups run no cascade: any size will do; prefer one made already.
-    const std::uint32_t stages = d.stages != 0 ? d.stages : madeVariant(kSustain, gpu::kSustainFuse);
+    const std::uint32_t stages =
+        d.stages != 0 ? d.stages : madeVariant(kSustain, gpu::kSustainFuse);
     recordWindows(commands, set, pipeline(kSustain, stages), kSustain, d.places, step, work);
   }
 }
@@ -198,9 +282,9 @@ void ModifierKernels::recordWindows(CommandBuffer& commands, const DescriptorSet
     // disjoint frames and read only what earlier passes wrote, so they need no barrier.
     if (pass == kModulate && begin > 0) commands.computeToCompute();
     const std::uint32_t end = begin + std::min(window, work.frames - begin);
-    commands.dispatch(pipeline, set, grid,
-                      gpu::PassConstants{parts.count, begin, end, step, parts.first,
-                                         work.orderWords});
+    commands.dispatch(
+        pipeline, set, grid,
+        gpu::PassConstants{parts.count, begin, end, step, parts.first, work.orderWords});
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "host/job_route.h"
@@ -25,8 +26,9 @@ inline constexpr std::uint32_t kLoopBudget = 65535 - 511;
 // Timestamp marks record() writes when profiling: one before the first pass, one after each kind.
 inline constexpr std::uint32_t kPassMarks = kPassKinds + 1;
 
-// The passes' pipelines, each created on its first use and then kept (a small run needs one to
-// three: docs/vulkan.md, "Lazy pipelines"); fused.comp's one per envelope r0 a run meets. All share
+// The passes' pipelines, those a run needs created before its first chunk (prepare) or on first
+// use, then kept (a small run needs one to three: docs/vulkan.md, "Lazy pipelines"); fused.comp's
+// one per envelope r0 a run meets, sustain.comp's one per cascade size. All share
 // one descriptor layout, the kBinding* of shaders/modifier_layout.h.
 class ModifierKernels {
  public:
@@ -52,6 +54,11 @@ class ModifierKernels {
   void record(CommandBuffer& commands, const DescriptorSet& set, std::uint32_t parts,
               const ChunkWork& work, const TimestampPool* marks = nullptr,
               std::uint32_t firstMark = 0);
+  // Creates the pipelines `needs` names (every part of a run: addPipelineNeeds) that are not
+  // made yet, on as many threads as there are cores: a driver that compiles a pipeline on the
+  // calling thread (lavapipe) takes ~13-36 ms for each, one at a time. Throws VulkanError naming
+  // the first pass, in the order record() uses them, whose pipeline failed; the others are kept.
+  void prepare(const PipelineNeeds& needs, bool clamp);
   // Pipelines created so far (tests count them).
   std::uint32_t pipelinesCreated() const { return created_; }
   // The pipeline cache they were created through.
@@ -61,9 +68,21 @@ class ModifierKernels {
   enum Pass { kFused, kModulate, kAnalyze, kFree, kQuick, kSustain, kClamp, kPassCount };
   static_assert(kPassCount == kPassKinds);
 
-  // The pipeline of `pass` in `variant` (specialization constant 2: fused.comp's r0,
-  // sustain.comp's stages; 0 for the others), created now if it is the first use.
+  // A pass and its specialization constant 2: fused.comp's r0, sustain.comp's stages; 0 for the
+  // others.
+  struct Variant {
+    Pass pass;
+    std::uint32_t variant;
+  };
+  // The pipeline of `pass` in `variant`, created now if it is the first use.
   const ComputePipeline& pipeline(Pass pass, std::uint32_t variant = 0);
+  // Creates v's pipeline with the fault injector's answer `fault`; `ms`: how long it took.
+  // Thread-safe.
+  ComputePipeline make(Variant v, VkResult fault, double& ms) const;
+  // Keeps a created pipeline, counts it and tells the note.
+  const ComputePipeline& keep(Variant v, ComputePipeline made, double ms);
+  // Creates `wanted` on several threads, then keeps each that was made.
+  void createTogether(std::span<const Variant> wanted);
   // The lowest variant of `pass` made so far, else `fallback`.
   std::uint32_t madeVariant(Pass pass, std::uint32_t fallback) const;
   // Dispatches sustain.comp's step `step`: once per cascade size its parts need in that group,

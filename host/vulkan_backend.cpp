@@ -132,6 +132,12 @@ class VulkanBackend::Engine::Run {
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
     masks_ = channelMasks(clips_);
+    PipelineNeeds needs;
+    for (const PlanJob& j : todo) {
+      addPipelineNeeds(
+          describeJob(jobs_[j.job].effort, clips_[j.clip].fps, model_.tables.constants), needs);
+    }
+    engine_.kernels_.prepare(needs, model_.ranges.has_value());
     PlanLimits limits = limitsFor(smallest);
     for (;;) {
       plan_ = planBatch(frames, todo, limits);

@@ -32,6 +32,10 @@ void checkSpec(const DeviceInfo& info, const KernelSpec& spec) {
 
 ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec,
                                  VkPipelineCache cache)
+    : ComputePipeline(context, spec, cache, context.faults().beforePipeline()) {}
+
+ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec,
+                                 VkPipelineCache cache, VkResult fault)
     : context_(&context),
       descriptors_(context, spec.storageBuffers, spec.texelBuffers),
       layout_(context.device(), vkDestroyPipelineLayout),
@@ -39,10 +43,10 @@ ComputePipeline::ComputePipeline(const Context& context, const KernelSpec& spec,
       workgroupSize_(spec.workgroupSize),
       pushBytes_(spec.pushConstantBytes) {
   checkSpec(context.info(), spec);
-  create(spec, cache);  // a throw destroys what was made: the handles are members
+  create(spec, cache, fault);  // a throw destroys what was made: the handles are members
 }
 
-void ComputePipeline::create(const KernelSpec& spec, VkPipelineCache cache) {
+void ComputePipeline::create(const KernelSpec& spec, VkPipelineCache cache, VkResult fault) {
   VkDevice device = context_->device();
   VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, spec.pushConstantBytes};
   VkDescriptorSetLayout setLayout = descriptors_.handle();
@@ -78,7 +82,7 @@ void ComputePipeline::create(const KernelSpec& spec, VkPipelineCache cache) {
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = &specialization;
   info.layout = layout_.get();
-  VkResult result = context_->faults().beforePipeline();
+  VkResult result = fault;
   if (result == VK_SUCCESS) {
     result = vkCreateComputePipelines(device, cache, 1, &info, nullptr, pipeline_.out());
   }

@@ -32,6 +32,11 @@ class ComputePipeline {
   // `cache`: a VkPipelineCache (host/vk/pipeline_cache.h) the driver may reuse work from.
   ComputePipeline(const Context& context, const KernelSpec& spec,
                   VkPipelineCache cache = VK_NULL_HANDLE);
+  // The same with the context's fault injector already asked (FaultInjector::beforePipeline,
+  // `fault`), for a caller that creates several pipelines at once on many threads: it asks in
+  // its own order, so which one an injected fault hits does not depend on the threads.
+  ComputePipeline(const Context& context, const KernelSpec& spec, VkPipelineCache cache,
+                  VkResult fault);
 
   VkPipeline handle() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }
@@ -41,7 +46,7 @@ class ComputePipeline {
   std::uint32_t pushConstantBytes() const { return pushBytes_; }
 
  private:
-  void create(const KernelSpec& spec, VkPipelineCache cache);
+  void create(const KernelSpec& spec, VkPipelineCache cache, VkResult fault);
 
   const Context* context_ = nullptr;
   // Destroyed in reverse: the pipeline, its layout, the descriptor set layout.

@@ -249,8 +249,9 @@ TEST_F(VulkanFaultTest, ADeviceLostWhileStagingTheModelIsReportedAsALossAndDeliv
 }
 
 TEST_F(VulkanFaultTest, AFailedPipelineFailsTheRunNamingThePassAndLeaksNothing) {
-  // Pipelines are made on first use, in the order the passes run: the fused pass first, then
-  // sustain (a Sustained job), then clamp (a model with ranges is another test's; here two).
+  // The run's pipelines are made before its first chunk, on several threads, with the faults
+  // drawn in the order the passes run: the fused pass first, then sustain (a Sustained job),
+  // then clamp (a model with ranges is another test's; here two).
   // The run stops before any output; the pipelines made before it are freed (a leak would be
   // reported by the validation layer as the faulty device is destroyed).
   const std::vector<Clip> clips{synthesizeClip({.seed = 5, .frames = 120})};

@@ -4,6 +4,7 @@
 // before any output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -82,6 +83,38 @@ TEST_P(VulkanBatchingTest, OutputDoesNotDependOnHowTheBatchIsCut) {
     const Outputs alone = runAll(whole, clips, {many[j]});
     EXPECT_TRUE(sameBits(together.at(j).values, alone.at(0).values)) << "job " << j << " alone";
     EXPECT_TRUE(sameBits(together.at(j).values, chunked.at(j).values)) << "job " << j << " chunked";
+  }
+}
+
+bool startsWith(const std::string& text, const std::string& prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Every pipeline a run uses is created before its first chunk, all together (prepare): none is
+// left for record() to create on first use, which would be noted after the summary line. The
+// jobs meet several r0s, every cascade size, the separate passes (Free at 120 fps is too wide to
+// fuse) and the spread passes past level 0.
+TEST_P(VulkanBatchingTest, EveryPipelineARunUsesIsMadeBeforeItsFirstChunk) {
+  std::vector<Clip> clips = someClips();
+  clips.push_back(synthesizeClip({.seed = 6, .frames = 400, .fps = 120.0}));
+  std::vector<std::string> notes;
+  VulkanOptions options;
+  options.layout = GetParam();
+  options.notice = [&](const std::string& note) { notes.push_back(note); };
+  VulkanBackend backend(context(), options);
+  runAll(backend, clips, everyEffort(clips));
+  const auto summary = std::find_if(notes.begin(), notes.end(), [](const std::string& note) {
+    return note.find(" pipelines in ") != std::string::npos;
+  });
+  ASSERT_NE(summary, notes.end()) << "no pipelines were created together";
+  const auto created = [](const std::string& note) { return startsWith(note, "created the "); };
+  const auto before = std::count_if(notes.begin(), summary, created);
+  EXPECT_EQ(std::count_if(summary, notes.end(), created), 0) << "a pipeline made on first use";
+  EXPECT_EQ(backend.pipelinesCreated(), static_cast<std::uint32_t>(before));
+  for (const std::string pass : {"fused", "modulate", "analyze", "free", "sustain"}) {
+    EXPECT_TRUE(std::any_of(notes.begin(), summary, [&](const std::string& note) {
+      return startsWith(note, "created the " + pass + " pipeline");
+    })) << pass;
   }
 }
 
