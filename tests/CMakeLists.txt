@@ -48,6 +48,12 @@ target_compile_definitions(facemote_core_tests PRIVATE
 # lavapipe's threads in libgcc's unwinder, so the Vulkan tests run without it.
 set(lsan_env "")
 if(FACEMOTE_SANITIZE)
+  # tests/keep_loaded.c says why the asan test preset preloads it.
+  add_library(facemote_keep_loaded SHARED keep_loaded.c)
+  target_compile_options(facemote_keep_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(facemote_keep_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(facemote_keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                                        "${CMAKE_CURRENT_BINARY_DIR}")
   set(lsan_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0")
 endif()
 if(lsan_env)
