@@ -1,7 +1,5 @@
 #include "core_cpu/batch.h"
 
-#include <optional>
-
 #include "core_cpu/error.h"
 #include "core_cpu/text_format.h"
 
@@ -23,16 +21,16 @@ void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const 
 
 void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
                      const JobSink& sink) {
-  validateJobs(clips, jobs, model);
+  validateJobs(clips, jobs, model);  // every clip once, not once per job
+  Clip out;                          // one output's buffers for every job
   for (size_t j = 0; j < jobs.size(); ++j) {
-    std::optional<Clip> out;
     try {
-      out = modifyClip(clips[jobs[j].clip], jobs[j].effort, model);
+      modifyValidatedClip(clips[jobs[j].clip], jobs[j].effort, model, out);
     } catch (const InputError& e) {  // what validateJobs cannot see: name the job
       throw InputError("job " + std::to_string(j) + " (clip " + std::to_string(jobs[j].clip) +
                        "): " + e.what());
     }
-    sink(j, *out);
+    sink(j, out);
   }
 }
 

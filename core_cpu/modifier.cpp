@@ -289,8 +289,14 @@ Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
   validate(effort, "effort");
   if (model.ranges) validateCaricature(model.ranges->caricature);
   validateClip(clip, model, "clip '" + clip.name + "'");
-  Clip out = clip;
-  if (effort.neutral()) return out;  // every stage is the identity (docs/algorithm.md)
+  Clip out;
+  modifyValidatedClip(clip, effort, model, out);
+  return out;
+}
+
+void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out) {
+  out = clip;  // copy-assigned: the vectors keep their capacity
+  if (effort.neutral()) return;  // every stage is the identity (docs/algorithm.md)
   std::vector<double> y(static_cast<size_t>(clip.frames));
   for (const FapInfo& info : fapTable()) {
     if (!info.affected) continue;
@@ -307,7 +313,6 @@ Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
       out.value(f, info.number) = held;
     }
   }
-  return out;
 }
 
 }  // namespace facemote

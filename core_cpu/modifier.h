@@ -114,5 +114,10 @@ void validateClip(const Clip& clip, const Model& model, const std::string& sourc
 // then hold the last masked-in output (as any Clip). Throws InputError for bad parameters, a
 // caricature below 1 or a clip validateClip refuses, or when a result does not fit a float.
 Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model);
+// modifyClip into `out` (its buffers reused: a backend running many jobs allocates once), for a
+// clip validateClip accepted and parameters and caricature already validated (validateJobs, once
+// a run): the same result without checking the clip again per job. Throws InputError when a
+// result does not fit a float.
+void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out);
 
 }  // namespace facemote
