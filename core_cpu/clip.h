@@ -51,6 +51,14 @@ class BitArray {
  public:
   std::size_t size() const { return size_; }
   bool test(std::size_t i) const { return (words_[i / 64] >> (i % 64)) & 1u; }
+  // Bits i to i + 63 (bit i lowest; bits past size() are 0), i < size(): a frame's mask a word
+  // at a time.
+  std::uint64_t word(std::size_t i) const {
+    const std::size_t w = i / 64, shift = i % 64;
+    std::uint64_t bits = words_[w] >> shift;
+    if (shift != 0 && w + 1 < words_.size()) bits |= words_[w + 1] << (64 - shift);
+    return bits;
+  }
   void set(std::size_t i, bool on) {
     const std::uint64_t bit = std::uint64_t{1} << (i % 64);
     words_[i / 64] = on ? words_[i / 64] | bit : words_[i / 64] & ~bit;

@@ -1,12 +1,19 @@
 // Writing the portable FAP dialect (docs/fap-format.md): what every reader in the wild accepts.
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core_cpu/fap_io.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote {
 namespace {
@@ -42,19 +49,60 @@ void appendShortest(std::string& out, double value) {
 // The most bytes one rounded value takes: FLT_MAX in fixed notation is 39 digits, and a sign.
 constexpr std::size_t kMaxValueBytes = 40;
 
-// Writes fapFileValue(value) as an integer at `at` ("-0" never appears) and returns the end.
-char* writeRounded(char* at, float value, int frame, int fap) {
-  if (!std::isfinite(value)) {
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// `n` in decimal at `at`, as std::to_chars writes it; returns the end. Values up to 9,999 (nearly
+// every one written) without a call or a loop.
+inline char* writeDecimal(char* at, std::uint32_t n) {
+  if (n < 10) {
+    *at = static_cast<char>('0' + n);
+    return at + 1;
+  }
+  if (n < 100) {
+    std::memcpy(at, &kDigitPairs[2 * n], 2);
+    return at + 2;
+  }
+  if (n < 1000) {
+    *at = static_cast<char>('0' + n / 100);
+    std::memcpy(at + 1, &kDigitPairs[2 * (n % 100)], 2);
+    return at + 3;
+  }
+  if (n < 10000) {
+    std::memcpy(at, &kDigitPairs[2 * (n / 100)], 2);
+    std::memcpy(at + 2, &kDigitPairs[2 * (n % 100)], 2);
+    return at + 4;
+  }
+  return std::to_chars(at, at + 10, n).ptr;
+}
+
+inline char* writeInteger(char* at, std::int32_t value) {
+  *at = '-';
+  at += value < 0 ? 1 : 0;
+  const auto magnitude = static_cast<std::uint32_t>(value);
+  return writeDecimal(at, value < 0 ? 0u - magnitude : magnitude);
+}
+
+// writeWritten's rare cases: a value not finite (refused), or of 2^31 or more.
+[[gnu::noinline]] char* writeLargeWritten(char* at, float written, int frame, int fap) {
+  if (!std::isfinite(written)) {
     throw std::invalid_argument("formatFap: frame " + std::to_string(frame) + " FAP " +
                                 std::to_string(fap) + " is not finite");
   }
-  if (std::abs(value) < kFractionalBelow) {
-    return std::to_chars(at, at + kMaxValueBytes, roundedHalfAway(value)).ptr;
-  }
-  const double whole = value;  // an integer already
+  const double whole = written;
   return std::abs(whole) < 1e18
              ? std::to_chars(at, at + kMaxValueBytes, static_cast<std::int64_t>(whole)).ptr
              : std::to_chars(at, at + kMaxValueBytes, whole, std::chars_format::fixed, 0).ptr;
+}
+
+// Writes `written` (a value as writtenValue gives it: an integer, or not finite) at `at` ("-0"
+// never appears) and returns the end.
+inline char* writeWritten(char* at, float written, int frame, int fap) {
+  if (std::abs(written) < 2147483648.0f)
+    return writeInteger(at, static_cast<std::int32_t>(written));
+  return writeLargeWritten(at, written, frame, fap);
 }
 
 void requireWritable(const Clip& clip) {
@@ -72,11 +120,112 @@ void requireWritable(const Clip& clip) {
   }
 }
 
-// Which FAPs frame `f` has masked in ([fap - 1]).
-std::array<bool, kFapCount> frameMask(const Clip& clip, int f) {
-  std::array<bool, kFapCount> in{};
-  for (int fap = 1; fap <= kFapCount; ++fap) in[fap - 1] = clip.masked(f, fap);
-  return in;
+// One frame's mask: FAP `fap`'s bit is bit fap - 1 of `low` (FAPs 1 to 64) or fap - 65 of `high`.
+struct FrameMask {
+  std::uint64_t low = 0;
+  std::uint64_t high = 0;
+};
+
+FrameMask frameMask(const Clip& clip, int f) {
+  const std::size_t first = Clip::index(f, 1);  // a multiple of 4: no nibble spans two words
+  return {clip.mask.word(first), clip.mask.word(first + 64) & 0xFu};
+}
+
+// The affected FAPs' bits (FapInfo::affected).
+FrameMask affectedBits() {
+  FrameMask bits;
+  for (const FapInfo& info : fapTable()) {
+    if (!info.affected) continue;
+    const int k = info.number - 1;
+    (k < 64 ? bits.low : bits.high) |= std::uint64_t{1} << (k % 64);
+  }
+  return bits;
+}
+
+// A frame's kFapCount values as written (writtenValue; FAP 1/2's slots unused), computed for
+// the whole row at once: a loop the compiler vectorizes.
+using WrittenRow = std::array<float, kFapCount>;
+
+void writeRow(const float* __restrict row, float* __restrict written) {
+  for (int k = 0; k < kFapCount; ++k) written[k] = writtenValue(row[k]);
+}
+
+// Bit k set where a[k] != b[k] (NaN differs from everything), k < 64 from `first`.
+std::uint64_t differingBits(const float* a, const float* b, int count) {
+  std::uint64_t bits = 0;
+  int k = 0;
+#if defined(__SSE2__)
+  for (; k + 4 <= count; k += 4) {
+    const __m128 differ = _mm_cmpneq_ps(_mm_loadu_ps(a + k), _mm_loadu_ps(b + k));
+    bits |= static_cast<std::uint64_t>(_mm_movemask_ps(differ)) << k;
+  }
+#endif
+  for (; k < count; ++k) bits |= static_cast<std::uint64_t>(a[k] != b[k]) << k;
+  return bits;
+}
+
+// widenMasks' rule (core_cpu/mask_widening.h), a frame at a time: an affected FAP is masked in
+// where the input has it, where its written value differs from the input's, and on the frame
+// after such a run; every other FAP keeps the input's mask.
+class WidenedMask {
+ public:
+  FrameMask next(const Clip& input, const WrittenRow& written, int f) {
+    static const FrameMask kAffected = affectedBits();
+    writeRow(&input.values[Clip::index(f, 1)], input_.data());
+    const FrameMask differs{
+        differingBits(written.data(), input_.data(), 64) & kAffected.low,
+        differingBits(written.data() + 64, input_.data() + 64, kFapCount - 64) & kAffected.high};
+    FrameMask in = frameMask(input, f);
+    in.low |= differs.low | before_.low;
+    in.high |= differs.high | before_.high;
+    before_ = differs;
+    return in;
+  }
+
+ private:
+  WrittenRow input_{};
+  FrameMask before_;  // which FAPs differed on the frame before
+};
+
+// Each 4 bits of a mask (lowest first) as their text: "b b b b ".
+constexpr auto kNibbleText = [] {
+  std::array<std::array<char, 8>, 16> text{};
+  for (unsigned n = 0; n < 16; ++n) {
+    for (unsigned b = 0; b < 4; ++b) {
+      text[n][2 * b] = (n >> b) & 1u ? '1' : '0';
+      text[n][2 * b + 1] = ' ';
+    }
+  }
+  return text;
+}();
+
+char* writeMaskLine(char* at, FrameMask mask) {
+  for (int k = 0; k < 16; ++k)
+    std::memcpy(at + 8 * k, kNibbleText[(mask.low >> (4 * k)) & 0xFu].data(), 8);
+  std::memcpy(at + 128, kNibbleText[mask.high].data(), 8);
+  static_assert(kFapCount == 68, "a mask line is 17 nibbles");
+  at[2 * kFapCount - 1] = '\n';
+  return at + 2 * kFapCount;
+}
+
+// The values of the FAPs `bits` names, FAP `firstFap` + k written[k] for bit k.
+char* writeValues(char* at, const float* written, std::uint64_t bits, int firstFap, int f) {
+  while (bits != 0) {
+    const int k = std::countr_zero(bits);
+    bits &= bits - 1;
+    *at++ = ' ';
+    at = writeWritten(at, written[k], f, firstFap + k);
+  }
+  return at;
+}
+
+template <std::size_t N>
+char* writeFields(char* at, const std::array<float, N>& fields, int f, int fap) {
+  for (float field : fields) {
+    *at++ = ' ';
+    at = writeWritten(at, writtenValue(field), f, fap);
+  }
+  return at;
 }
 
 constexpr std::size_t kMaxFrameNumberBytes = 10;  // INT_MAX
@@ -86,39 +235,42 @@ constexpr std::size_t kMaxFrameBytes =
     (kFapCount - 2 + kVisemeFields + kExpressionFields) * (1 + kMaxValueBytes) + 1;
 
 // Writes frame `f`'s mask line and value line at `at`, which has kMaxFrameBytes of room, and
-// returns the end.
-char* writeFrame(char* at, const Clip& clip, int f) {
-  const std::array<bool, kFapCount> in = frameMask(clip, f);
-  for (int fap = 1; fap <= kFapCount; ++fap) {
-    *at++ = in[fap - 1] ? '1' : '0';
-    *at++ = fap < kFapCount ? ' ' : '\n';
-  }
-  at = std::to_chars(at, at + kMaxFrameNumberBytes, f).ptr;
-  const VisemeFields viseme = in[0] ? clip.viseme(f) : VisemeFields{};
-  const ExpressionFields expression = in[1] ? clip.expression(f) : ExpressionFields{};
-  for (int fap = 1; fap <= kFapCount; ++fap) {
-    if (!in[fap - 1]) continue;
-    const float* values = fap == 1   ? viseme.data()
-                          : fap == 2 ? expression.data()
-                                     : &clip.values[Clip::index(f, fap)];
-    for (int field = 0; field < fapFieldCount(fap); ++field) {
-      *at++ = ' ';
-      at = writeRounded(at, values[field], f, fap);
-    }
-  }
+// returns the end: `mask` and, for FAPs 3 to 68, `written`; FAP 1/2's fields are `clip`'s.
+char* writeFrame(char* at, const Clip& clip, const WrittenRow& written, FrameMask mask, int f) {
+  at = writeMaskLine(at, mask);
+  at = writeDecimal(at, static_cast<std::uint32_t>(f));
+  if (mask.low & 1u) at = writeFields(at, clip.viseme(f), f, 1);
+  if (mask.low & 2u) at = writeFields(at, clip.expression(f), f, 2);
+  at = writeValues(at, written.data(), mask.low & ~std::uint64_t{3}, 1, f);
+  at = writeValues(at, written.data() + 64, mask.high, 65, f);
   *at++ = '\n';
   return at;
 }
 
-// Appends every frame's text: each frame is written through a pointer into a buffer on the
-// stack and appended whole, not a byte or a number at a time.
-void appendFrames(std::string& out, const Clip& clip) {
+// Appends every frame's text, the values of FAPs 3 to 68 from `values` (frames x kFapCount), the
+// masks `clip`'s or, when `widened`, WidenedMask's: each frame is written through a pointer into
+// a buffer on the stack and appended whole, not a byte or a number at a time.
+void appendFrames(std::string& out, const Clip& clip, const float* values, bool widened) {
   out.reserve(out.size() + static_cast<std::size_t>(clip.frames) * (2 * kFapCount + 256));
   std::array<char, kMaxFrameBytes> frame;
+  WrittenRow written;
+  WidenedMask widening;
   for (int f = 0; f < clip.frames; ++f) {
-    const char* end = writeFrame(frame.data(), clip, f);
+    writeRow(values + Clip::index(f, 1), written.data());
+    const FrameMask mask = widened ? widening.next(clip, written, f) : frameMask(clip, f);
+    const char* end = writeFrame(frame.data(), clip, written, mask, f);
     out.append(frame.data(), static_cast<std::size_t>(end - frame.data()));
   }
+}
+
+// The header line: version, name, fps, frame count.
+std::string headerLine(const Clip& clip) {
+  std::string out = oneToken(clip.version, "2.1");
+  if (out.front() == '#') out.front() = '_';  // a header line starting with '#' is a comment
+  out += ' ' + oneToken(clip.name, "facemote") + ' ';
+  appendShortest(out, clip.fps);
+  out += ' ' + std::to_string(clip.frames) + '\n';
+  return out;
 }
 
 }  // namespace
@@ -130,12 +282,19 @@ float fapFileValue(float value) {
 
 std::string formatFap(const Clip& clip) {
   requireWritable(clip);
-  std::string out = oneToken(clip.version, "2.1");
-  if (out.front() == '#') out.front() = '_';  // a header line starting with '#' is a comment
-  out += ' ' + oneToken(clip.name, "facemote") + ' ';
-  appendShortest(out, clip.fps);
-  out += ' ' + std::to_string(clip.frames) + '\n';
-  appendFrames(out, clip);
+  std::string out = headerLine(clip);
+  appendFrames(out, clip, clip.values.data(), false);
+  return out;
+}
+
+std::string formatOutputFap(const Clip& input, std::span<const float> values, bool widened) {
+  requireWritable(input);
+  if (values.size() != input.values.size()) {
+    throw std::invalid_argument(
+        "formatOutputFap: the output's values do not match its input's frames");
+  }
+  std::string out = headerLine(input);
+  appendFrames(out, input, values.data(), widened);
   return out;
 }
 

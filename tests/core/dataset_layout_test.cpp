@@ -79,13 +79,15 @@ TEST(AffectedValues, AreWhatTheFapFileHolds) {
   }
 }
 
-// writtenValue is fapFileValue, bit for bit, on every finite float in a sweep of bit patterns and
-// on every half and its neighbours up to 2^24.
-TEST(WrittenValue, IsFapFileValueBitForBit) {
+// writtenValue is the nearest integer, ties away from zero, never -0 (std::round in double, which
+// is exact here), bit for bit, on every finite float in a sweep of bit patterns and on every half
+// and its neighbours up to 2^24; fapFileValue is the same.
+TEST(WrittenValue, IsTheNearestIntegerTiesAwayBitForBit) {
   const auto same = [](float v) {
     const float a = writtenValue(v);
     const float b = fapFileValue(v);
-    return std::memcmp(&a, &b, sizeof a) == 0;
+    const float expected = static_cast<float>(std::round(static_cast<double>(v)) + 0.0);
+    return std::memcmp(&a, &expected, sizeof a) == 0 && std::memcmp(&b, &expected, sizeof b) == 0;
   };
   for (std::uint64_t bits = 0; bits < (std::uint64_t{1} << 32); bits += 997) {
     float v;
@@ -103,6 +105,10 @@ TEST(WrittenValue, IsFapFileValueBitForBit) {
   }
   EXPECT_FALSE(std::signbit(writtenValue(-0.0f)));
   EXPECT_FALSE(std::signbit(writtenValue(-0.3f)));
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(writtenValue(kInfinity), kInfinity);  // as they are: the writer refuses them
+  EXPECT_EQ(writtenValue(-kInfinity), -kInfinity);
+  EXPECT_TRUE(std::isnan(writtenValue(std::numeric_limits<float>::quiet_NaN())));
 }
 
 bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {

@@ -14,8 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "core_cpu/dataset_layout.h"
 #include "core_cpu/fap_dialect.h"
 #include "core_cpu/fap_io.h"
+#include "core_cpu/mask_widening.h"
+#include "tests/core/modifier_test_support.h"
 
 namespace facemote {
 namespace {
@@ -169,6 +172,55 @@ TEST(FapWriteText, EveryValueIsTheNearestIntegerTiesAwayFromZero) {
     EXPECT_EQ(fapFileValue(values[f]), static_cast<float>(std::round(double(values[f])) + 0.0));
     at = end + 1;
   }
+}
+
+// An output given by its values alone (what the FAP sink keeps of it) is written as the output
+// clip is: formatFap(computed) with --masks keep, formatFap(widenMasks(input, computed)) with
+// widen, on every real and generated clip under settings that spread, quicken and change nothing.
+TEST(FapWriteText, AnOutputGivenByItsValuesIsWrittenAsItsClip) {
+  const std::vector<Effort> settings{{0, 0, 0, 0},
+                                     presetByName("free"),
+                                     presetByName("indirect-sustained"),
+                                     {0, 0, -0.4f, -0.6f},
+                                     {0.3f, -0.7f, 0.9f, -1}};
+  const Model model = test::defaultModel();
+  for (const Clip& input : test::allClips()) {
+    for (const Effort& effort : settings) {
+      const Clip kept = modifyClip(input, effort, model);
+      ASSERT_EQ(formatOutputFap(input, kept.values, false), formatFap(kept)) << input.name;
+      const Clip computed = modifyClip(maskEveryAffectedFrame(input), effort, model);
+      ASSERT_EQ(formatOutputFap(input, computed.values, true),
+                formatFap(widenMasks(input, computed)))
+          << input.name;
+    }
+  }
+}
+
+// The same on the crafted clip, whose values reach the float range's ends, with outputs that
+// differ from it by less than, exactly and more than a written step, and beyond 2^23 and 2^31.
+TEST(FapWriteText, AnOutputOfTheCraftedClipIsWrittenAsItsClip) {
+  const Clip input = craftedClip();
+  const std::vector<int>& affected = affectedFaps();
+  Clip output = input;
+  for (int f = 0; f < output.frames; ++f) {
+    for (std::size_t k = 0; k < affected.size(); ++k) {
+      const float step = std::array{0.0f, 0.4f, 0.5f, 1.0f, -0.5f, 1e7f, 3e9f, -kMax}[(f + k) % 8];
+      const float moved = output.value(f, affected[k]) + step;
+      output.value(f, affected[k]) = std::isfinite(moved) ? moved : -kMax;
+    }
+  }
+  EXPECT_EQ(formatOutputFap(input, output.values, false), formatFap(output));
+  EXPECT_EQ(formatOutputFap(input, output.values, true), formatFap(widenMasks(input, output)));
+  EXPECT_EQ(formatOutputFap(input, input.values, true), formatFap(input));  // nothing differs
+}
+
+TEST(FapWriteText, AnOutputValueThatIsNotFiniteOrValuesOfAnotherSizeAreRefused) {
+  const Clip input = craftedClip();
+  std::vector<float> values = input.values;
+  values[Clip::index(1, affectedFaps().front())] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(formatOutputFap(input, values, true), std::invalid_argument);  // it differs
+  values.pop_back();
+  EXPECT_THROW(formatOutputFap(input, values, false), std::invalid_argument);
 }
 
 }  // namespace
