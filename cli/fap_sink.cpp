@@ -49,9 +49,11 @@ unsigned defaultOutputThreads() {
 
 FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name,
                                  std::string backend, const nlohmann::ordered_json& description,
-                                 const std::string& manifest, bool append, unsigned threads)
+                                 const std::string& manifest, bool append, unsigned threads,
+                                 bool widened)
     : plan_(plan),
       formatter_(plan.dialect),
+      widened_(widened),
       name_(std::move(name)),
       backend_(std::move(backend)),
       root_(createOutputDirectories(dir, plan.clipNames)),
@@ -70,10 +72,13 @@ FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, Ou
 }
 
 // On a worker: the text, its hash and manifest line, the temporary.
-FapManifestSink::Written FapManifestSink::writeTemporary(std::size_t job, const Clip& out) {
-  const std::string text = formatter_.format(out, plan_.paths[plan_.jobs[job].clip]);
+FapManifestSink::Written FapManifestSink::writeTemporary(std::size_t job,
+                                                         std::vector<float> values) {
+  const std::uint32_t clip = plan_.jobs[job].clip;
+  const std::string text =
+      formatter_.formatOutput(plan_.clips[clip], values, widened_, plan_.paths[clip]);
   std::string line = fapManifestLine(plan_, name_, backend_, job, contentHash(text));
-  return {batch_.write(name_(job), text), {std::move(line), job}};
+  return {batch_.write(name_(job), text), {std::move(line), job}, std::move(values)};
 }
 
 void FapManifestSink::write(std::size_t job, const Clip& out) {
@@ -83,7 +88,15 @@ void FapManifestSink::write(std::size_t job, const Clip& out) {
       land(std::move(*workers_.take()));
     }
     framesInFlight_ += out.frames;
-    workers_.submit([this, job, clip = out] { return writeTemporary(job, clip); });
+    std::vector<float> values;
+    if (!spare_.empty()) {
+      values = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    values.assign(out.values.begin(), out.values.end());
+    workers_.submit([this, job, values = std::move(values)]() mutable {
+      return writeTemporary(job, std::move(values));
+    });
     while (std::optional<Written> ready = workers_.takeReady()) land(std::move(*ready));
   } catch (...) {
     dropOutstanding();  // they come after the failure
@@ -96,6 +109,7 @@ void FapManifestSink::land(Written written) {
   manifest_.reserve(written.entry.line.size());  // the line will fit, however full the disk gets
   batch_.add(std::move(written.file));
   waiting_.push_back(std::move(written.entry));
+  if (spare_.size() < capacity_) spare_.push_back(std::move(written.values));
   if (waiting_.size() >= kBatch) flush();
 }
 

@@ -48,6 +48,12 @@ std::string fapManifestLine(const JobPlan& plan, const OutputNamer& name,
 // manifest, the batches and every failure are those of a one-thread run. At most 2 x threads
 // outputs (and about kFramesInFlight frames) wait for a worker or for landing, so memory stays
 // bounded. `threads` = 1 does it all on the backend's thread.
+//
+// The sink keeps of each output only its values (an output differs from its input in nothing
+// else: modifyClip), copied into a buffer it reuses, and formats them against the input
+// (FapFormatter::formatOutput). With `widened` the outputs come as computed on
+// maskEveryAffectedFrame(input) (WidenedMasksBackend::runComputed) and each file holds the
+// widened masks' text, made on the worker without a widened clip.
 class FapManifestSink final : public OutputSink {
  public:
   // Creates DIR, a directory per plan.clipNames, the manifest `manifest` (appended to if it
@@ -57,7 +63,7 @@ class FapManifestSink final : public OutputSink {
   FapManifestSink(const std::string& dir, const JobPlan& plan, OutputNamer name,
                   std::string backend, const nlohmann::ordered_json& description,
                   const std::string& manifest = "manifest.jsonl", bool append = false,
-                  unsigned threads = 1);
+                  unsigned threads = 1, bool widened = false);
 
   void write(std::size_t job, const Clip& out) override;
   void complete() override;
@@ -71,12 +77,14 @@ class FapManifestSink final : public OutputSink {
     std::string line;  // its manifest line
     std::size_t job;
   };
-  // One output as a worker leaves it: complete in its temporary, with its manifest line.
+  // One output as a worker leaves it: complete in its temporary, with its manifest line, and
+  // the buffer its values came in, for the next output.
   struct Written {
     AtomicBatch::Temporary file;
     Waiting entry;
+    std::vector<float> values;
   };
-  Written writeTemporary(std::size_t job, const Clip& out);
+  Written writeTemporary(std::size_t job, std::vector<float> values);
   // Adds a written output to the batch (its manifest line's space reserved), landing the batch
   // when it is full.
   void land(Written written);
@@ -93,6 +101,7 @@ class FapManifestSink final : public OutputSink {
   static constexpr double kFramesInFlight = 1e6;  // ~0.5 GB of clips and text
   const JobPlan& plan_;
   FapFormatter formatter_;  // plan_.dialect
+  bool widened_;
   OutputNamer name_;
   std::string backend_;
   Directory root_;
@@ -102,8 +111,9 @@ class FapManifestSink final : public OutputSink {
   std::vector<Waiting> waiting_;  // in the batch, not yet landed
   std::size_t finished_ = 0;
   double samples_ = 0;
-  std::size_t capacity_;          // outputs submitted and not landed, at most
-  double framesInFlight_ = 0;     // their frames
+  std::size_t capacity_;                   // outputs submitted and not landed, at most
+  double framesInFlight_ = 0;              // their frames
+  std::vector<std::vector<float>> spare_;  // values buffers landed, at most capacity_
   OrderedPool<Written> workers_;  // last: stopped before the temporaries' directories close
 };
 

@@ -85,21 +85,6 @@ Directory prepareStaging(const std::string& dir, const RunIdentity& identity,
   return stagingDir;
 }
 
-// The outputs of a WidenedMasksBackend as computed, before widenMasks: the sink's OutputRows
-// makes the widened values itself, without a widened clip per job.
-class ComputedOutputs final : public Backend {
- public:
-  explicit ComputedOutputs(WidenedMasksBackend& widened) : widened_(widened) {}
-  std::string name() const override { return widened_.name(); }
-  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
-           const JobSink& sink) override {
-    widened_.runComputed(clips, jobs, model, sink);
-  }
-
- private:
-  WidenedMasksBackend& widened_;
-};
-
 }  // namespace
 
 void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std::string& dir,

@@ -12,6 +12,7 @@
 #include "cli/provenance.h"
 #include "core_cpu/dataset_dir.h"
 #include "core_cpu/error.h"
+#include "core_cpu/mask_widening.h"
 #include "core_cpu/npy_staging.h"
 
 namespace facemote::cli {
@@ -107,12 +108,15 @@ void runFap(const JobPlan& plan, Backend& backend, const Model& model, const std
   attachProgress(hooks, progress);
   hooks.select = std::move(prepared.toRun);
   const std::string manifest = prepared.manifest;
+  auto* widened = dynamic_cast<WidenedMasksBackend*>(&backend);
+  std::optional<ComputedOutputs> computed;  // the sink widens the masks as it formats
+  if (widened != nullptr) computed.emplace(*widened);
   runJobs(
-      plan, backend, model,
+      plan, computed ? *computed : backend, model,
       [&] {
         return std::make_unique<FapManifestSink>(
             dir, plan, name, backendName, description, manifest, true,
-            options.threads != 0 ? options.threads : defaultOutputThreads());
+            options.threads != 0 ? options.threads : defaultOutputThreads(), widened != nullptr);
       },
       hooks);
   if (shard.count == 1) markComplete(*root, plan.jobs.size());

@@ -9,18 +9,33 @@
 
 namespace facemote::cli {
 
-std::string FapFormatter::format(const Clip& clip, const std::string& source) {
-  if (dialect_ == WriteDialect::kStandard) {
-    for (const Misreading& m : misreadings(clip)) {
-      const std::lock_guard lock(saidMutex_);
-      if (std::exchange(said_[m.kind], true)) continue;
-      std::fprintf(stderr, "facemote: note: %s: %s; --dialect mpeg4 silences this\n",
-                   source.c_str(), m.text.c_str());
-    }
+void FapFormatter::noteMisreadings(const Clip& clip, const std::string& source) {
+  if (dialect_ != WriteDialect::kStandard) return;
+  for (const Misreading& m : misreadings(clip)) {
+    const std::lock_guard lock(saidMutex_);
+    if (std::exchange(said_[m.kind], true)) continue;
+    std::fprintf(stderr, "facemote: note: %s: %s; --dialect mpeg4 silences this\n", source.c_str(),
+                 m.text.c_str());
   }
+}
+
+std::string FapFormatter::format(const Clip& clip, const std::string& source) {
+  noteMisreadings(clip, source);
   if (dialect_ == WriteDialect::kGreta) return formatFap(clipForDialect(clip, dialect_, source));
   checkDialect(clip, dialect_, source);  // clipForDialect without its copy: nothing to drop
   return formatFap(clip);
+}
+
+// What misreadings and the dialects look at (fps, FAP 1/2) is the same in an output as in its
+// input, so the input answers for it.
+std::string FapFormatter::formatOutput(const Clip& input, std::span<const float> values,
+                                       bool widened, const std::string& source) {
+  noteMisreadings(input, source);
+  if (dialect_ == WriteDialect::kGreta) {
+    return formatOutputFap(clipForDialect(input, dialect_, source), values, widened);
+  }
+  checkDialect(input, dialect_, source);
+  return formatOutputFap(input, values, widened);
 }
 
 void addDialectOption(CLI::App& cmd, WriteDialect& dialect) {

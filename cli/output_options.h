@@ -6,6 +6,7 @@
 #include <array>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "core_cpu/clip.h"
@@ -23,8 +24,15 @@ class FapFormatter {
   explicit FapFormatter(WriteDialect dialect = WriteDialect::kStandard) : dialect_(dialect) {}
   // formatFap of clipForDialect(clip); `source` names the clip's input in errors and warnings.
   std::string format(const Clip& clip, const std::string& source);
+  // The same text for a backend's output of `input` given by its values alone (formatOutputFap:
+  // with `widened`, its widened masks' text), without an output clip.
+  std::string formatOutput(const Clip& input, std::span<const float> values, bool widened,
+                           const std::string& source);
 
  private:
+  // Says each thing a known player would misread in `clip` once a command (standard dialect).
+  void noteMisreadings(const Clip& clip, const std::string& source);
+
   WriteDialect dialect_;
   std::mutex saidMutex_;
   std::array<bool, 3> said_{};  // per Misreading::Kind

@@ -46,4 +46,20 @@ class WidenedMasksBackend final : public Backend {
   std::unique_ptr<Backend> inner_;
 };
 
+// The outputs of a WidenedMasksBackend as computed, before widenMasks (runComputed): for a sink
+// that makes the widened outputs itself, without a widened clip per job (OutputRows' rows, the
+// FAP text of formatOutputFap).
+class ComputedOutputs final : public Backend {
+ public:
+  explicit ComputedOutputs(WidenedMasksBackend& widened) : widened_(widened) {}
+  std::string name() const override { return widened_.name(); }
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink) override {
+    widened_.runComputed(clips, jobs, model, sink);
+  }
+
+ private:
+  WidenedMasksBackend& widened_;
+};
+
 }  // namespace facemote

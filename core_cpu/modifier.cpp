@@ -295,7 +295,7 @@ Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
 }
 
 void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out) {
-  out = clip;  // copy-assigned: the vectors keep their capacity
+  out = clip;                    // copy-assigned: the vectors keep their capacity
   if (effort.neutral()) return;  // every stage is the identity (docs/algorithm.md)
   std::vector<double> y(static_cast<size_t>(clip.frames));
   for (const FapInfo& info : fapTable()) {
