@@ -11,23 +11,32 @@
 #include <vector>
 
 #include "core_cpu/directory.h"
+#include "core_cpu/unnamed_file.h"
 
 namespace facemote {
 
 // Move-only. Every file lands below `root`, by a relative path ("beg/x.fap") resolved from root's
 // descriptor without following links (Directory::sub), so no link inside root can send a file
-// out of it. A file added is complete in a temporary beside its target ("." name ".tmp-PID-N");
-// commit() makes every temporary durable (one syncfs of their filesystem), renames each over its
-// target and syncs each target directory once. Temporaries never committed are removed when the
-// batch is destroyed or discarded.
+// out of it. A file added is complete in a temporary in its target's directory: an unnamed one
+// (UnnamedFile, core_cpu/unnamed_file.h) where the system allows, else one named beside its
+// target ("." name ".tmp-PID-N"). commit() makes every temporary durable (one syncfs of their
+// filesystem), then links each unnamed one under its target's name (or, when that name is taken,
+// under a temporary name renamed over it) and renames each named one over its target, and syncs
+// each target directory once. Temporaries never committed are removed when the batch is
+// destroyed or discarded (an unnamed one is gone once closed, even after a crash).
 //
 // Writing a temporary (write()) is thread-safe, so many threads can write files while one
 // thread adds them to the batch in the order it wants them landed and commits.
 class AtomicBatch {
+ public:
+  // How temporaries are made: unnamed where the system allows (the default), or always named.
+  enum class Temporaries { kUnnamedWherePossible, kNamed };
+
  private:
   struct Pending {
     std::shared_ptr<const Directory> dir;  // kept open while any of its files is pending
-    std::string temporary;                 // names in dir
+    std::string temporary;                 // its name in dir; empty for an unnamed one
+    UnnamedFile unnamed;                   // an unnamed one, open until it lands
     std::string target;
   };
 
@@ -47,7 +56,9 @@ class AtomicBatch {
   };
 
   // `root` must outlive the batch and every Temporary it wrote.
-  explicit AtomicBatch(const Directory& root) : root_(root) {}
+  explicit AtomicBatch(const Directory& root,
+                       Temporaries temporaries = Temporaries::kUnnamedWherePossible)
+      : root_(root), temporaries_(temporaries) {}
   ~AtomicBatch();
   AtomicBatch(const AtomicBatch&) = delete;
   AtomicBatch& operator=(const AtomicBatch&) = delete;
@@ -76,8 +87,11 @@ class AtomicBatch {
 
  private:
   std::shared_ptr<const Directory> directoryOf(const std::string& relative);
+  // Puts one temporary in place; returns 0 or the errno, and the step that failed in `step`.
+  static int land(Pending& file, std::string& step);
 
   const Directory& root_;
+  Temporaries temporaries_;
   std::mutex dirsMutex_;  // write() runs on many threads
   // The target directories of this batch, opened below root_.
   std::map<std::string, std::shared_ptr<const Directory>> dirs_;

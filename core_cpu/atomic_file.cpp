@@ -106,7 +106,9 @@ AtomicBatch::~AtomicBatch() {
 }
 
 AtomicBatch::Temporary::~Temporary() {
-  if (file_.dir) ::unlinkat(file_.dir->fd(), file_.temporary.c_str(), 0);
+  if (file_.dir && !file_.temporary.empty()) {
+    ::unlinkat(file_.dir->fd(), file_.temporary.c_str(), 0);
+  }
 }
 
 std::shared_ptr<const Directory> AtomicBatch::directoryOf(const std::string& relative) {
@@ -126,8 +128,38 @@ AtomicBatch::Temporary AtomicBatch::write(const std::string& relative, std::stri
     throw InputError(root_.pathOf(relative), 0, "expected a file name");
   }
   std::shared_ptr<const Directory> dir = directoryOf(path.parent_path().string());
-  std::string tmp = writeTemporary(*dir, name, content, false);  // the commit syncs the batch
-  return Temporary({std::move(dir), std::move(tmp), name});
+  UnnamedFile unnamed;
+  if (temporaries_ == Temporaries::kUnnamedWherePossible) unnamed = UnnamedFile::open(*dir, name);
+  if (!unnamed.valid()) {
+    std::string tmp = writeTemporary(*dir, name, content, false);  // the commit syncs the batch
+    return Temporary({std::move(dir), std::move(tmp), {}, name});
+  }
+  if (const int err = writeAll(unnamed.fd(), content); err != 0) {
+    throw IoError(dir->pathOf(name), "cannot write temporary file", err);  // closed: gone
+  }
+  return Temporary({std::move(dir), {}, std::move(unnamed), name});
+}
+
+int AtomicBatch::land(Pending& file, std::string& step) {
+  const Directory& dir = *file.dir;
+  if (file.unnamed.valid()) {
+    step = "cannot link temporary file as it";
+    int err = file.unnamed.link(dir, file.target);
+    if (err == EEXIST) {  // replaced as a named temporary would replace it: a rename over it
+      std::string temporary = temporaryNameFor(file.target);
+      err = file.unnamed.link(dir, temporary);
+      if (err == 0) file.temporary = std::move(temporary);
+    }
+    file.unnamed.close();
+    if (err != 0 || file.temporary.empty()) return err;
+  }
+  step = "cannot rename temporary file over it";
+  if (::renameat(dir.fd(), file.temporary.c_str(), dir.fd(), file.target.c_str()) != 0) {
+    const int err = errno;
+    ::unlinkat(dir.fd(), file.temporary.c_str(), 0);
+    return err;
+  }
+  return 0;
 }
 
 void AtomicBatch::add(Temporary file) {
@@ -151,13 +183,13 @@ void AtomicBatch::commit() {
                   err);
   }
   for (Pending& p : pending_) {
-    if (::renameat(p.dir->fd(), p.temporary.c_str(), p.dir->fd(), p.target.c_str()) != 0) {
-      const int err = errno;
+    std::string step;
+    if (const int err = land(p, step); err != 0) {
       const std::string target = p.dir->pathOf(p.target);
       pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(landed()));
       discard();
-      for (const Directory* dir : dirs) dir->sync();  // the renames that were made
-      throw IoError(target, "cannot rename temporary file over it", err);
+      for (const Directory* dir : dirs) dir->sync();  // the links and renames that were made
+      throw IoError(target, step, err);
     }
     landed_.push_back(std::move(p));
   }
@@ -176,8 +208,10 @@ void AtomicBatch::removeLanded() noexcept {
 }
 
 void AtomicBatch::discard() noexcept {
-  for (const Pending& p : pending_) ::unlinkat(p.dir->fd(), p.temporary.c_str(), 0);
-  pending_.clear();
+  for (const Pending& p : pending_) {
+    if (!p.temporary.empty()) ::unlinkat(p.dir->fd(), p.temporary.c_str(), 0);
+  }
+  pending_.clear();  // closes the unnamed ones: gone
 }
 
 }  // namespace facemote

@@ -14,17 +14,19 @@
 
 #include "core_cpu/atomic_batch.h"
 #include "core_cpu/error.h"
+#include "core_cpu/unnamed_file.h"
 
 namespace facemote {
 namespace {
 namespace fs = std::filesystem;
 
-class AtomicBatchTest : public ::testing::Test {
+// Every test runs with unnamed temporaries (where this file system has them) and named ones.
+class AtomicBatchTest : public ::testing::TestWithParam<AtomicBatch::Temporaries> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facemote-batch-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '-');  // "Test/1"
+    dir_ = fs::temp_directory_path() / ("facemote-batch-" + name);
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "sub");
   }
@@ -55,9 +57,9 @@ class AtomicBatchTest : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
+TEST_P(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   batch.add("a.fap", "alpha");
   batch.add("sub/b.fap", "beta");
   EXPECT_EQ(batch.pending(), 2u);
@@ -70,11 +72,11 @@ TEST_F(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap", "sub/b.fap"}));  // no temporary left
 }
 
-TEST_F(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
+TEST_P(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
   std::ofstream(path("a.fap")) << "old";
   {
     const Directory top = root();
-    AtomicBatch batch(top);
+    AtomicBatch batch(top, GetParam());
     batch.add("a.fap", "new");
     batch.add("c.fap", "gamma");
   }  // destroyed without a commit
@@ -82,10 +84,10 @@ TEST_F(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
 }
 
-TEST_F(AtomicBatchTest, AFailedRenameKeepsTheFilesBeforeItAndRemovesTheRest) {
+TEST_P(AtomicBatchTest, AFailedRenameKeepsTheFilesBeforeItAndRemovesTheRest) {
   fs::create_directories(path("b.fap"));  // a directory where the second file should go
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   batch.add("a.fap", "alpha");
   batch.add("b.fap", "beta");
   batch.add("c.fap", "gamma");
@@ -102,9 +104,9 @@ TEST_F(AtomicBatchTest, AFailedRenameKeepsTheFilesBeforeItAndRemovesTheRest) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));  // c.fap's temporary is gone too
 }
 
-TEST_F(AtomicBatchTest, AFileThatCannotBeCreatedFailsAtOnceNamingIt) {
+TEST_P(AtomicBatchTest, AFileThatCannotBeCreatedFailsAtOnceNamingIt) {
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   batch.add("a.fap", "alpha");
   EXPECT_THROW(batch.add("missing/x.fap", "x"), std::runtime_error);
   EXPECT_EQ(batch.pending(), 1u);  // the earlier file is still there to commit
@@ -112,9 +114,9 @@ TEST_F(AtomicBatchTest, AFileThatCannotBeCreatedFailsAtOnceNamingIt) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));
 }
 
-TEST_F(AtomicBatchTest, RemoveLandedTakesBackWhatTheLastCommitPutInPlace) {
+TEST_P(AtomicBatchTest, RemoveLandedTakesBackWhatTheLastCommitPutInPlace) {
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   batch.add("a.fap", "alpha");
   batch.commit();
   batch.add("sub/b.fap", "beta");
@@ -125,13 +127,13 @@ TEST_F(AtomicBatchTest, RemoveLandedTakesBackWhatTheLastCommitPutInPlace) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap"}));  // the earlier commit's file stays
 }
 
-TEST_F(AtomicBatchTest, ALinkOnTheWayIsRefusedAndNothingLandsWhereItLeads) {
+TEST_P(AtomicBatchTest, ALinkOnTheWayIsRefusedAndNothingLandsWhereItLeads) {
   const fs::path outside = dir_.string() + "-outside";
   fs::remove_all(outside);
   fs::create_directories(outside);
   fs::create_directory_symlink(outside, dir_ / "link");
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   try {
     batch.add("link/x.fap", "x");
     FAIL() << "wrote through a link";
@@ -144,11 +146,11 @@ TEST_F(AtomicBatchTest, ALinkOnTheWayIsRefusedAndNothingLandsWhereItLeads) {
   fs::remove_all(outside);
 }
 
-TEST_F(AtomicBatchTest, AnExistingLinkAtATargetNameIsReplacedNotWrittenThrough) {
+TEST_P(AtomicBatchTest, AnExistingLinkAtATargetNameIsReplacedNotWrittenThrough) {
   std::ofstream(path("elsewhere.txt")) << "keep";
   fs::create_symlink(dir_ / "elsewhere.txt", dir_ / "a.fap");
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   batch.add("a.fap", "alpha");
   batch.commit();
   EXPECT_FALSE(fs::is_symlink(dir_ / "a.fap"));
@@ -156,9 +158,9 @@ TEST_F(AtomicBatchTest, AnExistingLinkAtATargetNameIsReplacedNotWrittenThrough) 
   EXPECT_EQ(contents(path("elsewhere.txt")), "keep");
 }
 
-TEST_F(AtomicBatchTest, TemporariesWrittenOnManyThreadsLandInTheOrderAdded) {
+TEST_P(AtomicBatchTest, TemporariesWrittenOnManyThreadsLandInTheOrderAdded) {
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   std::vector<std::optional<AtomicBatch::Temporary>> written(64);
   {
     std::vector<std::jthread> threads;
@@ -179,17 +181,39 @@ TEST_F(AtomicBatchTest, TemporariesWrittenOnManyThreadsLandInTheOrderAdded) {
   EXPECT_EQ(files().size(), written.size());  // no temporary left
 }
 
-TEST_F(AtomicBatchTest, ATemporaryNeverAddedIsRemoved) {
+TEST_P(AtomicBatchTest, ATemporaryNeverAddedIsRemoved) {
   const Directory top = root();
-  AtomicBatch batch(top);
+  AtomicBatch batch(top, GetParam());
   {
     AtomicBatch::Temporary dropped = batch.write("sub/a.fap", "alpha");
-    EXPECT_EQ(files().size(), 1u);  // its temporary
+    const bool unnamed = GetParam() == AtomicBatch::Temporaries::kUnnamedWherePossible &&
+                         UnnamedFile::open(top, "probe").valid();
+    EXPECT_EQ(files().size(), unnamed ? 0u : 1u);  // a named temporary; an unnamed one has none
   }
   EXPECT_TRUE(files().empty());
   batch.commit();
   EXPECT_EQ(batch.landed(), 0u);
 }
+
+TEST_P(AtomicBatchTest, AnExistingFileAtATargetNameIsReplacedWhole) {
+  std::ofstream(path("sub/a.fap")) << "an older, longer text";
+  const Directory top = root();
+  AtomicBatch batch(top, GetParam());
+  batch.add("sub/a.fap", "alpha");
+  batch.add("b.fap", "beta");
+  batch.commit();
+  EXPECT_EQ(batch.landed(), 2u);
+  EXPECT_EQ(contents(path("sub/a.fap")), "alpha");
+  EXPECT_EQ(files(), (std::vector<std::string>{"b.fap", "sub/a.fap"}));  // no temporary left
+}
+
+INSTANTIATE_TEST_SUITE_P(Temporaries, AtomicBatchTest,
+                         ::testing::Values(AtomicBatch::Temporaries::kUnnamedWherePossible,
+                                           AtomicBatch::Temporaries::kNamed),
+                         [](const auto& info) {
+                           return info.param == AtomicBatch::Temporaries::kNamed ? "Named"
+                                                                                 : "Unnamed";
+                         });
 
 }  // namespace
 }  // namespace facemote
