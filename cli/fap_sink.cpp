@@ -61,7 +61,7 @@ FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, Ou
       manifest_(append && existsAt(root_, manifest) ? AppendFile::openExisting(root_, manifest)
                                                     : AppendFile::create(root_, manifest)),
       batch_(root_),
-      capacity_(2 * std::max(threads, 1u)),
+      capacity_(4 * std::max(threads, 1u)),
       workers_(threads > 1 ? threads : 0) {
   nlohmann::ordered_json header{{"schema", "facemote-provenance"}, {"schema_version", 1}};
   header.update(description);

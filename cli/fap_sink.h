@@ -45,9 +45,10 @@ std::string fapManifestLine(const JobPlan& plan, const OutputNamer& name,
 //
 // With `threads` > 1, that many workers format, hash and write the temporaries (most of a
 // run's time) while the backend's thread lands them in the order they were handed over: the
-// manifest, the batches and every failure are those of a one-thread run. At most 2 x threads
+// manifest, the batches and every failure are those of a one-thread run. At most 4 x threads
 // outputs (and about kFramesInFlight frames) wait for a worker or for landing, so memory stays
-// bounded. `threads` = 1 does it all on the backend's thread.
+// bounded (4, not 2: the pool wakes a worker for 4 waiting outputs). `threads` = 1 does it all
+// on the backend's thread.
 //
 // The sink keeps of each output only its values (an output differs from its input in nothing
 // else: modifyClip), copied into a buffer it reuses, and formats them against the input

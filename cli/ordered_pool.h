@@ -8,8 +8,9 @@
 //   while (std::optional<Written> w = pool.takeReady()) land(*w);  // in submission order
 //
 // The caller bounds memory: it takes the oldest result (take()) before submitting more than it
-// wants outstanding. A task's exception comes back from take() in its place. With 0 threads a
-// task runs inside submit(), so a run is exactly the single-threaded one.
+// wants outstanding (more than kWakeAt, or the workers wait for take()). A task's exception
+// comes back from take() in its place. With 0 threads a task runs inside submit(), so a run is
+// exactly the single-threaded one.
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -49,11 +50,13 @@ class OrderedPool {
       packaged();
       return;
     }
+    bool wake = false;
     {
       const std::lock_guard lock(mutex_);
       queue_.push_back(std::move(packaged));
+      wake = queue_.size() >= kWakeAt;
     }
-    wake_.notify_one();
+    if (wake) wake_.notify_one();
   }
   // Tasks submitted whose results were not taken yet.
   std::size_t outstanding() const { return results_.size(); }
@@ -61,20 +64,28 @@ class OrderedPool {
   // exception.
   std::optional<Result> take() {
     if (results_.empty()) return std::nullopt;
+    if (!ready(results_.front())) wake_.notify_all();  // whatever is queued gets a worker now
     std::future<Result> oldest = std::move(results_.front());
     results_.pop_front();
     return oldest.get();
   }
   // The oldest result if it is ready, else nothing.
   std::optional<Result> takeReady() {
-    if (results_.empty() ||
-        results_.front().wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-      return std::nullopt;
-    }
+    if (results_.empty() || !ready(results_.front())) return std::nullopt;
     return take();
   }
 
  private:
+  // A sleeping worker is woken when four tasks wait, not one: on two cores waking one for every
+  // task cost a quarter of the run's system time (docs/performance.md, "End to end"). Tasks
+  // below that wait for the next submit() or for a take() that needs them, so a caller that
+  // lets fewer than kWakeAt be outstanding runs them one take() at a time.
+  static constexpr std::size_t kWakeAt = 4;
+
+  static bool ready(const std::future<Result>& result) {
+    return result.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  }
+
   void work() {
     for (;;) {
       std::packaged_task<Result()> task;
