@@ -3,7 +3,9 @@
 // values), one Backend::run whose sink discards each output after touching it. No formatting, no
 // files. Prints "kernel: J jobs, S samples, T s, R samples/s, backend B" (the CLI's summary).
 //
-//   facemote_bench_kernel_rate [--backend cpu|vulkan] --sets N CLIPS...
+//   facemote_bench_kernel_rate [--backend cpu|vulkan] [--threads N] --sets N CLIPS...
+//
+// --threads: the CPU backend's threads, every core by default, as `sweep` and `augment` run it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core_cpu/batch.h"
@@ -26,6 +29,7 @@ using namespace facemote;
 
 struct Arguments {
   std::string backend = "cpu";
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::size_t sets = 0;
   std::vector<std::string> clips;
 };
@@ -34,10 +38,12 @@ Arguments parse(int argc, char** argv) {
   Arguments args;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if ((arg == "--backend" || arg == "--sets") && i + 1 < argc) {
+    if ((arg == "--backend" || arg == "--sets" || arg == "--threads") && i + 1 < argc) {
       const std::string value = argv[++i];
       if (arg == "--backend")
         args.backend = value;
+      else if (arg == "--threads")
+        args.threads = static_cast<unsigned>(std::clamp(std::stoul(value), 1ul, 1024ul));
       else
         args.sets = std::stoul(value);
     } else {
@@ -49,8 +55,8 @@ Arguments parse(int argc, char** argv) {
   return args;
 }
 
-std::unique_ptr<Backend> makeBackend(const std::string& name) {
-  if (name == "cpu") return std::make_unique<CpuBackend>();
+std::unique_ptr<Backend> makeBackend(const std::string& name, unsigned threads) {
+  if (name == "cpu") return std::make_unique<CpuBackend>(threads);
   if (name == "vulkan") return std::make_unique<vk::VulkanBackend>();
   throw std::invalid_argument("--backend " + name + ": cpu or vulkan");
 }
@@ -76,7 +82,7 @@ int main(int argc, char** argv) {
         samples += static_cast<double>(clips[c].frames) * static_cast<double>(affected);
       }
     }
-    const std::unique_ptr<Backend> backend = makeBackend(args.backend);
+    const std::unique_ptr<Backend> backend = makeBackend(args.backend, args.threads);
     const Model model{defaultTables(), std::nullopt};
     float touched = 0;
     const auto start = std::chrono::steady_clock::now();

@@ -113,20 +113,23 @@ std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
   if (options.samples) {
     const AutoChoice choice = autoChoice(*options.samples);
     if (options.verbose) say(options, "backend auto: " + choice.name + ": " + choice.reason);
-    if (choice.name == "cpu") return std::make_unique<CpuBackend>();
+    if (choice.name == "cpu") return std::make_unique<CpuBackend>(options.cpuThreads);
   }
   try {
     return makeVulkan(options);
   } catch (const vk::DeviceError& e) {
     say(options, std::string("Vulkan is unavailable (") + e.what() + "); using the CPU reference");
-    return std::make_unique<CpuBackend>();
+    return std::make_unique<CpuBackend>(options.cpuThreads);
   }
 }
 
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> kFactories{
       {"auto", makeAuto},
-      {"cpu", [](const BackendOptions&) { return std::make_unique<CpuBackend>(); }},
+      {"cpu",
+       [](const BackendOptions& options) {
+         return std::make_unique<CpuBackend>(options.cpuThreads);
+       }},
       {"vulkan", makeVulkan},
   };
   return kFactories;

@@ -38,6 +38,8 @@ struct BackendOptions {
   std::function<void(const std::string&)> notice;  // default: a line on stderr
   // `--masks`: widen each output's masks (WidenedMasksBackend, docs/algorithm.md) or keep them.
   MaskPolicy masks = MaskPolicy::kWiden;
+  // The CPU reference's threads (CpuBackend): sweep's and augment's --threads; 1 elsewhere.
+  unsigned cpuThreads = 1;
 };
 
 // The directory the CLI keeps the pipeline cache in: $XDG_CACHE_HOME/facemote (an absolute

@@ -94,7 +94,9 @@ void runAugment(const AugmentArgs& args) {
   const Model model = modelFromOptions(args.model);
   const AugmentPlan plan = makePlan(args, model);
   // The whole plan decides auto's choice, though a resumed or sharded run makes only part of it.
-  std::unique_ptr<Backend> backend = makeBackendFor(args.backend, plan.jobs.clips, plan.jobs.jobs);
+  BackendOptions backendOptions = args.backend;
+  backendOptions.cpuThreads = runThreads(args.dataset);
+  std::unique_ptr<Backend> backend = makeBackendFor(backendOptions, plan.jobs.clips, plan.jobs.jobs);
   const std::size_t count = plan.design.count;
   const auto outputName = [&plan, count](std::size_t job) {
     return plan.jobs.clipNames[plan.jobs.jobs[job].clip] + "/" +

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli/fap_sink.h"
 #include "cli/output_options.h"
 #include "core_cpu/content_hash.h"
 #include "core_cpu/corpus.h"
@@ -37,9 +38,14 @@ void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
   addDialectOption(cmd, options.dialect);
   addFpsOption(cmd, options.fps);
   cmd.add_option("--threads", options.threads,
-                 "Threads that format, hash and write FAP outputs: 1 to 1024, or 0 (the default) "
-                 "for every core; the outputs are the same for any count")
+                 "Threads that run the CPU backend's jobs and format, hash and write FAP outputs: "
+                 "1 to 1024, or 0 (the default) for every core; the outputs are the same for any "
+                 "count")
       ->check(CLI::Range(0, 1024));
+}
+
+unsigned runThreads(const DatasetOptions& options) {
+  return options.threads != 0 ? options.threads : defaultOutputThreads();
 }
 
 ClipInputs expandClips(std::span<const std::string> arguments, const std::string& output,

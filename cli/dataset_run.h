@@ -33,8 +33,13 @@ struct DatasetOptions {
   bool skipBad = false;
   WriteDialect dialect = WriteDialect::kStandard;  // --dialect: how FAP outputs are written
   std::optional<double> fps;                       // --fps: the clips resampled as they are read
-  unsigned threads = 0;  // --threads: FAP outputs formatted and written on this many; 0: all cores
+  // --threads: the CPU backend's jobs run, and FAP outputs are formatted and written, on this
+  // many; 0: all cores (runThreads)
+  unsigned threads = 0;
 };
+
+// --threads as a count: every core for 0.
+unsigned runThreads(const DatasetOptions& options);
 
 // Adds the five options and --dialect, --fps, --threads to `cmd`, filling `options` (which must
 // outlive the parse).

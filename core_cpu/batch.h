@@ -37,12 +37,19 @@ class Backend {
 // or a bad caricature factor.
 void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model);
 
-// The scalar reference: single-threaded, jobs in order, each exactly modifyClip.
+// The scalar reference: each job exactly modifyClip. With `threads` > 1 that many threads
+// compute jobs ahead of the sink (at most 2 x threads outputs waiting), each job still the same
+// scalar code, so the outputs are the same; the sink gets every job in order, on the calling
+// thread, and a job's error comes after every job before it, as with one thread.
 class CpuBackend final : public Backend {
  public:
+  explicit CpuBackend(unsigned threads = 1) : threads_(threads > 1 ? threads : 1) {}
   std::string name() const override { return "cpu"; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
+
+ private:
+  unsigned threads_;
 };
 
 }  // namespace facemote

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
 #include "core_cpu/error.h"
 #include "tests/core/modifier_test_support.h"
 
@@ -28,6 +32,51 @@ TEST(Batch, CpuBackendEqualsModifyClipPerJob) {
     EXPECT_EQ(out.mask, clips[jobs[j].clip].mask) << j;
   });
   EXPECT_EQ(seen, std::vector<int>(jobs.size(), 1));
+}
+
+// With threads, jobs run ahead of the sink on several threads: the sink still gets each job
+// once, in job order, on the calling thread, with exactly the one-thread output.
+TEST(Batch, ThreadsChangeNeitherTheOutputsNorTheirOrder) {
+  const std::vector<Clip> clips = test::allClips();
+  const Model model = test::defaultModel();
+  std::vector<Job> jobs;
+  for (uint32_t c = 0; c < clips.size(); ++c) {
+    for (const Preset& p : presets()) jobs.push_back({c, p.effort});
+    jobs.push_back({c, {0.2f, -0.4f, -0.6f, -0.8f}});
+  }
+  const std::thread::id caller = std::this_thread::get_id();
+  for (const unsigned threads : {2u, 3u, 8u}) {
+    std::vector<size_t> order;
+    CpuBackend(threads).run(clips, jobs, model, [&](size_t j, const Clip& out) {
+      order.push_back(j);
+      EXPECT_EQ(std::this_thread::get_id(), caller) << j;
+      EXPECT_EQ(out.values, modifyClip(clips[jobs[j].clip], jobs[j].effort, model).values) << j;
+      EXPECT_EQ(out.mask, clips[jobs[j].clip].mask) << j;
+    });
+    std::vector<size_t> expected(jobs.size());
+    for (size_t j = 0; j < jobs.size(); ++j) expected[j] = j;
+    EXPECT_EQ(order, expected) << threads << " threads";
+  }
+}
+
+// A sink that throws ends a threaded run there, as it ends a one-thread one: nothing after it
+// is delivered and the workers are stopped (the run returns).
+TEST(Batch, ASinkFailureEndsAThreadedRunAtThatJob) {
+  const std::vector<Clip> clips = test::allClips();
+  const Model model = test::defaultModel();
+  std::vector<Job> jobs;
+  for (uint32_t c = 0; c < clips.size(); ++c) {
+    for (const Preset& p : presets()) jobs.push_back({c, p.effort});
+  }
+  ASSERT_GT(jobs.size(), 6u);
+  size_t delivered = 0;
+  EXPECT_THROW(CpuBackend(4).run(clips, jobs, model,
+                                 [&](size_t j, const Clip&) {
+                                   if (j == 5) throw std::runtime_error("the disk is full");
+                                   ++delivered;
+                                 }),
+               std::runtime_error);
+  EXPECT_EQ(delivered, 5u);
 }
 
 TEST(Batch, BadJobIsRejectedBeforeAnyRuns) {
