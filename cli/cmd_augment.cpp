@@ -96,7 +96,8 @@ void runAugment(const AugmentArgs& args) {
   // The whole plan decides auto's choice, though a resumed or sharded run makes only part of it.
   BackendOptions backendOptions = args.backend;
   backendOptions.cpuThreads = runThreads(args.dataset);
-  std::unique_ptr<Backend> backend = makeBackendFor(backendOptions, plan.jobs.clips, plan.jobs.jobs);
+  std::unique_ptr<Backend> backend =
+      makeBackendFor(backendOptions, plan.jobs.clips, plan.jobs.jobs);
   const std::size_t count = plan.design.count;
   const auto outputName = [&plan, count](std::size_t job) {
     return plan.jobs.clipNames[plan.jobs.jobs[job].clip] + "/" +

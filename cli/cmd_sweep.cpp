@@ -82,7 +82,8 @@ void runSweep(const SweepArgs& args) {
   // The whole plan decides auto's choice, though a resumed or sharded run makes only part of it.
   BackendOptions backendOptions = args.backend;
   backendOptions.cpuThreads = runThreads(args.dataset);
-  std::unique_ptr<Backend> backend = makeBackendFor(backendOptions, plan.jobs.clips, plan.jobs.jobs);
+  std::unique_ptr<Backend> backend =
+      makeBackendFor(backendOptions, plan.jobs.clips, plan.jobs.jobs);
   const auto outputName = [&plan](std::size_t job) {
     const Job& spec = plan.jobs.jobs[job];
     return plan.jobs.clipNames[spec.clip] + "/" + plan.namer->name(spec.effort) + ".fap";

@@ -71,9 +71,8 @@ class JobsAhead {
       std::size_t j = 0;
       {
         std::unique_lock lock(mutex_);
-        changed_.wait(lock, [&] {
-          return stop_ || next_ >= jobs_.size() || next_ < taken_ + slots_.size();
-        });
+        changed_.wait(
+            lock, [&] { return stop_ || next_ >= jobs_.size() || next_ < taken_ + slots_.size(); });
         if (stop_ || next_ >= jobs_.size()) return;
         j = next_++;
       }

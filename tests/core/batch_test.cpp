@@ -14,13 +14,19 @@
 namespace facemote {
 namespace {
 
-TEST(Batch, CpuBackendEqualsModifyClipPerJob) {
-  const std::vector<Clip> clips = test::allClips();
-  const Model model = test::defaultModel();
+// Every clip under every preset, clip by clip.
+std::vector<Job> everyPreset(const std::vector<Clip>& clips) {
   std::vector<Job> jobs;
   for (uint32_t c = 0; c < clips.size(); ++c) {
     for (const Preset& p : presets()) jobs.push_back({c, p.effort});
   }
+  return jobs;
+}
+
+TEST(Batch, CpuBackendEqualsModifyClipPerJob) {
+  const std::vector<Clip> clips = test::allClips();
+  const Model model = test::defaultModel();
+  std::vector<Job> jobs = everyPreset(clips);
   jobs.push_back({0, {0.2f, -0.4f, 0.6f, -0.8f}});
   std::vector<int> seen(jobs.size());
   CpuBackend backend;
@@ -39,11 +45,8 @@ TEST(Batch, CpuBackendEqualsModifyClipPerJob) {
 TEST(Batch, ThreadsChangeNeitherTheOutputsNorTheirOrder) {
   const std::vector<Clip> clips = test::allClips();
   const Model model = test::defaultModel();
-  std::vector<Job> jobs;
-  for (uint32_t c = 0; c < clips.size(); ++c) {
-    for (const Preset& p : presets()) jobs.push_back({c, p.effort});
-    jobs.push_back({c, {0.2f, -0.4f, -0.6f, -0.8f}});
-  }
+  std::vector<Job> jobs = everyPreset(clips);
+  for (uint32_t c = 0; c < clips.size(); ++c) jobs.push_back({c, {0.2f, -0.4f, -0.6f, -0.8f}});
   const std::thread::id caller = std::this_thread::get_id();
   for (const unsigned threads : {2u, 3u, 8u}) {
     std::vector<size_t> order;
@@ -64,10 +67,7 @@ TEST(Batch, ThreadsChangeNeitherTheOutputsNorTheirOrder) {
 TEST(Batch, ASinkFailureEndsAThreadedRunAtThatJob) {
   const std::vector<Clip> clips = test::allClips();
   const Model model = test::defaultModel();
-  std::vector<Job> jobs;
-  for (uint32_t c = 0; c < clips.size(); ++c) {
-    for (const Preset& p : presets()) jobs.push_back({c, p.effort});
-  }
+  const std::vector<Job> jobs = everyPreset(clips);
   ASSERT_GT(jobs.size(), 6u);
   size_t delivered = 0;
   EXPECT_THROW(CpuBackend(4).run(clips, jobs, model,
