@@ -114,9 +114,9 @@ void runFap(const JobPlan& plan, Backend& backend, const Model& model, const std
   runJobs(
       plan, computed ? *computed : backend, model,
       [&] {
-        return std::make_unique<FapManifestSink>(
-            dir, plan, name, backendName, description, manifest, true,
-            options.threads != 0 ? options.threads : defaultOutputThreads(), widened != nullptr);
+        return std::make_unique<FapManifestSink>(dir, plan, name, backendName, description,
+                                                 manifest, true, runThreads(options),
+                                                 widened != nullptr);
       },
       hooks);
   if (shard.count == 1) markComplete(*root, plan.jobs.size());

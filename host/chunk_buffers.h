@@ -45,9 +45,7 @@ struct ChunkCapacity {
 // _HOST_MEMORY) when an allocation fails, so the caller can retry with smaller chunks.
 class ChunkBuffers {
  public:
-  // A JobDesc's words, and those a part takes in the Jobs binding: its JobDesc and one word of
-  // the sustain order.
-  static constexpr std::uint32_t kJobWords = sizeof(gpu::JobDesc) / 4;
+  // The bytes a part takes in the Jobs binding: its JobDesc and one word of the sustain order.
   static constexpr std::uint32_t kPartBytes = sizeof(gpu::JobDesc) + 4;
 
   // `staging` (stagedTransfers): go through staging buffers; also where a device buffer is not
@@ -67,7 +65,7 @@ class ChunkBuffers {
   // The words after a chunk's `parts` JobDescs, where its sustain order goes (one a part at
   // most; PassConstants::orderWords).
   std::span<std::uint32_t> orderAfter(std::uint32_t parts) const {
-    return hostJobs().as<std::uint32_t>().subspan(parts * kJobWords, parts);
+    return hostJobs().as<std::uint32_t>().subspan(parts * gpu::kJobDescWords, parts);
   }
   std::span<gpu::ChannelStats> stats() const { return hostStats().as<gpu::ChannelStats>(); }
   std::span<const float> outputs() const { return hostOut().as<const float>(); }

@@ -38,6 +38,18 @@ bool fusedRoute(std::uint32_t route) {
   return (route & (gpu::kRouteFused | gpu::kRouteFusedWide)) != 0;
 }
 
+// The cascade size of group `group` for a part of `passes` box passes (it has more than the
+// earlier groups' group * kSustainFuse).
+std::uint32_t groupStages(std::uint32_t passes, std::uint32_t group) {
+  return sustainStages(std::min(passes - group * gpu::kSustainFuse, gpu::kSustainFuse));
+}
+
+// sustain.comp's steps of a Sustained part: its groups, its copy back, its spread passes.
+std::uint32_t sustainStepsOf(const gpu::JobDesc& d) {
+  const std::uint32_t copyBack = (d.route & gpu::kRouteCopyBack) != 0 ? 1 : 0;
+  return d.sustainGroups + copyBack + sustainSpreadSteps(d);
+}
+
 }  // namespace
 
 void routeJob(gpu::JobDesc& d) {
@@ -113,14 +125,13 @@ ChunkWork chunkWork(std::span<const gpu::JobDesc> parts, bool clamp) {
       work.analyzeTaps = std::max(work.analyzeTaps, static_cast<std::uint32_t>(taps));
     }
     if ((d.route & gpu::kRouteSustain) == 0) continue;
-    const std::uint32_t copyBack = (d.route & gpu::kRouteCopyBack) != 0 ? 1 : 0;
-    const std::uint32_t steps = d.sustainGroups + copyBack + sustainSpreadSteps(d);
+    const std::uint32_t steps = sustainStepsOf(d);
     work.sustainOrder.push_back({p, sustainPassCount(d.repeats), steps});
     work.sustainSteps = std::max(work.sustainSteps, steps);
   }
   std::stable_sort(work.sustainOrder.begin(), work.sustainOrder.end(),
                    [](const SustainPart& a, const SustainPart& b) { return a.passes < b.passes; });
-  work.orderWords = static_cast<std::uint32_t>(parts.size() * (sizeof(gpu::JobDesc) / 4));
+  work.orderWords = static_cast<std::uint32_t>(parts.size() * gpu::kJobDescWords);
   return work;
 }
 
@@ -133,16 +144,16 @@ void addPipelineNeeds(const gpu::JobDesc& d, PipelineNeeds& needs) {
   }
   if ((d.route & gpu::kRouteSustain) == 0) return;
   const std::uint32_t passes = sustainPassCount(d.repeats);
-  for (std::uint32_t g = 0; g < d.sustainGroups; ++g) {
-    const std::uint32_t inGroup = std::min(passes - g * gpu::kSustainFuse, gpu::kSustainFuse);
-    needs.sustainStages |= std::uint32_t{1} << sustainStages(inGroup);
-  }
-  if ((d.route & gpu::kRouteCopyBack) != 0 || sustainSpreadSteps(d) > 0) needs.sustainPast = true;
+  for (std::uint32_t g = 0; g < d.sustainGroups; ++g)
+    needs.sustainStages |= std::uint32_t{1} << groupStages(passes, g);
+  if (sustainStepsOf(d) > d.sustainGroups) needs.sustainPast = true;
 }
 
 std::vector<SustainDispatch> sustainDispatches(const ChunkWork& work, std::uint32_t step) {
   const std::vector<SustainPart>& order = work.sustainOrder;
-  const std::uint64_t before = std::uint64_t{step} * gpu::kSustainFuse;  // passes of earlier groups
+  // Passes of earlier groups (a step past every group's counts as all of level 0's).
+  const std::uint32_t before =
+      std::min(step, gpu::kSustainLevelPasses / gpu::kSustainFuse) * gpu::kSustainFuse;
   // Passes ascend, so the parts whose groups end before this step come first.
   std::uint32_t past = 0;
   bool pastWork = false;
@@ -151,9 +162,7 @@ std::vector<SustainDispatch> sustainDispatches(const ChunkWork& work, std::uint3
   std::vector<SustainDispatch> dispatches;
   if (pastWork) dispatches.push_back({{0, past}, 0});
   for (std::uint32_t p = past; p < order.size(); ++p) {
-    const auto inGroup = static_cast<std::uint32_t>(
-        std::min<std::uint64_t>(order[p].passes - before, gpu::kSustainFuse));
-    const std::uint32_t stages = sustainStages(inGroup);
+    const std::uint32_t stages = groupStages(order[p].passes, before / gpu::kSustainFuse);
     if (dispatches.empty() || dispatches.back().stages != stages) {
       dispatches.push_back({{p, 0}, stages});
     }

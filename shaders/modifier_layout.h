@@ -109,6 +109,8 @@ struct JobDesc {
 };
 #ifdef __cplusplus
 static_assert(sizeof(JobDesc) == 24 * 4);
+// A JobDesc's words in the Jobs binding (the sustain order follows a chunk's JobDescs).
+inline constexpr uint kJobDescWords = sizeof(JobDesc) / 4;
 // modifier_common.glsl's loadJob reads a JobDesc as six uvec4s, by these word offsets.
 static_assert(offsetof(JobDesc, firstChannel) == 4 * 4 && offsetof(JobDesc, space) == 8 * 4);
 static_assert(offsetof(JobDesc, radius) == 12 * 4 && offsetof(JobDesc, cyclesHi) == 14 * 4);
