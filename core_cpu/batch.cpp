@@ -1,11 +1,8 @@
 #include "core_cpu/batch.h"
 
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <vector>
 
+#include "core_cpu/computed_ahead.h"
 #include "core_cpu/error.h"
 #include "core_cpu/text_format.h"
 
@@ -22,85 +19,6 @@ void modifyJob(std::span<const Clip> clips, std::span<const Job> jobs, std::size
                      "): " + e.what());
   }
 }
-
-// Jobs computed ahead on worker threads into slots (job j in slot j % slots), which the caller
-// empties in job order; a worker takes job j only once job j - slots has been taken.
-class JobsAhead {
- public:
-  JobsAhead(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
-            unsigned threads)
-      : clips_(clips), jobs_(jobs), model_(model), slots_(2 * std::size_t{threads}) {
-    for (unsigned t = 0; t < threads; ++t) workers_.emplace_back([this] { work(); });
-  }
-  ~JobsAhead() {
-    {
-      const std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    changed_.notify_all();
-  }  // the workers finish their job and are joined
-
-  // Waits for job j (the next in order), hands its output to `use`, frees its slot; rethrows
-  // the job's error instead.
-  template <class Use>
-  void take(std::size_t j, Use&& use) {
-    Slot& slot = slots_[j % slots_.size()];
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return slot.ready; });
-    }
-    if (slot.error) std::rethrow_exception(slot.error);
-    use(slot.out);
-    {
-      const std::lock_guard lock(mutex_);
-      slot.ready = false;
-      ++taken_;
-    }
-    changed_.notify_all();
-  }
-
- private:
-  struct Slot {
-    Clip out;
-    std::exception_ptr error;
-    bool ready = false;  // under mutex_: out or error holds the slot's job
-  };
-
-  void work() {
-    for (;;) {
-      std::size_t j = 0;
-      {
-        std::unique_lock lock(mutex_);
-        changed_.wait(
-            lock, [&] { return stop_ || next_ >= jobs_.size() || next_ < taken_ + slots_.size(); });
-        if (stop_ || next_ >= jobs_.size()) return;
-        j = next_++;
-      }
-      Slot& slot = slots_[j % slots_.size()];
-      try {
-        modifyJob(clips_, jobs_, j, model_, slot.out);
-      } catch (...) {
-        slot.error = std::current_exception();
-      }
-      {
-        const std::lock_guard lock(mutex_);
-        slot.ready = true;
-      }
-      changed_.notify_all();
-    }
-  }
-
-  std::span<const Clip> clips_;
-  std::span<const Job> jobs_;
-  const Model& model_;
-  std::vector<Slot> slots_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::size_t next_ = 0;   // the next job a worker takes
-  std::size_t taken_ = 0;  // the jobs the caller has taken
-  bool stop_ = false;
-  std::vector<std::jthread> workers_;  // last: joined before the rest is destroyed
-};
 
 }  // namespace
 
@@ -122,7 +40,10 @@ void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, con
                      const JobSink& sink) {
   validateJobs(clips, jobs, model);  // every clip once, not once per job
   if (threads_ > 1 && jobs.size() > 1) {
-    JobsAhead ahead(clips, jobs, model, threads_);
+    std::vector<Clip> outputs(2 * std::size_t{threads_});  // at most 2 x threads waiting
+    ComputedAhead<Clip> ahead(jobs.size(), outputs, threads_, [&](std::size_t j, Clip& out) {
+      modifyJob(clips, jobs, j, model, out);
+    });
     for (size_t j = 0; j < jobs.size(); ++j) ahead.take(j, [&](const Clip& out) { sink(j, out); });
     return;
   }

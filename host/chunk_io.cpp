@@ -154,8 +154,6 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
 // Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
 // writes its column, instead of every channel walking the whole clip (docs/performance.md).
 constexpr int kBlock = 256;
-// Parts of at least this many frames are unpacked by several threads (the device is idle then).
-constexpr int kParallelFrames = 16384;
 
 // Frames [begin, end) of the part's channels masked in on every frame (`mixed` false) or on some
 // (`mixed` true: `held` carries each one's last masked-in output, so those go in frame order).
@@ -210,7 +208,7 @@ void copyFrames(const JobPart& part, const Strides& s, const float* data, const 
 void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
               const ClipMasks& masks, Clip& out, unsigned threads) {
   const Strides s = stridesOf(layout, static_cast<std::uint64_t>(out.frames), part.channels);
-  const unsigned workers = out.frames >= kParallelFrames ? std::max(threads, 1u) : 1u;
+  const unsigned workers = out.frames >= kParallelUnpackFrames ? std::max(threads, 1u) : 1u;
   copyFrames(part, s, outputs.data(), masks, workers, out);
   // A channel never masked in is 0 in the input and stays 0: `out` already has it.
   std::array<float, gpu::kChannels> held{};

@@ -37,10 +37,13 @@ enum class ChannelMask : std::uint8_t { kAll, kNone, kMixed };
 using ClipMasks = std::array<ChannelMask, gpu::kChannels>;
 std::vector<ClipMasks> channelMasks(std::span<const Clip> clips);
 
+// Parts of at least this many frames are unpacked with their frames split over threads.
+constexpr int kParallelUnpackFrames = 16384;
+
 // Copies part `part`'s channels from `outputs` into `out` (a copy of the job's input clip, whose
 // masks `masks` describes), holding masked-out frames at the last masked-in output as modifyClip
-// does, on up to `threads` threads for long clips. Throws InputError naming a frame and FAP
-// whose value is not finite.
+// does, on up to `threads` threads for clips of kParallelUnpackFrames or more. Throws InputError
+// naming a frame and FAP whose value is not finite.
 void readPart(const JobPart& part, DataLayout layout, std::span<const float> outputs,
               const ClipMasks& masks, Clip& out, unsigned threads = 1);
 

@@ -14,6 +14,8 @@
 #include "host/job_route.h"
 #include "host/modifier_kernels.h"
 #include "host/modifier_model.h"
+#include "host/output_assembly.h"
+#include "host/stopwatch.h"
 #include "host/vk/command.h"
 #include "host/vk/context.h"
 #include "host/vk/timestamp.h"
@@ -44,11 +46,6 @@ bool outOfMemory(const VulkanError& e) {
 ChunkCapacity capacityOf(const BatchPlan& plan) {
   return {std::max<std::uint64_t>(plan.maxInputFloats, 1),
           std::max<std::uint64_t>(plan.maxOutputFloats, 1), std::max(plan.maxParts, 1u)};
-}
-
-// Nanoseconds since `start`.
-double nsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The backend's own Context. A `--device N` naming no device is the user's input, so it is
@@ -132,6 +129,7 @@ class VulkanBackend::Engine::Run {
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
     masks_ = channelMasks(clips_);
+    assembly_.emplace(clips_, jobs_, masks_, engine_.layout_, engine_.hostThreads_);
     PipelineNeeds needs;
     for (const PlanJob& j : todo) {
       addPipelineNeeds(
@@ -276,24 +274,7 @@ class VulkanBackend::Engine::Run {
   }
 
   void deliver(const Chunk& chunk, const ChunkBuffers& buffers, const JobSink& sink) {
-    double unpackNs = 0;
-    for (const JobPart& part : chunk.parts) {
-      const auto start = std::chrono::steady_clock::now();
-      const std::uint32_t clip = jobs_[part.job].clip;
-      if (!output_ || outputClip_ != clip) {
-        output_.emplace(clips_[clip]);
-        outputClip_ = clip;
-      }
-      try {
-        readPart(part, engine_.layout_, buffers.outputs(), masks_[clip], *output_,
-                 engine_.hostThreads_);
-      } catch (const InputError& e) {  // what validateJobs cannot see: name the job
-        throw InputError("job " + std::to_string(part.job) + " (clip " + std::to_string(clip) +
-                         "): " + e.what());
-      }
-      unpackNs += nsSince(start);
-      if (part.lastOfJob) sink(part.job, *output_);
-    }
+    const double unpackNs = assembly_->deliver(chunk, buffers.outputs(), sink);
     if (profile_) profile_->unpackNs += unpackNs;
   }
 
@@ -305,13 +286,7 @@ class VulkanBackend::Engine::Run {
   std::vector<ChunkBuffers>& buffers_;
   std::uint32_t inFlight_ = 1;  // the chunks in flight the limits were shared by
   std::size_t sets_ = 1;        // the buffer sets this run uses: inFlight_, at most one a chunk
-  // The output being assembled: a copy of its job's clip. Every job rewrites all 51 affected
-  // channels and nothing else differs between jobs of one clip, so the next job of the same clip
-  // reuses it (the plan orders jobs by clip, a job's parts in order, and chunks are delivered in
-  // order; the sink's clip is only valid during the call). A job split across chunks is held here
-  // until its last part.
-  std::optional<Clip> output_;
-  std::uint32_t outputClip_ = 0;
+  std::optional<OutputAssembly> assembly_;  // made once the masks are known
   std::vector<gpu::JobDesc> descs_;  // the chunk being packed's parts, routed, as the passes read
   std::vector<ClipRanges> ranges_;   // each clip's channels' input ranges
   std::vector<ClipMasks> masks_;     // how each clip's channels are masked
