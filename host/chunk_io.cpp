@@ -25,6 +25,10 @@ Strides stridesOf(DataLayout layout, std::uint64_t frames, std::uint32_t channel
                                             : Strides{paddedFrames(frames), 1};
 }
 
+// Frames a block: its rows of a clip (68 FAPs each) stay in cache while each channel reads or
+// writes its column, instead of every channel walking the whole clip (docs/performance.md).
+constexpr int kBlock = 256;
+
 }  // namespace
 
 void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout layout,
@@ -33,10 +37,16 @@ void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout lay
     const Clip& clip = clips[slice.clip];
     const auto frames = static_cast<std::uint64_t>(clip.frames);
     const Strides s = stridesOf(layout, frames, slice.channels);
+    for (int block = 0; block < clip.frames; block += kBlock) {
+      const int blockEnd = std::min(clip.frames, block + kBlock);
+      for (std::uint32_t l = 0; l < slice.channels; ++l) {
+        const int fap = channelFaps()[slice.firstChannel + l];
+        float* base = inputs.data() + slice.offset + l * s.channel;
+        for (int f = block; f < blockEnd; ++f) base[f * s.frame] = clip.value(f, fap);
+      }
+    }
     for (std::uint32_t l = 0; l < slice.channels; ++l) {
-      const int fap = channelFaps()[slice.firstChannel + l];
       float* base = inputs.data() + slice.offset + l * s.channel;
-      for (int f = 0; f < clip.frames; ++f) base[f * s.frame] = clip.value(f, fap);
       // The padding to a whole quad, which the streaming passes read.
       for (std::uint64_t f = frames; f < paddedFrames(frames); ++f) base[f * s.frame] = 0.0f;
     }
@@ -150,10 +160,6 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
   }
   return held;
 }
-
-// Frames a block: its rows of `out` (68 FAPs each) stay in cache while each channel of the part
-// writes its column, instead of every channel walking the whole clip (docs/performance.md).
-constexpr int kBlock = 256;
 
 // Frames [begin, end) of the part's channels masked in on every frame (`mixed` false) or on some
 // (`mixed` true: `held` carries each one's last masked-in output, so those go in frame order).
