@@ -60,15 +60,16 @@ FapManifestSink::FapManifestSink(const std::string& dir, const JobPlan& plan, Ou
       manifestName_(manifest),
       manifest_(append && existsAt(root_, manifest) ? AppendFile::openExisting(root_, manifest)
                                                     : AppendFile::create(root_, manifest)),
-      batch_(root_),
+      batches_{AtomicBatch(root_), AtomicBatch(root_)},
+      landInBackground_(threads > 1),
       capacity_(4 * std::max(threads, 1u)),
       workers_(threads > 1 ? threads : 0) {
   nlohmann::ordered_json header{{"schema", "facemote-provenance"}, {"schema_version", 1}};
   header.update(description);
   header["jobs"] = plan.jobs.size();
-  batch_.add(std::string(kProvenanceFile),
-             header.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  batch_.commit();
+  filling().add(std::string(kProvenanceFile),
+                header.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  filling().commit();
 }
 
 // On a worker: the text, its hash and manifest line, the temporary.
@@ -78,7 +79,7 @@ FapManifestSink::Written FapManifestSink::writeTemporary(std::size_t job,
   const std::string text =
       formatter_.formatOutput(plan_.clips[clip], values, widened_, plan_.paths[clip]);
   std::string line = fapManifestLine(plan_, name_, backend_, job, contentHash(text));
-  return {batch_.write(name_(job), text), {std::move(line), job}, std::move(values)};
+  return {batches_[0].write(name_(job), text), {std::move(line), job}, std::move(values)};
 }
 
 void FapManifestSink::write(std::size_t job, const Clip& out) {
@@ -100,14 +101,18 @@ void FapManifestSink::write(std::size_t job, const Clip& out) {
     while (std::optional<Written> ready = workers_.takeReady()) land(std::move(*ready));
   } catch (...) {
     dropOutstanding();  // they come after the failure
+    awaitLanding();     // a failure of the batch before comes first, as in a one-thread run
     throw;
   }
 }
 
 void FapManifestSink::land(Written written) {
   framesInFlight_ -= plan_.clips[plan_.jobs[written.entry.job].clip].frames;
-  manifest_.reserve(written.entry.line.size());  // the line will fit, however full the disk gets
-  batch_.add(std::move(written.file));
+  {
+    const std::lock_guard lock(manifestMutex_);
+    manifest_.reserve(written.entry.line.size());  // the line will fit, however full the disk gets
+  }
+  filling().add(std::move(written.file));
   waiting_.push_back(std::move(written.entry));
   if (spare_.size() < capacity_) spare_.push_back(std::move(written.values));
   if (waiting_.size() >= kBatch) flush();
@@ -135,6 +140,7 @@ void FapManifestSink::dropOutstanding() noexcept {
 void FapManifestSink::complete() {
   landOutstanding();
   flush();
+  awaitLanding();
 }
 
 // The outputs handed over before a failure still land, up to a worker's own failure.
@@ -146,41 +152,76 @@ void FapManifestSink::keepFinished() {
     failure = std::current_exception();
   }
   flush();
+  awaitLanding();
   if (failure) std::rethrow_exception(failure);
 }
 
 void FapManifestSink::flush() {
-  const std::vector<Waiting> landing = std::exchange(waiting_, {});
+  awaitLanding();
+  AtomicBatch& batch = filling();
+  filling_ = 1 - filling_;
+  std::vector<Waiting> entries = std::exchange(waiting_, {});
+  auto landing = [this, &batch, entries = std::move(entries)] { return landBatch(batch, entries); };
+  // std::launch::deferred: landed inside awaitLanding() below, on this thread.
+  landing_ = std::async(landInBackground_ ? std::launch::async : std::launch::deferred,
+                        std::move(landing));
+  if (!landInBackground_) awaitLanding();
+}
+
+FapManifestSink::Landed FapManifestSink::landBatch(AtomicBatch& batch,
+                                                   std::span<const Waiting> entries) {
+  Landed landed;
   try {
-    batch_.commit();
-  } catch (const std::exception& e) {
     try {
-      list(std::span(landing).first(batch_.landed()));
-    } catch (const IoError& listing) {
-      throw listing.after(e);
+      batch.commit();
+    } catch (const std::exception& e) {
+      try {
+        landed.samples = list(batch, entries.first(batch.landed()));
+        landed.listed = batch.landed();
+      } catch (const IoError& listing) {
+        throw listing.after(e);
+      }
+      throw;
     }
-    throw;
+    landed.samples = list(batch, entries);
+    landed.listed = entries.size();
+  } catch (...) {
+    landed.failure = std::current_exception();
   }
-  list(landing);
+  return landed;
+}
+
+void FapManifestSink::awaitLanding() {
+  if (!landing_.valid()) return;
+  const Landed landed = landing_.get();
+  finished_ += landed.listed;
+  samples_ += landed.samples;
+  if (landed.failure) {  // what came after the batch is dropped, as if it had failed in place
+    filling().discard();
+    waiting_.clear();
+    std::rethrow_exception(landed.failure);
+  }
 }
 
 std::string FapManifestSink::keptWhere() const {
   return "listed in " + root_.pathOf(manifestName_);
 }
 
-// Appends the lines of the outputs the batch just put in place, in one write; if that fails,
-// the manifest is as before and those outputs are removed.
-void FapManifestSink::list(std::span<const Waiting> entries) {
+// Appends the lines of the outputs the batch just put in place, in one write, and returns their
+// samples; if that fails, the manifest is as before and those outputs are removed.
+double FapManifestSink::list(AtomicBatch& batch, std::span<const Waiting> entries) {
   std::string lines;
   for (const Waiting& entry : entries) lines += entry.line;
   try {
+    const std::lock_guard lock(manifestMutex_);
     manifest_.append(lines);
   } catch (const IoError&) {
-    batch_.removeLanded();
+    batch.removeLanded();
     throw;
   }
-  for (const Waiting& entry : entries) samples_ += jobSamples(plan_, entry.job);
-  finished_ += entries.size();
+  double samples = 0;
+  for (const Waiting& entry : entries) samples += jobSamples(plan_, entry.job);
+  return samples;
 }
 
 }  // namespace facemote::cli

@@ -1,8 +1,12 @@
 #pragma once
 // The FAP output format of `sweep` and `augment`: one FAP file per job in DIR/<clip>/, and
 // DIR/manifest.jsonl listing each output that is complete on disk (docs/sweep.md).
+#include <array>
 #include <cstddef>
+#include <exception>
 #include <functional>
+#include <future>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -45,10 +49,14 @@ std::string fapManifestLine(const JobPlan& plan, const OutputNamer& name,
 //
 // With `threads` > 1, that many workers format, hash and write the temporaries (most of a
 // run's time) while the backend's thread lands them in the order they were handed over: the
-// manifest, the batches and every failure are those of a one-thread run. At most 4 x threads
-// outputs (and about kFramesInFlight frames) wait for a worker or for landing, so memory stays
-// bounded (4, not 2: the pool wakes a worker for 4 waiting outputs). `threads` = 1 does it all
-// on the backend's thread.
+// manifest, the batches and every failure are those of a one-thread run. A full batch then
+// lands (its syncfs, links, directory syncs and manifest lines) on a thread of its own while
+// the next one fills, one batch at a time: the run no longer stops computing while the disk
+// syncs. A landing's failure comes out of the sink at the next batch, before any later
+// failure, and discards what came after it, as if the batch had failed in place. At most 4 x
+// threads outputs (and about kFramesInFlight frames) wait for a worker or for landing, so memory
+// stays bounded (4, not 2: the pool wakes a worker for 4 waiting outputs). `threads` = 1 does it
+// all on the backend's thread.
 //
 // The sink keeps of each output only its values (an output differs from its input in nothing
 // else: modifyClip), copied into a buffer it reuses, and formats them against the input
@@ -85,6 +93,12 @@ class FapManifestSink final : public OutputSink {
     Waiting entry;
     std::vector<float> values;
   };
+  // What a batch's landing listed (its outputs, or those before its failure) and its failure.
+  struct Landed {
+    std::size_t listed = 0;
+    double samples = 0;
+    std::exception_ptr failure;
+  };
   Written writeTemporary(std::size_t job, std::vector<float> values);
   // Adds a written output to the batch (its manifest line's space reserved), landing the batch
   // when it is full.
@@ -93,10 +107,17 @@ class FapManifestSink final : public OutputSink {
   // after it are dropped (their temporaries removed) and the failure is rethrown.
   void landOutstanding();
   void dropOutstanding() noexcept;
-  // Lands the outputs added since the last flush: durable, in place, listed. If the commit
-  // fails, those it put in place are listed and the others removed.
+  // Starts landing the outputs added since the last flush (landBatch), once the batch before
+  // has landed (awaitLanding).
   void flush();
-  void list(std::span<const Waiting> entries);
+  // Durable, in place, listed. If the commit fails, those it put in place are listed and the
+  // others removed. Runs on the landing thread; touches only `batch` and the manifest.
+  Landed landBatch(AtomicBatch& batch, std::span<const Waiting> entries);
+  double list(AtomicBatch& batch, std::span<const Waiting> entries);
+  // Waits for the batch landing now, counts what it listed; if it failed, discards the batch
+  // filling since and rethrows.
+  void awaitLanding();
+  AtomicBatch& filling() { return batches_[filling_]; }
 
   static constexpr std::size_t kBatch = 256;
   static constexpr double kFramesInFlight = 1e6;  // ~0.5 GB of clips and text
@@ -108,13 +129,18 @@ class FapManifestSink final : public OutputSink {
   Directory root_;
   std::string manifestName_;
   AppendFile manifest_;
-  AtomicBatch batch_;
+  std::mutex manifestMutex_;  // reserve() on the backend's thread, append() on the landing one
+  // One batch fills while the other lands; the workers write every temporary through the first.
+  std::array<AtomicBatch, 2> batches_;
+  std::size_t filling_ = 0;
+  bool landInBackground_;         // threads > 1
   std::vector<Waiting> waiting_;  // in the batch, not yet landed
   std::size_t finished_ = 0;
   double samples_ = 0;
   std::size_t capacity_;                   // outputs submitted and not landed, at most
   double framesInFlight_ = 0;              // their frames
   std::vector<std::vector<float>> spare_;  // values buffers landed, at most capacity_
+  std::future<Landed> landing_;   // the batch landing now, if any: waited for before the rest goes
   OrderedPool<Written> workers_;  // last: stopped before the temporaries' directories close
 };
 
