@@ -48,7 +48,8 @@ struct JobPlan {
 double jobSamples(const JobPlan& plan, std::size_t job);
 
 // Where outputs go (FAP files and a manifest; a NumPy dataset). write() is called once per
-// selected job, in any order, from the backend's thread; `out` is valid only during the call.
+// selected job, in any order, one call at a time, from the backend's thread (or, on the CPU
+// backend, from one of its job threads); `out` is valid only during the call.
 class OutputSink {
  public:
   virtual ~OutputSink() = default;

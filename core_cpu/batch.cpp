@@ -23,40 +23,29 @@ void modifyJob(std::span<const Clip> clips, std::span<const Job> jobs, std::size
   }
 }
 
-// Jobs computed ahead on worker threads into slots (job j in slot j % slots), which the caller
-// empties in job order; a worker takes job j only once job j - slots has been taken.
+// Jobs run on worker threads into slots (job j in slot j % slots); a worker takes job j only once
+// job j - slots has been delivered. Whichever worker finishes the next job in order hands it to
+// the sink itself, then every job ready after it (one deliverer at a time, in job order), so no
+// output waits for another thread to wake: on two cores a hand-off to the calling thread cost a
+// wake-up a job. The calling thread only waits for the end.
 class JobsAhead {
  public:
   JobsAhead(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
-            unsigned threads)
-      : clips_(clips), jobs_(jobs), model_(model), slots_(2 * std::size_t{threads}) {
+            const JobSink& sink, unsigned threads)
+      : clips_(clips), jobs_(jobs), model_(model), sink_(sink), slots_(2 * std::size_t{threads}) {
     for (unsigned t = 0; t < threads; ++t) workers_.emplace_back([this] { work(); });
   }
-  ~JobsAhead() {
-    {
-      const std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    changed_.notify_all();
-  }  // the workers finish their job and are joined
+  ~JobsAhead() { stop(); }  // the workers finish their job and are joined
 
-  // Waits for job j (the next in order), hands its output to `use`, frees its slot; rethrows
-  // the job's error instead.
-  template <class Use>
-  void take(std::size_t j, Use&& use) {
-    Slot& slot = slots_[j % slots_.size()];
+  // Waits until every job is delivered, or rethrows the first failure in job order (a job's or
+  // the sink's), after which no job is delivered.
+  void wait() {
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return slot.ready; });
+      ended_.wait(lock, [&] { return failure_ || delivered_ == jobs_.size(); });
     }
-    if (slot.error) std::rethrow_exception(slot.error);
-    use(slot.out);
-    {
-      const std::lock_guard lock(mutex_);
-      slot.ready = false;
-      ++taken_;
-    }
-    changed_.notify_all();
+    stop();
+    if (failure_) std::rethrow_exception(failure_);
   }
 
  private:
@@ -66,14 +55,24 @@ class JobsAhead {
     bool ready = false;  // under mutex_: out or error holds the slot's job
   };
 
+  void stop() {
+    {
+      const std::lock_guard lock(mutex_);
+      stopped_ = true;
+    }
+    freed_.notify_all();
+    workers_.clear();  // joins
+  }
+
   void work() {
     for (;;) {
       std::size_t j = 0;
       {
         std::unique_lock lock(mutex_);
-        changed_.wait(
-            lock, [&] { return stop_ || next_ >= jobs_.size() || next_ < taken_ + slots_.size(); });
-        if (stop_ || next_ >= jobs_.size()) return;
+        freed_.wait(lock, [&] {
+          return stopped_ || next_ >= jobs_.size() || next_ < delivered_ + slots_.size();
+        });
+        if (stopped_ || next_ >= jobs_.size()) return;
         j = next_++;
       }
       Slot& slot = slots_[j % slots_.size()];
@@ -85,20 +84,67 @@ class JobsAhead {
       {
         const std::lock_guard lock(mutex_);
         slot.ready = true;
+        if (delivering_ || j != delivered_ || stopped_) continue;  // its deliverer takes it
+        delivering_ = true;
       }
-      changed_.notify_all();
+      deliverReady();
+    }
+  }
+
+  // On the worker that holds the deliverer's role: hands the sink each job ready from
+  // delivered_ on, in order; gives the role up at the first job not ready.
+  void deliverReady() {
+    for (;;) {
+      Slot* slot = nullptr;
+      {
+        const std::lock_guard lock(mutex_);
+        if (delivered_ < jobs_.size()) slot = &slots_[delivered_ % slots_.size()];
+        if (!slot || !slot->ready || stopped_) {
+          delivering_ = false;
+          return;
+        }
+      }
+      std::exception_ptr failure = slot->error;
+      if (!failure) {
+        try {
+          sink_(delivered_, slot->out);  // delivered_ changes only on this thread now
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      }
+      {
+        const std::lock_guard lock(mutex_);
+        if (failure) {
+          failure_ = failure;
+          stopped_ = true;
+          delivering_ = false;
+        } else {
+          slot->ready = false;
+          ++delivered_;
+        }
+      }
+      if (failure || delivered_ == jobs_.size()) {
+        ended_.notify_all();
+        freed_.notify_all();
+        return;
+      }
+      freed_.notify_one();  // a worker may be waiting for the slot
     }
   }
 
   std::span<const Clip> clips_;
   std::span<const Job> jobs_;
   const Model& model_;
+  const JobSink& sink_;
   std::vector<Slot> slots_;
   std::mutex mutex_;
-  std::condition_variable changed_;
-  std::size_t next_ = 0;   // the next job a worker takes
-  std::size_t taken_ = 0;  // the jobs the caller has taken
-  bool stop_ = false;
+  std::condition_variable freed_;  // a slot freed, or the run stopped: for the workers
+  std::condition_variable ended_;  // every job delivered, or a failure: for the caller
+  std::size_t next_ = 0;           // the next job a worker takes
+  std::size_t delivered_ = 0;      // the jobs handed to the sink
+  bool delivering_ = false;        // a worker holds the deliverer's role
+  bool stopped_ = false;
+  std::exception_ptr failure_;         // under mutex_ until the workers are joined
   std::vector<std::jthread> workers_;  // last: joined before the rest is destroyed
 };
 
@@ -122,8 +168,7 @@ void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, con
                      const JobSink& sink) {
   validateJobs(clips, jobs, model);  // every clip once, not once per job
   if (threads_ > 1 && jobs.size() > 1) {
-    JobsAhead ahead(clips, jobs, model, threads_);
-    for (size_t j = 0; j < jobs.size(); ++j) ahead.take(j, [&](const Clip& out) { sink(j, out); });
+    JobsAhead(clips, jobs, model, sink, threads_).wait();
     return;
   }
   Clip out;  // one output's buffers for every job

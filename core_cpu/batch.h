@@ -39,8 +39,9 @@ void validateJobs(std::span<const Clip> clips, std::span<const Job> jobs, const 
 
 // The scalar reference: each job exactly modifyClip. With `threads` > 1 that many threads
 // compute jobs ahead of the sink (at most 2 x threads outputs waiting), each job still the same
-// scalar code, so the outputs are the same; the sink gets every job in order, on the calling
-// thread, and a job's error comes after every job before it, as with one thread.
+// scalar code, so the outputs are the same; the sink gets every job in order, one call at a
+// time, on whichever of those threads finished the next job (no hand-off to the calling thread,
+// which waits), and a job's error comes after every job before it, as with one thread.
 class CpuBackend final : public Backend {
  public:
   explicit CpuBackend(unsigned threads = 1) : threads_(threads > 1 ? threads : 1) {}

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -41,21 +44,28 @@ TEST(Batch, CpuBackendEqualsModifyClipPerJob) {
 }
 
 // With threads, jobs run ahead of the sink on several threads: the sink still gets each job
-// once, in job order, on the calling thread, with exactly the one-thread output.
+// once, in job order, one call at a time (on whichever job thread finished the next job), with
+// exactly the one-thread output. A sink that sometimes takes long makes the workers finish out
+// of order and wait for slots, so the deliverer's role passes between them.
 TEST(Batch, ThreadsChangeNeitherTheOutputsNorTheirOrder) {
   const std::vector<Clip> clips = test::allClips();
   const Model model = test::defaultModel();
   std::vector<Job> jobs = everyPreset(clips);
   for (uint32_t c = 0; c < clips.size(); ++c) jobs.push_back({c, {0.2f, -0.4f, -0.6f, -0.8f}});
-  const std::thread::id caller = std::this_thread::get_id();
   for (const unsigned threads : {2u, 3u, 8u}) {
     std::vector<size_t> order;
+    std::atomic<int> inside{0};
+    std::set<std::thread::id> deliverers;
     CpuBackend(threads).run(clips, jobs, model, [&](size_t j, const Clip& out) {
+      EXPECT_EQ(inside.fetch_add(1), 0) << j << ": two sink calls at once";
       order.push_back(j);
-      EXPECT_EQ(std::this_thread::get_id(), caller) << j;
+      deliverers.insert(std::this_thread::get_id());
       EXPECT_EQ(out.values, modifyClip(clips[jobs[j].clip], jobs[j].effort, model).values) << j;
       EXPECT_EQ(out.mask, clips[jobs[j].clip].mask) << j;
+      if (j % 7 == 3) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      inside.fetch_sub(1);
     });
+    EXPECT_LE(deliverers.size(), threads);
     std::vector<size_t> expected(jobs.size());
     for (size_t j = 0; j < jobs.size(); ++j) expected[j] = j;
     EXPECT_EQ(order, expected) << threads << " threads";
