@@ -67,9 +67,11 @@ void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
   if (!inputs_.empty()) widen(inputs_.at(clip), values);
 }
 
-// widenMasks, column by column, on written values: a value is masked in where the input's is,
-// where it differs from the input's, and on the frame after such a run; a masked-out one holds
-// the last masked-in one (0 before it). Comparing written values is widenMasks's own test.
+// MaskWidening's rule (core_cpu/frame_mask.h), column by column, on written values: a value is
+// masked in where the input's is, where it differs from the input's, and on the frame after such
+// a run; a masked-out one holds the last masked-in one (0 before it). Column by column, not
+// through MaskWidening's frame at a time: on W1's short clips that measured 1.4x this loop's
+// CPU (docs/performance.md, "CPU at 87db71c").
 void OutputRows::widen(const Input& input, std::span<float> values) const {
   const std::size_t columns = affectedFaps().size();
   if (values.size() != input.written.size())

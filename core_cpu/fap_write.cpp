@@ -8,12 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/frame_mask.h"
 
 namespace facemote {
 namespace {
@@ -120,28 +117,6 @@ void requireWritable(const Clip& clip) {
   }
 }
 
-// One frame's mask: FAP `fap`'s bit is bit fap - 1 of `low` (FAPs 1 to 64) or fap - 65 of `high`.
-struct FrameMask {
-  std::uint64_t low = 0;
-  std::uint64_t high = 0;
-};
-
-FrameMask frameMask(const Clip& clip, int f) {
-  const std::size_t first = Clip::index(f, 1);  // a multiple of 4: no nibble spans two words
-  return {clip.mask.word(first), clip.mask.word(first + 64) & 0xFu};
-}
-
-// The affected FAPs' bits (FapInfo::affected).
-FrameMask affectedBits() {
-  FrameMask bits;
-  for (const FapInfo& info : fapTable()) {
-    if (!info.affected) continue;
-    const int k = info.number - 1;
-    (k < 64 ? bits.low : bits.high) |= std::uint64_t{1} << (k % 64);
-  }
-  return bits;
-}
-
 // A frame's kFapCount values as written (writtenValue; FAP 1/2's slots unused), computed for
 // the whole row at once: a loop the compiler vectorizes.
 using WrittenRow = std::array<float, kFapCount>;
@@ -150,41 +125,17 @@ void writeRow(const float* __restrict row, float* __restrict written) {
   for (int k = 0; k < kFapCount; ++k) written[k] = writtenValue(row[k]);
 }
 
-// Bit k set where a[k] != b[k] (NaN differs from everything), k < 64 from `first`.
-std::uint64_t differingBits(const float* a, const float* b, int count) {
-  std::uint64_t bits = 0;
-  int k = 0;
-#if defined(__SSE2__)
-  for (; k + 4 <= count; k += 4) {
-    const __m128 differ = _mm_cmpneq_ps(_mm_loadu_ps(a + k), _mm_loadu_ps(b + k));
-    bits |= static_cast<std::uint64_t>(_mm_movemask_ps(differ)) << k;
-  }
-#endif
-  for (; k < count; ++k) bits |= static_cast<std::uint64_t>(a[k] != b[k]) << k;
-  return bits;
-}
-
-// widenMasks' rule (core_cpu/mask_widening.h), a frame at a time: an affected FAP is masked in
-// where the input has it, where its written value differs from the input's, and on the frame
-// after such a run; every other FAP keeps the input's mask.
+// The widened masks of one output, a frame at a time (MaskWidening, on written values).
 class WidenedMask {
  public:
   FrameMask next(const Clip& input, const WrittenRow& written, int f) {
-    static const FrameMask kAffected = affectedBits();
     writeRow(&input.values[Clip::index(f, 1)], input_.data());
-    const FrameMask differs{
-        differingBits(written.data(), input_.data(), 64) & kAffected.low,
-        differingBits(written.data() + 64, input_.data() + 64, kFapCount - 64) & kAffected.high};
-    FrameMask in = frameMask(input, f);
-    in.low |= differs.low | before_.low;
-    in.high |= differs.high | before_.high;
-    before_ = differs;
-    return in;
+    return widening_.next(frameMask(input, f), differingValues(written.data(), input_.data()));
   }
 
  private:
   WrittenRow input_{};
-  FrameMask before_;  // which FAPs differed on the frame before
+  MaskWidening widening_;
 };
 
 // Each 4 bits of a mask (lowest first) as their text: "b b b b ".

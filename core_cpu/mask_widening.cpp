@@ -1,11 +1,13 @@
 #include "core_cpu/mask_widening.h"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/frame_mask.h"
 
 namespace facemote {
 MaskPolicy parseMaskPolicy(std::string_view text, std::string_view option) {
@@ -24,21 +26,38 @@ Clip maskEveryAffectedFrame(const Clip& input) {
   return all;
 }
 
+FrameMask affectedMask() {
+  static const FrameMask kAffected = [] {
+    FrameMask bits;
+    for (const FapInfo& info : fapTable())
+      if (info.affected) bits.set(info.number);
+    return bits;
+  }();
+  return kAffected;
+}
+
 Clip widenMasks(const Clip& input, const Clip& computed) {
   Clip out = computed;
-  for (const FapInfo& info : fapTable()) {
-    if (!info.affected) continue;
-    const int fap = info.number;
-    bool differedBefore = false;
-    float held = 0.0f;
-    for (int f = 0; f < input.frames; ++f) {
-      const bool differs =
-          writtenValue(computed.value(f, fap)) != writtenValue(input.value(f, fap));
-      const bool in = input.masked(f, fap) || differs || differedBefore;  // the return frame too
-      differedBefore = differs;
-      out.setMasked(f, fap, in);
-      if (in) held = computed.value(f, fap);
-      out.value(f, fap) = held;
+  MaskWidening widening;
+  std::array<float, kFapCount> inputWritten{};
+  std::array<float, kFapCount> computedWritten{};
+  std::array<float, kFapCount> held{};  // each FAP's last masked-in value, 0 before the first
+  for (int f = 0; f < input.frames; ++f) {
+    const float* inputRow = &input.values[Clip::index(f, 1)];
+    const float* computedRow = &computed.values[Clip::index(f, 1)];
+    for (int k = 0; k < kFapCount; ++k) {
+      inputWritten[k] = writtenValue(inputRow[k]);
+      computedWritten[k] = writtenValue(computedRow[k]);
+    }
+    const FrameMask in = widening.next(
+        frameMask(input, f), differingValues(computedWritten.data(), inputWritten.data()));
+    for (const FapInfo& info : fapTable()) {
+      if (!info.affected) continue;
+      const int k = info.number - 1;
+      const bool masked = in.has(info.number);
+      out.setMasked(f, info.number, masked);
+      if (masked) held[k] = computedRow[k];
+      out.value(f, info.number) = held[k];
     }
   }
   return out;
