@@ -315,6 +315,11 @@ void NpyDatasetSink::writeLoop() {
 void NpyDatasetSink::writeRows(Queued& queued) {
   rows_.make(plan_.jobs[queued.job].clip, queued.values);
   arrays_.writeJob(queued.job, queued.values);
+  unsentBytes_ += queued.values.size() * sizeof(float);
+  if (unsentBytes_ >= kWritebackBytes) {
+    arrays_.startWriteback();
+    unsentBytes_ = 0;
+  }
   const std::string_view bytes(reinterpret_cast<const char*>(queued.values.data()),
                                queued.values.size() * sizeof(float));
   std::string hash = contentHash(bytes);
@@ -336,6 +341,7 @@ void NpyDatasetSink::close() {
 void NpyDatasetSink::flush() {
   if (waiting_.empty()) return;
   arrays_.sync();  // the rows first: a listed job's rows are on disk
+  unsentBytes_ = 0;
   std::string lines;
   for (const Waiting& entry : waiting_) lines += entry.line;
   journal_.append(lines);

@@ -53,6 +53,8 @@ class NpyStaging {
   bool holds(std::size_t job, const std::string& hash) const;
   // Makes the rows written so far durable.
   void sync() const { arrays_.front().sync(); }
+  // Starts writing the rows written so far to disk, not waiting (SharedNpyFile::startWriteback).
+  void startWriteback() const { arrays_.front().startWriteback(); }
 
  private:
   std::vector<std::uint64_t> jobRows_;  // job j's rows in outputs.npy: [jobRows_[j], [j + 1])
@@ -108,6 +110,10 @@ class NpyDatasetSink final : public OutputSink {
   void flush();
 
   static constexpr std::size_t kBatch = 256;
+  // Every this many bytes written the writer starts their writeback (not waiting): a batch of
+  // 256 long jobs (W2's 256 jobs of 100,000 frames, 5 GB) otherwise reaches the disk only at the
+  // final sync, after the kernel is done, instead of while it runs.
+  static constexpr std::size_t kWritebackBytes = 32u << 20;
   static constexpr std::size_t kMaxQueuedBytes = 32u << 20;
   // The writer sleeps until this many jobs or bytes are queued (or the sink closes): one wake-up,
   // a futex call on each side, for several jobs.
@@ -119,6 +125,7 @@ class NpyDatasetSink final : public OutputSink {
   AppendFile journal_;
   std::size_t expected_;
   std::vector<Waiting> waiting_;  // written, not yet synced and listed
+  std::size_t unsentBytes_ = 0;   // written since the last flush or startWriteback
   std::size_t finished_ = 0;      // jobs listed
   double samples_ = 0;
   JobHashTally& listed_;  // the caller's; the writer adds to it until close()

@@ -1,5 +1,6 @@
 #include "core_cpu/dataset_layout.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core_cpu/fap_io.h"
@@ -71,20 +72,30 @@ void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
 // masked in where the input's is, where it differs from the input's, and on the frame after such
 // a run; a masked-out one holds the last masked-in one (0 before it). Column by column, not
 // through MaskWidening's frame at a time: on W1's short clips that measured 1.4x this loop's
-// CPU (docs/performance.md, "CPU at 87db71c").
+// CPU (docs/performance.md, "The output side off the critical path"). A block of kWidenFrames frames at a time,
+// each column's state carried from block to block: a whole long clip's column at once (W2's
+// 100,000 frames, 20 MB of rows) read a cache line for every value, 51 times over.
 void OutputRows::widen(const Input& input, std::span<float> values) const {
+  constexpr std::size_t kWidenFrames = 256;  // 51 KB of rows: in the L2 cache
   const std::size_t columns = affectedFaps().size();
   if (values.size() != input.written.size())
     throw std::logic_error("OutputRows: an output's frames differ from its clip's");
   const std::size_t frames = values.size() / columns;
-  for (std::size_t k = 0; k < columns; ++k) {
-    bool differedBefore = false;
-    float held = 0.0f;
-    for (std::size_t i = k; i < frames * columns; i += columns) {
-      const bool differs = values[i] != input.written[i];
-      if (input.masked[i] != 0 || differs || differedBefore) held = values[i];
-      differedBefore = differs;
-      values[i] = held;
+  std::vector<std::uint8_t> differedBefore(columns, 0);
+  std::vector<float> held(columns, 0.0f);
+  for (std::size_t first = 0; first < frames; first += kWidenFrames) {
+    const std::size_t end = std::min(frames, first + kWidenFrames) * columns;
+    for (std::size_t k = 0; k < columns; ++k) {
+      bool before = differedBefore[k] != 0;
+      float last = held[k];
+      for (std::size_t i = first * columns + k; i < end; i += columns) {
+        const bool differs = values[i] != input.written[i];
+        if (input.masked[i] != 0 || differs || before) last = values[i];
+        before = differs;
+        values[i] = last;
+      }
+      differedBefore[k] = before ? 1 : 0;
+      held[k] = last;
     }
   }
 }

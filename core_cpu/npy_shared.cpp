@@ -183,4 +183,10 @@ void SharedNpyFile::sync() const {
   if (::fdatasync(fd_.get()) != 0) throw IoError(path_, "cannot fdatasync", errno);
 }
 
+void SharedNpyFile::startWriteback() const {
+#if defined(__linux__)
+  ::sync_file_range(fd_.get(), 0, 0, SYNC_FILE_RANGE_WRITE);  // the whole file's dirty pages
+#endif
+}
+
 }  // namespace facemote

@@ -45,6 +45,10 @@ class SharedNpyFile {
   std::string hashOf(std::uint64_t offset, std::uint64_t count) const;
   // fdatasync: the slices written so far survive a crash. Throws IoError.
   void sync() const;
+  // Starts writing the slices written so far to disk without waiting for it (Linux's
+  // sync_file_range; elsewhere nothing), so that the disk writes while the run computes and
+  // sync() finds little left. Best effort: a failure shows at sync().
+  void startWriteback() const;
 
   const std::string& path() const { return path_; }
   NpyDtype dtype() const { return dtype_; }

@@ -5,15 +5,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core_cpu/fap_io.h"
 #include "core_cpu/mask_widening.h"
 #include "core_cpu/modifier.h"
+#include "core_cpu/resample.h"
 #include "core_cpu/tables.h"
 #include "tests/test_data.h"
 
@@ -115,15 +118,35 @@ bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
+// `clip` with every third affected FAP masked out (holding its value) on frames [200, 700) and
+// [1000, 1030): the real clips mask every frame in, so nothing in them is ever held.
+Clip longWithGaps(Clip clip) {
+  int nth = 0;
+  for (int fap : affectedFaps()) {
+    if (nth++ % 3 != 0) continue;
+    for (const auto& [first, end] : {std::pair{200, 700}, std::pair{1000, 1030}}) {
+      for (int f = first; f < std::min(end, clip.frames); ++f) {
+        clip.setMasked(f, fap, false);
+        clip.value(f, fap) = clip.value(first - 1, fap);
+      }
+    }
+  }
+  return clip;
+}
+
 // OutputRows makes, from an output as computed, exactly the rows the clip would give: with
 // widened masks those of widenMasks' clip (the backend ran on maskEveryAffectedFrame), without
-// them the output's own; on every real clip under settings that move values and some that do not.
+// them the output's own; on every real clip under settings that move values and some that do not,
+// and on each real clip resampled to 1,000 fps (over 4,000 frames) with gaps in its masks:
+// OutputRows widens 256 frames at a time, so runs of held and moved frames cross its blocks' edges.
 TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
   const Model model{defaultTables(), std::nullopt};
   const std::vector<Effort> settings{
       {0, 0, 0, 0}, {-1, 0, -1, 0}, {0.5f, 1, 0, 0}, {0.3f, -0.7f, 0.9f, -1}, {1, 1, 1, 1}};
   std::vector<Clip> clips;
   for (const std::string& path : test::realClips()) clips.push_back(readFap(path));
+  for (const std::string& path : test::realClips())
+    clips.push_back(longWithGaps(resampleClip(readFap(path), 1000.0, path)));
   const OutputRows widened(clips, true);
   const OutputRows kept(clips, false);
   for (std::uint32_t c = 0; c < clips.size(); ++c) {
