@@ -72,9 +72,9 @@ void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
 // masked in where the input's is, where it differs from the input's, and on the frame after such
 // a run; a masked-out one holds the last masked-in one (0 before it). Column by column, not
 // through MaskWidening's frame at a time: on W1's short clips that measured 1.4x this loop's
-// CPU (docs/performance.md, "The output side off the critical path"). A block of kWidenFrames frames at a time,
-// each column's state carried from block to block: a whole long clip's column at once (W2's
-// 100,000 frames, 20 MB of rows) read a cache line for every value, 51 times over.
+// CPU (docs/performance.md, "The output side off the critical path"). A block of kWidenFrames
+// frames at a time, each column's state carried from block to block: a whole long clip's column at
+// once (W2's 100,000 frames, 20 MB of rows) read a cache line for every value, 51 times over.
 void OutputRows::widen(const Input& input, std::span<float> values) const {
   constexpr std::size_t kWidenFrames = 256;  // 51 KB of rows: in the L2 cache
   const std::size_t columns = affectedFaps().size();
