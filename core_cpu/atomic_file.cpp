@@ -27,6 +27,17 @@ std::string temporaryNameFor(const std::string& target) {
   return "." + target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
+// A temporary this large starts its writeback once written, not waiting for it: a batch of long
+// outputs (W2's 256 files of ~25 MB) otherwise reaches the disk only at the batch's syncfs,
+// after the run has computed them all. Small ones wait for the syncfs, one flush for many.
+constexpr std::size_t kWritebackBytes = std::size_t{1} << 20;
+
+void startWritebackIfLarge(int fd, std::size_t bytes) {
+#if defined(__linux__)
+  if (bytes >= kWritebackBytes) ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);  // best effort
+#endif
+}
+
 // Writes `content` to a new temporary beside `name` in `dir` (fsynced when `sync`) and returns
 // its name; on a failure removes it and throws IoError naming the target and the step.
 std::string writeTemporary(const Directory& dir, const std::string& name, std::string_view content,
@@ -40,6 +51,7 @@ std::string writeTemporary(const Directory& dir, const std::string& name, std::s
   }
   std::string step = "cannot write temporary file";
   int err = writeAll(fd.get(), content);
+  if (err == 0 && !sync) startWritebackIfLarge(fd.get(), content.size());
   if (err == 0 && sync && ::fsync(fd.get()) != 0) {
     err = errno;
     step = "cannot fsync temporary file";
@@ -137,6 +149,7 @@ AtomicBatch::Temporary AtomicBatch::write(const std::string& relative, std::stri
   if (const int err = writeAll(unnamed.fd(), content); err != 0) {
     throw IoError(dir->pathOf(name), "cannot write temporary file", err);  // closed: gone
   }
+  startWritebackIfLarge(unnamed.fd(), content.size());
   return Temporary({std::move(dir), {}, std::move(unnamed), name});
 }
 

@@ -72,6 +72,24 @@ TEST_P(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap", "sub/b.fap"}));  // no temporary left
 }
 
+// A temporary of 1 MiB or more starts its writeback as soon as it is written (not waiting): it
+// still lands whole, only at the commit, and one never committed still leaves nothing.
+TEST_P(AtomicBatchTest, ALargeTemporaryLandsWholeAtTheCommitOnly) {
+  std::string large(3u << 20, 'x');
+  for (std::size_t i = 0; i < large.size(); i += 4096) large[i] = static_cast<char>('a' + i % 26);
+  const Directory top = root();
+  {
+    AtomicBatch dropped(top, GetParam());
+    dropped.add("dropped.fap", large);
+  }
+  AtomicBatch batch(top, GetParam());
+  batch.add("large.fap", large);
+  EXPECT_FALSE(fs::exists(path("large.fap")));
+  batch.commit();
+  EXPECT_EQ(contents(path("large.fap")), large);
+  EXPECT_EQ(files(), (std::vector<std::string>{"large.fap"}));
+}
+
 TEST_P(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
   std::ofstream(path("a.fap")) << "old";
   {
