@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "core_cpu/computed_ahead.h"
 #include "core_cpu/error.h"
+#include "core_cpu/ordered_ahead.h"
 #include "core_cpu/text_format.h"
 
 namespace facemote {
@@ -41,10 +41,11 @@ void CpuBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, con
   validateJobs(clips, jobs, model);  // every clip once, not once per job
   if (threads_ > 1 && jobs.size() > 1) {
     std::vector<Clip> outputs(2 * std::size_t{threads_});  // at most 2 x threads waiting
-    ComputedAhead<Clip> ahead(jobs.size(), outputs, threads_, [&](std::size_t j, Clip& out) {
-      modifyJob(clips, jobs, j, model, out);
-    });
-    for (size_t j = 0; j < jobs.size(); ++j) ahead.take(j, [&](const Clip& out) { sink(j, out); });
+    OrderedAhead<Clip>(
+        jobs.size(), outputs, threads_,
+        [&](std::size_t j, Clip& out) { modifyJob(clips, jobs, j, model, out); },
+        [&](std::size_t j, Clip& out) { sink(j, out); })
+        .wait();
     return;
   }
   Clip out;  // one output's buffers for every job

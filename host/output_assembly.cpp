@@ -4,8 +4,8 @@
 #include <chrono>
 #include <string>
 
-#include "core_cpu/computed_ahead.h"
 #include "core_cpu/error.h"
+#include "core_cpu/ordered_ahead.h"
 #include "host/stopwatch.h"
 
 namespace facemote::vk {
@@ -73,29 +73,28 @@ double OutputAssembly::deliverAhead(std::span<const JobPart> parts, std::span<co
   const auto blockParts = [&](std::size_t b) {
     return parts.subspan(b * kBlockJobs, std::min(kBlockJobs, parts.size() - b * kBlockJobs));
   };
-  double sinkNs = 0;
-  {
-    ComputedAhead<Block> ahead(blocks, ahead_, threads_, [&](std::size_t b, Block& block) {
-      const std::span<const JobPart> todo = blockParts(b);
-      block.error = nullptr;
-      try {
-        for (block.unpacked = 0; block.unpacked < todo.size(); ++block.unpacked) {
-          unpack(todo[block.unpacked], outputs, block.outputs[block.unpacked], 1);
+  double sinkNs = 0;  // added by one deliverer at a time, read once the workers are joined
+  OrderedAhead<Block>(
+      blocks, ahead_, threads_,
+      [&](std::size_t b, Block& block) {
+        const std::span<const JobPart> todo = blockParts(b);
+        block.error = nullptr;
+        try {
+          for (block.unpacked = 0; block.unpacked < todo.size(); ++block.unpacked) {
+            unpack(todo[block.unpacked], outputs, block.outputs[block.unpacked], 1);
+          }
+        } catch (...) {
+          block.error = std::current_exception();
         }
-      } catch (...) {
-        block.error = std::current_exception();
-      }
-    });
-    for (std::size_t b = 0; b < blocks; ++b) {
-      ahead.take(b, [&](Block& block) {
+      },
+      [&](std::size_t b, Block& block) {
         const auto sinkStart = std::chrono::steady_clock::now();
         const std::span<const JobPart> done = blockParts(b).first(block.unpacked);
         for (std::size_t i = 0; i < done.size(); ++i) sink(done[i].job, *block.outputs[i].clip);
         sinkNs += nsSince(sinkStart);
         if (block.error) std::rethrow_exception(block.error);
-      });
-    }
-  }  // joined
+      })
+      .wait();
   return nsSince(start) - sinkNs;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// A finished chunk's outputs as the jobs' output clips, handed to the sink in job order on the
-// calling thread. With one chunk in flight on a CPU device the device is idle while the host
-// unpacks, so whole jobs of short clips are unpacked ahead on `threads` threads (long clips split
-// their frames over them instead, readPart).
+// A finished chunk's outputs as the jobs' output clips, handed to the sink in job order, one call
+// at a time. With one chunk in flight on a CPU device the device is idle while the host unpacks,
+// so whole jobs of short clips are unpacked ahead on `threads` threads, which also deliver them
+// (OrderedAhead); long clips split their frames over the threads instead (readPart).
 #include <cstdint>
 #include <exception>
 #include <optional>
