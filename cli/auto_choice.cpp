@@ -1,5 +1,6 @@
 #include "cli/auto_choice.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core_cpu/dataset_layout.h"
@@ -13,32 +14,49 @@ std::string millisecondsText(double seconds) {
 
 }  // namespace
 
-// docs/performance.md, "Small jobs": the per-sample costs are the kernel benchmark's W1
-// (facemote_bench_modifier, 6000 jobs x 107 frames: cpu 607 ms, vulkan 172 ms a run, load 1.0),
-// Vulkan's fixed cost `python3 bench/small_jobs.py --reps 7 --frames 4000`'s (apply of one real
-// clip, vulkan minus cpu, warm caches: 0.93 s at load 17). The CPU reference has no setup worth
-// counting. Crossover: 0.93 s / 13.2 ns = 70 M samples.
-const RunCost kCpuRunCost{0.0, 18.5e-9};
-const RunCost kVulkanRunCost{0.93, 5.3e-9};
+// docs/performance.md, "Small jobs" (2 cores, quiet): the per-sample costs are the marginal ones
+// of facemote_bench_kernel_rate over the six Xface clips from 1,000 to 10,000 sets (cpu on one
+// thread 17.2 ns, on two 8.8 ns; vulkan 3.9 ns), Vulkan's fixed cost its intercept there (0.21 s:
+// the eleven pipelines such a run needs, the first buffers) plus the instance and device (23 ms).
+// Crossover: 0.23 s / 13.3 ns = 17 M samples on one thread, 0.23 s / 4.9 ns = 47 M on two.
+const RunCost kCpuRunCost{0.0, 17.2e-9};
+const RunCost kVulkanRunCost{0.23, 3.9e-9};
+const double kCpuThreadEfficiency = 0.97;  // 17.2 / (2 x 8.8)
 
-AutoChoice chooseAutoBackend(std::uint64_t samples, const RunCost& cpu, const RunCost& vulkan) {
+RunCost cpuRunCost(unsigned threads, std::uint64_t jobs) {
+  const std::uint64_t side = std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, jobs));
+  if (side == 1) return kCpuRunCost;
+  return {kCpuRunCost.fixedSeconds,
+          kCpuRunCost.secondsPerSample / (static_cast<double>(side) * kCpuThreadEfficiency)};
+}
+
+AutoChoice chooseAutoBackend(std::uint64_t samples, const RunCost& cpu, const RunCost& vulkan,
+                             const std::string& cpuNote) {
   const double cpuSeconds = cpu.seconds(samples);
   const double vulkanSeconds = vulkan.seconds(samples);
   const std::string reason = std::to_string(samples) + " samples: the cost model gives cpu " +
-                             millisecondsText(cpuSeconds) + ", vulkan " +
+                             millisecondsText(cpuSeconds) + cpuNote + ", vulkan " +
                              millisecondsText(vulkanSeconds) +
                              " (docs/performance.md, \"Small jobs\")";
   return {cpuSeconds < vulkanSeconds ? "cpu" : "vulkan", reason};
 }
 
-std::uint64_t runSamples(std::span<const Clip> clips, std::span<const Job> jobs) {
+AutoChoice chooseAutoBackend(const RunSize& size, unsigned cpuThreads) {
+  const std::uint64_t side =
+      std::max<std::uint64_t>(1, std::min<std::uint64_t>(cpuThreads, size.jobs));
+  return chooseAutoBackend(size.samples, cpuRunCost(cpuThreads, size.jobs), kVulkanRunCost,
+                           " on " + std::to_string(side) + (side == 1 ? " thread" : " threads"));
+}
+
+RunSize runSize(std::span<const Clip> clips, std::span<const Job> jobs) {
   static const auto kAffected = static_cast<std::uint64_t>(affectedFaps().size());
-  std::uint64_t samples = 0;
+  RunSize size;
   for (const Job& job : jobs) {
-    if (!job.effort.neutral())
-      samples += static_cast<std::uint64_t>(clips[job.clip].frames) * kAffected;
+    if (job.effort.neutral()) continue;
+    size.samples += static_cast<std::uint64_t>(clips[job.clip].frames) * kAffected;
+    ++size.jobs;
   }
-  return samples;
+  return size;
 }
 
 }  // namespace facemote::cli

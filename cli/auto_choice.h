@@ -19,19 +19,35 @@ struct RunCost {
     return fixedSeconds + secondsPerSample * static_cast<double>(samples);
   }
 };
-// Measured on lavapipe (2 shared cores) with `facemote apply` of synthesized clips, the Vulkan
-// pipeline cache warm: bench/small_jobs.py, docs/performance.md ("Small jobs").
+// Measured on lavapipe (2 cores) and the CPU reference on one thread, at a quiet load:
+// docs/performance.md ("Small jobs").
 extern const RunCost kCpuRunCost;
 extern const RunCost kVulkanRunCost;
+// What one of several CPU threads does of one thread alone, per sample (they share the caches
+// and the memory bus; measured, docs/performance.md).
+extern const double kCpuThreadEfficiency;
+
+// What a run asks of a backend: the samples it makes and its jobs that are not neutral.
+struct RunSize {
+  std::uint64_t samples = 0;
+  std::uint64_t jobs = 0;
+};
+// Frames x affected FAPs of every job that is not neutral (neutral jobs never reach a device).
+RunSize runSize(std::span<const Clip> clips, std::span<const Job> jobs);
+
+// The CPU reference's cost on `threads` threads (CpuBackend): jobs run side by side, at most one
+// thread a job, each at kCpuThreadEfficiency of one alone.
+RunCost cpuRunCost(unsigned threads, std::uint64_t jobs);
+
 // What `--backend auto` runs for `samples` (a number, no device is made), and why.
 struct AutoChoice {
   std::string name;    // "cpu" or "vulkan"
   std::string reason;  // what --verbose prints
 };
 // "cpu" when its cost is below Vulkan's, else "vulkan".
-AutoChoice chooseAutoBackend(std::uint64_t samples, const RunCost& cpu = kCpuRunCost,
-                             const RunCost& vulkan = kVulkanRunCost);
-// The samples a run makes: frames x affected FAPs of every job that is not neutral (neutral jobs
-// never reach a device).
-std::uint64_t runSamples(std::span<const Clip> clips, std::span<const Job> jobs);
+// `cpuNote` follows the CPU's cost in the reason.
+AutoChoice chooseAutoBackend(std::uint64_t samples, const RunCost& cpu, const RunCost& vulkan,
+                             const std::string& cpuNote = "");
+// The measured model for a run of `size` with the CPU reference on `cpuThreads` threads.
+AutoChoice chooseAutoBackend(const RunSize& size, unsigned cpuThreads);
 }  // namespace facemote::cli

@@ -57,9 +57,10 @@ vk::FaultInjection faultsFromEnvironment() {
 
 // chooseAutoBackend, unless FACEMOTE_AUTO_MIN_SAMPLES=N sets where Vulkan starts instead (another
 // device's measured crossover; tests reach the Vulkan paths of auto with 0).
-AutoChoice autoChoice(std::uint64_t samples) {
+AutoChoice autoChoice(const RunSize& size, unsigned cpuThreads) {
+  const std::uint64_t samples = size.samples;
   const char* text = std::getenv("FACEMOTE_AUTO_MIN_SAMPLES");
-  if (text == nullptr) return chooseAutoBackend(samples);
+  if (text == nullptr) return chooseAutoBackend(size, cpuThreads);
   const std::string value = text;
   std::uint64_t from = 0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), from);
@@ -110,8 +111,8 @@ std::unique_ptr<Backend> makeVulkan(const BackendOptions& options) {
 // reference, with one notice saying why.
 std::unique_ptr<Backend> makeAuto(const BackendOptions& options) {
   if (options.device) return makeVulkan(options);  // a named device is not optional
-  if (options.samples) {
-    const AutoChoice choice = autoChoice(*options.samples);
+  if (options.size) {
+    const AutoChoice choice = autoChoice(*options.size, options.cpuThreads);
     if (options.verbose) say(options, "backend auto: " + choice.name + ": " + choice.reason);
     if (choice.name == "cpu") return std::make_unique<CpuBackend>(options.cpuThreads);
   }
@@ -175,7 +176,7 @@ std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
 
 std::unique_ptr<Backend> makeBackendFor(BackendOptions options, std::span<const Clip> clips,
                                         std::span<const Job> jobs) {
-  options.samples = runSamples(clips, jobs);
+  options.size = runSize(clips, jobs);
   return makeBackend(options);
 }
 

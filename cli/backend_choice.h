@@ -25,11 +25,11 @@ namespace facemote::cli {
 // How to make a backend: `--backend`, `--device`, `--validate`, `--layout`, `--verbose`,
 // `--no-pipeline-cache`.
 struct BackendOptions {
-  // "auto" (the CPU reference below the crossover in `samples`, chooseAutoBackend; else vulkan
+  // "auto" (the CPU reference below the crossover for `size`, chooseAutoBackend; else vulkan
   // when a device can be made, else cpu, saying so once through `notice`), "cpu" or "vulkan".
   std::string name = "auto";
-  // The samples the run will make (runSamples); unknown: auto takes vulkan when it can.
-  std::optional<std::uint64_t> samples;
+  // The samples and jobs the run will make (runSize); unknown: auto takes vulkan when it can.
+  std::optional<RunSize> size;
   bool verbose = false;       // `--verbose`: auto's choice, the device's setup, the pipelines
   bool pipelineCache = true;  // off with `--no-pipeline-cache` or FACEMOTE_PIPELINE_CACHE=0
   std::optional<std::uint32_t> device;             // `--device N` (vulkan)
@@ -54,7 +54,7 @@ std::vector<std::string> backendNames();
 // for and no device can be made. With `validate`, a run throws (before handing over any further
 // output) once the layer has reported anything.
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
-// makeBackend for a run of `jobs` over `clips`: `options` with samples = runSamples(clips, jobs).
+// makeBackend for a run of `jobs` over `clips`: `options` with size = runSize(clips, jobs).
 std::unique_ptr<Backend> makeBackendFor(BackendOptions options, std::span<const Clip> clips,
                                         std::span<const Job> jobs);
 // What a run's provenance says of its backend.

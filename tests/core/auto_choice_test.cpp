@@ -46,17 +46,20 @@ TEST(AutoChoice, TheReasonGivesTheSamplesAndBothCosts) {
 
 TEST(AutoChoice, TheMeasuredModelPicksCpuForOneClipAndVulkanForABatch) {
   // One real clip (joy.fap, 108 frames) under one parameter set: what `facemote apply` runs.
-  EXPECT_EQ(chooseAutoBackend(108 * kAffected).name, "cpu");
+  EXPECT_EQ(chooseAutoBackend(RunSize{108 * kAffected, 1}, 1).name, "cpu");
+  EXPECT_EQ(chooseAutoBackend(RunSize{108 * kAffected, 1}, 8).name, "cpu");
   // The kernel benchmark's W2: 16 clips of 100,000 frames x 16 sets, where Vulkan is 5x faster.
-  EXPECT_EQ(chooseAutoBackend(std::uint64_t{16} * 100'000 * kAffected * 16).name, "vulkan");
+  const RunSize w2{std::uint64_t{16} * 100'000 * kAffected * 16, 256};
+  EXPECT_EQ(chooseAutoBackend(w2, 1).name, "vulkan");
+  EXPECT_EQ(chooseAutoBackend(w2, 2).name, "vulkan");
   // The measured constants cross once, at a positive sample count.
   const double crossover = (kVulkanRunCost.fixedSeconds - kCpuRunCost.fixedSeconds) /
                            (kCpuRunCost.secondsPerSample - kVulkanRunCost.secondsPerSample);
   ASSERT_GT(crossover, 0);
   const auto below = static_cast<std::uint64_t>(std::floor(crossover * 0.99));
   const auto above = static_cast<std::uint64_t>(std::ceil(crossover * 1.01));
-  EXPECT_EQ(chooseAutoBackend(below).name, "cpu");
-  EXPECT_EQ(chooseAutoBackend(above).name, "vulkan");
+  EXPECT_EQ(chooseAutoBackend(RunSize{below, 1000}, 1).name, "cpu");
+  EXPECT_EQ(chooseAutoBackend(RunSize{above, 1000}, 1).name, "vulkan");
 }
 
 TEST(AutoChoice, SamplesAreFramesTimesAffectedFapsOfTheJobsThatAreNotNeutral) {
@@ -65,8 +68,33 @@ TEST(AutoChoice, SamplesAreFramesTimesAffectedFapsOfTheJobsThatAreNotNeutral) {
                               {0, Effort{1, 0, 0, 0}},   // 108 frames
                               {1, Effort{0, 0, -1, 0}},  // 1000 frames
                               {1, Effort{0, 0.5f, 0, 1}}};
-  EXPECT_EQ(runSamples(clips, jobs), (108 + 1000 + 1000) * kAffected);
-  EXPECT_EQ(runSamples(clips, std::span(jobs).first(1)), 0u);
+  EXPECT_EQ(runSize(clips, jobs).samples, (108 + 1000 + 1000) * kAffected);
+  EXPECT_EQ(runSize(clips, jobs).jobs, 3u);
+  EXPECT_EQ(runSize(clips, std::span(jobs).first(1)).samples, 0u);
+  EXPECT_EQ(runSize(clips, std::span(jobs).first(1)).jobs, 0u);
+}
+
+// The CPU reference's jobs run side by side on its threads, at most one thread a job: threads
+// lower its cost a sample, so a run the CPU reference wins on more threads can be one Vulkan wins
+// on one.
+TEST(AutoChoice, CpuThreadsLowerItsCostUpToOneThreadAJob) {
+  EXPECT_EQ(cpuRunCost(1, 1000).secondsPerSample, kCpuRunCost.secondsPerSample);
+  EXPECT_EQ(cpuRunCost(4, 1).secondsPerSample, kCpuRunCost.secondsPerSample);  // one job
+  const double two = cpuRunCost(2, 1000).secondsPerSample;
+  EXPECT_DOUBLE_EQ(two, kCpuRunCost.secondsPerSample / (2 * kCpuThreadEfficiency));
+  EXPECT_DOUBLE_EQ(cpuRunCost(2, 2).secondsPerSample, two);
+  EXPECT_GT(kCpuThreadEfficiency, 0.5);  // two threads gain something
+  EXPECT_LE(kCpuThreadEfficiency, 1.0);
+  // Just above the one-thread crossover: Vulkan on one thread, the CPU reference on two.
+  const double crossover = (kVulkanRunCost.fixedSeconds - kCpuRunCost.fixedSeconds) /
+                           (kCpuRunCost.secondsPerSample - kVulkanRunCost.secondsPerSample);
+  const RunSize size{static_cast<std::uint64_t>(std::ceil(crossover * 1.01)), 1000};
+  EXPECT_EQ(chooseAutoBackend(size, 1).name, "vulkan");
+  const AutoChoice two_threads = chooseAutoBackend(size, 2);
+  EXPECT_EQ(two_threads.name, "cpu");
+  EXPECT_NE(two_threads.reason.find(" on 2 threads, vulkan"), std::string::npos)
+      << two_threads.reason;
+  EXPECT_NE(chooseAutoBackend(size, 1).reason.find(" on 1 thread, vulkan"), std::string::npos);
 }
 
 }  // namespace
