@@ -1,10 +1,13 @@
 #include "core_cpu/modifier.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <span>
 #include <tuple>
+#include <vector>
 
 #include "core_cpu/error.h"
 #include "core_cpu/text_format.h"
@@ -294,24 +297,77 @@ Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model) {
   return out;
 }
 
+namespace {
+
+// A clip is frame-major: one channel at a time would read and write a long clip, larger than the
+// caches, once per affected FAP. So kGroup channels are gathered and written back together, in
+// blocks of kBlockFrames frames (docs/performance.md); each is still modified alone.
+constexpr std::size_t kGroup = 8;
+constexpr int kBlockFrames = 256;
+
+// The affected FAPs, in FAP-number order (the order their errors are found in).
+const std::vector<int>& affectedNumbers() {
+  static const std::vector<int> kNumbers = [] {
+    std::vector<int> numbers;
+    for (const FapInfo& info : fapTable()) {
+      if (info.affected) numbers.push_back(info.number);
+    }
+    return numbers;
+  }();
+  return kNumbers;
+}
+
+void gatherChannels(const Clip& clip, std::span<const int> faps,
+                    std::span<std::vector<double>> ys) {
+  for (int block = 0; block < clip.frames; block += kBlockFrames) {
+    const int end = std::min(clip.frames, block + kBlockFrames);
+    for (std::size_t k = 0; k < faps.size(); ++k) {
+      for (int f = block; f < end; ++f) ys[k][f] = clip.value(f, faps[k]);
+    }
+  }
+}
+
+// Rounds each channel to float, throwing at the first value that does not fit (channel by channel,
+// frame by frame, as one channel at a time would), then writes them into `out` with masked-out
+// frames holding the last masked-in value.
+void scatterChannels(const Clip& clip, std::span<const int> faps,
+                     std::span<const std::vector<double>> ys, const Model& model, Clip& out) {
+  for (std::size_t k = 0; k < faps.size(); ++k) {
+    for (int f = 0; f < clip.frames; ++f) {
+      if (!std::isfinite(static_cast<float>(ys[k][f]))) {
+        throw InputError("frame " + std::to_string(f) + ", " + std::string(fapInfo(faps[k]).name) +
+                         ": modified value does not fit a float, under " + model.tables.source);
+      }
+    }
+  }
+  std::array<float, kGroup> held{};
+  for (int block = 0; block < clip.frames; block += kBlockFrames) {
+    const int end = std::min(clip.frames, block + kBlockFrames);
+    for (std::size_t k = 0; k < faps.size(); ++k) {
+      for (int f = block; f < end; ++f) {
+        if (clip.masked(f, faps[k])) held[k] = static_cast<float>(ys[k][f]);
+        out.value(f, faps[k]) = held[k];
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out) {
   out = clip;                    // copy-assigned: the vectors keep their capacity
   if (effort.neutral()) return;  // every stage is the identity (docs/algorithm.md)
-  std::vector<double> y(static_cast<size_t>(clip.frames));
-  for (const FapInfo& info : fapTable()) {
-    if (!info.affected) continue;
-    for (int f = 0; f < clip.frames; ++f) y[f] = clip.value(f, info.number);
-    modifyChannel(y, info.number, effort, model, clip.fps);
-    float held = 0.0f;
-    for (int f = 0; f < clip.frames; ++f) {
-      const auto v = static_cast<float>(y[f]);
-      if (!std::isfinite(v)) {
-        throw InputError("frame " + std::to_string(f) + ", " + std::string(info.name) +
-                         ": modified value does not fit a float, under " + model.tables.source);
-      }
-      if (clip.masked(f, info.number)) held = v;
-      out.value(f, info.number) = held;
+  const std::span<const int> all = affectedNumbers();
+  std::vector<std::vector<double>> ys(std::min(kGroup, all.size()),
+                                      std::vector<double>(static_cast<size_t>(clip.frames)));
+  for (std::size_t g = 0; g < all.size(); g += kGroup) {
+    const std::span<const int> faps = all.subspan(g, std::min(kGroup, all.size() - g));
+    const std::span<std::vector<double>> group(ys.data(), faps.size());
+    gatherChannels(clip, faps, group);
+    for (std::size_t k = 0; k < faps.size(); ++k) {
+      modifyChannel(group[k], faps[k], effort, model, clip.fps);
     }
+    scatterChannels(clip, faps, group, model, out);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core_cpu/error.h"
+#include "core_cpu/synth.h"
 #include "tests/core/modifier_test_support.h"
 
 namespace facemote {
@@ -90,6 +91,38 @@ TEST(ModifierIdentity, MaskedOutFramesHoldTheLastMaskedInOutput) {
     Clip held = out;
     holdMaskedOut(held);
     EXPECT_EQ(held.values, out.values) << clip.name;
+  }
+}
+
+// The reference gathers and writes back channels in groups, in blocks of frames: a hold carries
+// across the blocks (gaps from frame 250 to 600 of a 1,000-frame clip span two block edges).
+TEST(ModifierIdentity, HoldsCarryAcrossLongClipsGaps) {
+  Clip clip = synthesizeClip({.seed = 12, .frames = 1000});
+  for (const int fap : {3, 19, 48}) {  // open_jaw, a lid, a head rotation: three groups
+    for (int f = 250; f < 600; ++f) clip.setMasked(f, fap, false);
+  }
+  const Clip out = modifyClip(clip, {-0.3f, 0.6f, 0.4f, -0.7f}, defaultModel());
+  Clip held = out;
+  holdMaskedOut(held);
+  EXPECT_EQ(held.values, out.values);
+  EXPECT_EQ(out.value(599, 3), out.value(249, 3));
+  EXPECT_NE(out.value(249, 3), 0.0f);
+}
+
+// A value the float cannot hold is found channel by channel in FAP order, then frame by frame,
+// as one channel at a time would: the lower FAP's frame, though a higher FAP's comes earlier.
+TEST(ModifierIdentity, AnOverflowNamesTheFirstChannelInFapOrderThenItsFirstFrame) {
+  Clip clip = synthesizeClip({.seed = 13, .frames = 300});
+  clip.value(280, 4) = 3.4e38f;  // lower_t_midlip, late
+  clip.value(10, 5) = 3.4e38f;   // raise_b_midlip, early
+  Clip out;
+  try {
+    modifyValidatedClip(clip, Effort{0, 1, 0, 0}, defaultModel(), out);  // unvalidated on purpose
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 280, lower_t_midlip: modified value does not fit"),
+              std::string::npos)
+        << e.what();
   }
 }
 
