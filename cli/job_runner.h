@@ -48,8 +48,9 @@ struct JobPlan {
 double jobSamples(const JobPlan& plan, std::size_t job);
 
 // Where outputs go (FAP files and a manifest; a NumPy dataset). write() is called once per
-// selected job, in any order, one call at a time, from the backend's thread (or, on the CPU
-// backend, from one of its job threads); `out` is valid only during the call.
+// selected job, in any order, one call at a time, from the backend's thread or one of the
+// threads it computes or unpacks outputs on (JobSink, core_cpu/batch.h); `out` is valid only
+// during the call.
 class OutputSink {
  public:
   virtual ~OutputSink() = default;
