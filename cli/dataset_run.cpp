@@ -1,8 +1,10 @@
 #include "cli/dataset_run.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 
 #include "cli/fap_sink.h"
@@ -12,6 +14,7 @@
 #include "core_cpu/dataset_dir.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
+#include "core_cpu/ordered_ahead.h"
 #include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
@@ -37,10 +40,12 @@ void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
       "DIR/skipped.txt)");
   addDialectOption(cmd, options.dialect);
   addFpsOption(cmd, options.fps);
-  cmd.add_option("--threads", options.threads,
-                 "Threads that run the CPU backend's jobs and format, hash and write FAP outputs: "
-                 "1 to 1024, or 0 (the default) for every core; the outputs are the same for any "
-                 "count")
+  cmd.add_option(
+         "--threads", options.threads,
+         "Threads that read the clips, run the CPU backend's jobs and format, hash and write "
+         "FAP outputs: "
+         "1 to 1024, or 0 (the default) for every core; the outputs are the same for any "
+         "count")
       ->check(CLI::Range(0, 1024));
 }
 
@@ -65,22 +70,48 @@ ClipInputs expandClips(std::span<const std::string> arguments, const std::string
   return inputs;
 }
 
+namespace {
+
+// A clip as read, or the InputError that says why it could not be.
+struct ReadClip {
+  Clip clip;
+  std::exception_ptr error;
+};
+
+}  // namespace
+
 void readClips(ClipInputs& inputs, const DatasetOptions& options,
                const std::function<void(const Clip&, const std::string& path)>& check) {
   ClipInputs kept;
-  for (std::size_t c = 0; c < inputs.paths.size(); ++c) {
+  const auto keep = [&](std::size_t c, ReadClip& read) {
     try {
-      Clip clip = readClipAt(inputs.paths[c], options.fps);
-      checkDialect(clip, options.dialect, inputs.paths[c]);
-      check(clip, inputs.paths[c]);
-      kept.clips.push_back(std::move(clip));
+      if (read.error) std::rethrow_exception(read.error);
+      checkDialect(read.clip, options.dialect, inputs.paths[c]);
+      check(read.clip, inputs.paths[c]);
+      kept.clips.push_back(std::move(read.clip));
       kept.paths.push_back(std::move(inputs.paths[c]));
       kept.dirs.push_back(std::move(inputs.dirs[c]));
     } catch (const InputError& e) {
       if (!options.skipBad) throw;
       kept.skipped.emplace_back(e.what());
     }
-  }
+  };
+  // The files are parsed on --threads threads (16 clips of 100,000 frames took ~1.8 s on one);
+  // each is checked and kept in order, one at a time, so notices and errors come as with one.
+  const unsigned threads = runThreads(options);
+  std::vector<ReadClip> slots(2 * std::size_t{threads});
+  OrderedAhead<ReadClip>(
+      inputs.paths.size(), slots, threads,
+      [&](std::size_t c, ReadClip& read) {
+        read.error = nullptr;
+        try {
+          read.clip = readClipAt(inputs.paths[c], options.fps);
+        } catch (const InputError&) {
+          read.error = std::current_exception();
+        }
+      },
+      keep)
+      .wait();
   if (kept.clips.empty()) {
     throw InputError("--skip-bad: every clip is bad (" + std::to_string(kept.skipped.size()) +
                      "); the first: " + kept.skipped.front());
@@ -105,9 +136,15 @@ nlohmann::ordered_json outputOptions(const RunRequest& request) {
 
 RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const std::string& format,
                         const nlohmann::ordered_json& design, const nlohmann::ordered_json& model,
-                        const std::string& backend, const nlohmann::ordered_json& options) {
+                        const std::string& backend, const nlohmann::ordered_json& options,
+                        unsigned threads) {
   std::vector<std::string> contents;
-  for (const Clip& clip : plan.clips) contents.push_back(contentHash(formatFap(clip)));
+  std::vector<std::string> slots(2 * std::size_t{std::max(threads, 1u)});
+  OrderedAhead<std::string>(
+      plan.clips.size(), slots, threads,
+      [&](std::size_t c, std::string& hash) { hash = contentHash(formatFap(plan.clips[c])); },
+      [&](std::size_t, std::string& hash) { contents.push_back(std::move(hash)); })
+      .wait();
   ContentHasher jobs;
   for (const Job& job : plan.jobs) {
     const std::array<float, 4> effort{job.effort.space, job.effort.weight, job.effort.time,

@@ -84,10 +84,11 @@ nlohmann::ordered_json outputOptions(const RunRequest& request);
 // What decides a run's outputs, for run.json: the command, the output format, the jobs (their
 // count and a hash of the whole list), the clips' paths, directories and contents, the design
 // as the command records it, the model's facts (provenance's "model"), the backend's name and
-// `options` (outputOptions).
+// `options` (outputOptions). The clips' contents are hashed on `threads` threads.
 RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const std::string& format,
                         const nlohmann::ordered_json& design, const nlohmann::ordered_json& model,
-                        const std::string& backend, const nlohmann::ordered_json& options);
+                        const std::string& backend, const nlohmann::ordered_json& options,
+                        unsigned threads);
 
 // This shard's jobs: a contiguous range balanced by samples (frames x affected FAPs), each run
 // of consecutive jobs on one clip a group.

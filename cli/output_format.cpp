@@ -136,7 +136,7 @@ void runToFormat(const JobPlan& plan, Backend& backend, const Model& model,
   hooks.outputDir = dir;
   const RunIdentity identity = runIdentity(
       plan, command, format == OutputFormat::kFap ? "fap" : "npy", description["design"],
-      description["model"], backend.name(), outputOptions(request));
+      description["model"], backend.name(), outputOptions(request), runThreads(request.dataset));
   if (format == OutputFormat::kFap) {
     runFap(plan, backend, model, dir, name, std::move(description), std::move(hooks), request,
            identity);

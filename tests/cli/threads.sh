@@ -65,6 +65,28 @@ for threads in 1 8; do
 done
 diff -r -x provenance.json f1 f8 >/dev/null || fail "file size limit: the kept outputs differ"
 
+# Clips are read on every thread but kept in order: the bad ones of a mixed corpus are skipped
+# and listed, and without --skip-bad the first bad one is the error, as with one thread.
+mkdir mixed
+for name in beg joy fear; do cp "$data/xface/$name.fap" "mixed/a_$name.fap"; done
+head -c 300 "$data/xface/beg.fap" >mixed/b_cut.fap
+printf 'not a fap file\n' >mixed/c_junk.fap
+head -c 200 "$data/xface/joy.fap" >mixed/d_cut.fap
+for threads in 1 8; do
+  "$bin" augment mixed --count 2 --backend cpu --skip-bad -o "m$threads" --threads "$threads" \
+    2>"merr$threads" || fail "--skip-bad --threads $threads: $(cat "merr$threads")"
+  [ "$(wc -l <"m$threads/skipped.txt")" -eq 3 ] || fail "--threads $threads: $(cat "m$threads/skipped.txt")"
+  rc=0
+  "$bin" augment mixed --count 2 --backend cpu -o "s$threads" --threads "$threads" 2>"serr$threads" || rc=$?
+  [ "$rc" -eq 2 ] || fail "a bad clip, --threads $threads: exit $rc"
+  grep -q "mixed/b_cut.fap" "serr$threads" || fail "--threads $threads: not the first bad clip: $(cat "serr$threads")"
+done
+cmp -s m1/skipped.txt m8/skipped.txt || fail "skipped.txt differs between 1 and 8 threads"
+cmp -s <(grep -v -e 'samples/s' -e 'listed in' merr1) <(grep -v -e 'samples/s' -e 'listed in' merr8) ||
+  fail "--skip-bad's report differs between 1 and 8 threads: $(cat merr1 merr8)"
+cmp -s serr1 serr8 || fail "the first bad clip's error differs between 1 and 8 threads"
+diff -r -x provenance.json -x run.json m1 m8 >/dev/null || fail "a mixed corpus: outputs differ"
+
 expect_exit 2 "threads" "$bin" sweep "${grid[@]}" -o bad --threads 5000
 expect_exit 2 "threads" "$bin" augment "${aug[@]}" -o bad --threads -1
 [ ! -e bad ] || fail "a refused --threads wrote bad/"
