@@ -23,8 +23,17 @@ const RunCost kCpuRunCost{0.0, 17.2e-9};
 const RunCost kVulkanRunCost{0.23, 3.9e-9};
 const double kCpuThreadEfficiency = 0.97;  // 17.2 / (2 x 8.8)
 
+namespace {
+
+// The CPU reference's threads that run side by side: at most one a job.
+std::uint64_t sideBySide(unsigned threads, std::uint64_t jobs) {
+  return std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, jobs));
+}
+
+}  // namespace
+
 RunCost cpuRunCost(unsigned threads, std::uint64_t jobs) {
-  const std::uint64_t side = std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, jobs));
+  const std::uint64_t side = sideBySide(threads, jobs);
   if (side == 1) return kCpuRunCost;
   return {kCpuRunCost.fixedSeconds,
           kCpuRunCost.secondsPerSample / (static_cast<double>(side) * kCpuThreadEfficiency)};
@@ -42,8 +51,7 @@ AutoChoice chooseAutoBackend(std::uint64_t samples, const RunCost& cpu, const Ru
 }
 
 AutoChoice chooseAutoBackend(const RunSize& size, unsigned cpuThreads) {
-  const std::uint64_t side =
-      std::max<std::uint64_t>(1, std::min<std::uint64_t>(cpuThreads, size.jobs));
+  const std::uint64_t side = sideBySide(cpuThreads, size.jobs);
   return chooseAutoBackend(size.samples, cpuRunCost(cpuThreads, size.jobs), kVulkanRunCost,
                            " on " + std::to_string(side) + (side == 1 ? " thread" : " threads"));
 }

@@ -40,12 +40,10 @@ void addDatasetOptions(CLI::App& cmd, DatasetOptions& options) {
       "DIR/skipped.txt)");
   addDialectOption(cmd, options.dialect);
   addFpsOption(cmd, options.fps);
-  cmd.add_option(
-         "--threads", options.threads,
-         "Threads that read the clips, run the CPU backend's jobs and format, hash and write "
-         "FAP outputs: "
-         "1 to 1024, or 0 (the default) for every core; the outputs are the same for any "
-         "count")
+  cmd.add_option("--threads", options.threads,
+                 "Threads that read the clips, run the CPU backend's jobs and format, hash and "
+                 "write FAP outputs: 1 to 1024, or 0 (the default) for every core; the outputs "
+                 "are the same for any count")
       ->check(CLI::Range(0, 1024));
 }
 

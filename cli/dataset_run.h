@@ -33,8 +33,8 @@ struct DatasetOptions {
   bool skipBad = false;
   WriteDialect dialect = WriteDialect::kStandard;  // --dialect: how FAP outputs are written
   std::optional<double> fps;                       // --fps: the clips resampled as they are read
-  // --threads: the CPU backend's jobs run, and FAP outputs are formatted and written, on this
-  // many; 0: all cores (runThreads)
+  // --threads: the clips are read, the CPU backend's jobs run, and FAP outputs are formatted and
+  // written, on this many; 0: all cores (runThreads)
   unsigned threads = 0;
 };
 

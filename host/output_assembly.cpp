@@ -51,11 +51,12 @@ double OutputAssembly::deliver(const Chunk& chunk, std::span<const float> output
       p = end;
       continue;
     }
-    const auto start = std::chrono::steady_clock::now();
-    unpack(parts[p], outputs, held_, threads_);
-    ns += nsSince(start);
-    if (parts[p].lastOfJob) sink(parts[p].job, *held_.clip);
-    ++p;
+    for (end = std::max(end, p + 1); p < end; ++p) {  // too few to hand out, or one that cannot be
+      const auto start = std::chrono::steady_clock::now();
+      unpack(parts[p], outputs, held_, threads_);
+      ns += nsSince(start);
+      if (parts[p].lastOfJob) sink(parts[p].job, *held_.clip);
+    }
   }
   return ns;
 }
