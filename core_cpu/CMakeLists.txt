@@ -9,6 +9,10 @@ set_target_properties(facemote_core PROPERTIES EXPORT_NAME core)
 # Includes name their path from the repository root ("core_cpu/clip.h"), here and installed.
 target_include_directories(facemote_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
 target_compile_features(facemote_core PUBLIC cxx_std_20)
+# `#pragma omp simd` on the hot loops GCC's -O2 cost model leaves scalar; no OpenMP runtime. The
+# sanitizer build (clang, -O1) does not vectorize them and need not say so.
+target_compile_options(facemote_core PRIVATE -fopenmp-simd
+                                             $<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>)
 # XXH3-128 content hashes of outputs (Debian libxxhash-dev): manifests, resume, finish. An
 # installed consumer links the system's libxxhash by name.
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)

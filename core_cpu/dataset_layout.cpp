@@ -1,6 +1,8 @@
 #include "core_cpu/dataset_layout.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <stdexcept>
 
 #include "core_cpu/fap_io.h"
@@ -56,48 +58,75 @@ OutputRows::OutputRows(std::span<const Clip> clips, bool widened) {
   }
 }
 
-void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
-  bool finite = true;
-  for (float& v : values) {
-    finite &= std::isfinite(v);  // not &&: no branch in the loop
-    v = writtenValue(v);
+namespace {
+
+constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: an infinity or a NaN
+
+// writtenValue of each value, in place; false when one is not finite. `omp simd` (with
+// -fopenmp-simd, no OpenMP runtime): GCC's -O2 cost model leaves this loop scalar, at 1.4 ns a
+// value.
+__attribute__((target_clones("avx2", "default"))) bool writeValues(std::span<float> values) {
+  std::uint32_t special = 0;
+  float* v = values.data();
+#pragma omp simd reduction(| : special)
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    special |= (std::bit_cast<std::uint32_t>(v[i]) & kExponent) == kExponent ? 1u : 0u;
+    v[i] = writtenValue(v[i]);
   }
-  // widenMasks masks in every value that is not finite (it differs from the input's), and
-  // fapFileValue refuses it.
-  if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
-  if (!inputs_.empty()) widen(inputs_.at(clip), values);
+  return special == 0;
 }
 
-// MaskWidening's rule (core_cpu/frame_mask.h), column by column, on written values: a value is
-// masked in where the input's is, where it differs from the input's, and on the frame after such
-// a run; a masked-out one holds the last masked-in one (0 before it). Column by column, not
-// through MaskWidening's frame at a time: on W1's short clips that measured 1.4x this loop's
-// CPU (docs/performance.md, "The output side off the critical path"). A block of kWidenFrames
-// frames at a time, each column's state carried from block to block: a whole long clip's column at
-// once (W2's 100,000 frames, 20 MB of rows) read a cache line for every value, 51 times over.
-void OutputRows::widen(const Input& input, std::span<float> values) const {
-  constexpr std::size_t kWidenFrames = 256;  // 51 KB of rows: in the L2 cache
+// MaskWidening's rule (core_cpu/frame_mask.h) on written values, over a job's rows (`columns`
+// values each) as one flat run: a value is masked in where the input's is, where it differs from
+// the input's, and on the frame after such a run; a masked-out one holds the last masked-in one
+// (0 before it), which is the row before's value, already made. Value i depends on value
+// i - columns alone, so any 32 in a row are independent lanes (`safelen`), with no scalar tail
+// per row. False when a value is not finite.
+__attribute__((target_clones("avx2", "default"))) bool widenRows(std::span<float> values,
+                                                                 const float* written,
+                                                                 const std::uint8_t* masked,
+                                                                 std::size_t columns) {
+  const std::size_t n = values.size();
+  float* v = values.data();
+  // Where each written value differs from the input's: every entry is written before it is read.
+  const auto differs = std::make_unique_for_overwrite<std::uint8_t[]>(n);
+  std::uint8_t* d = differs.get();
+  std::uint32_t special = 0;
+  for (std::size_t i = 0; i < std::min(columns, n); ++i) {  // the first row: nothing before it
+    special |= (std::bit_cast<std::uint32_t>(v[i]) & kExponent) == kExponent ? 1u : 0u;
+    const float value = writtenValue(v[i]);
+    d[i] = value != written[i] ? 1 : 0;
+    v[i] = masked[i] != 0 || d[i] != 0 ? value : 0.0f;
+  }
+#pragma omp simd safelen(32) reduction(| : special)
+  for (std::size_t i = columns; i < n; ++i) {
+    special |= (std::bit_cast<std::uint32_t>(v[i]) & kExponent) == kExponent ? 1u : 0u;
+    const float value = writtenValue(v[i]);
+    const std::uint8_t differ = value != written[i] ? 1 : 0;
+    const float before = v[i - columns];  // loaded whatever the choice: no branch in the loop
+    d[i] = differ;
+    v[i] = (masked[i] | differ | d[i - columns]) != 0 ? value : before;
+  }
+  return special == 0;
+}
+
+}  // namespace
+
+void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
+  // widenMasks masks in every value that is not finite (it differs from the input's), and
+  // fapFileValue refuses it.
+  const bool finite = inputs_.empty() ? writeValues(values) : widen(inputs_.at(clip), values);
+  if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
+}
+
+// A frame's row at a time (widenRow), across its 51 columns: vectorized, ~10x the column-by-
+// column loop it replaced, which carried one column's state down a block of frames
+// (docs/performance.md, "The NumPy rows made a row at a time").
+bool OutputRows::widen(const Input& input, std::span<float> values) const {
   const std::size_t columns = affectedFaps().size();
   if (values.size() != input.written.size())
     throw std::logic_error("OutputRows: an output's frames differ from its clip's");
-  const std::size_t frames = values.size() / columns;
-  std::vector<std::uint8_t> differedBefore(columns, 0);
-  std::vector<float> held(columns, 0.0f);
-  for (std::size_t first = 0; first < frames; first += kWidenFrames) {
-    const std::size_t end = std::min(frames, first + kWidenFrames) * columns;
-    for (std::size_t k = 0; k < columns; ++k) {
-      bool before = differedBefore[k] != 0;
-      float last = held[k];
-      for (std::size_t i = first * columns + k; i < end; i += columns) {
-        const bool differs = values[i] != input.written[i];
-        if (input.masked[i] != 0 || differs || before) last = values[i];
-        before = differs;
-        values[i] = last;
-      }
-      differedBefore[k] = before ? 1 : 0;
-      held[k] = last;
-    }
-  }
+  return widenRows(values, input.written.data(), input.masked.data(), columns);
 }
 
 std::unique_ptr<bool[]> maskValues(const Clip& clip) {

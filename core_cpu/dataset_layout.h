@@ -45,7 +45,8 @@ class OutputRows {
     std::vector<float> written;        // frames x 51: writtenValue of the input's values
     std::vector<std::uint8_t> masked;  // frames x 51: the input's mask
   };
-  void widen(const Input& input, std::span<float> values) const;
+  // Makes `values` written and widened against `input`; false when one is not finite.
+  bool widen(const Input& input, std::span<float> values) const;
   std::vector<Input> inputs_;  // one per clip when widened, else none
 };
 

@@ -137,8 +137,8 @@ Clip longWithGaps(Clip clip) {
 // OutputRows makes, from an output as computed, exactly the rows the clip would give: with
 // widened masks those of widenMasks' clip (the backend ran on maskEveryAffectedFrame), without
 // them the output's own; on every real clip under settings that move values and some that do not,
-// and on each real clip resampled to 1,000 fps (over 4,000 frames) with gaps in its masks:
-// OutputRows widens 256 frames at a time, so runs of held and moved frames cross its blocks' edges.
+// and on each real clip resampled to 1,000 fps (over 4,000 frames) with gaps in its masks, so
+// runs of held and moved frames cross the edges of OutputRows' vectors at every offset.
 TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
   const Model model{defaultTables(), std::nullopt};
   const std::vector<Effort> settings{
@@ -165,13 +165,25 @@ TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
   }
 }
 
+// Widened or kept, in the first row (made on its own: no row before it) or any later one.
 TEST(OutputRows, RefuseAValueThatIsNotFinite) {
   const std::vector<Clip> clips{readFap(test::realClips().front())};
-  const OutputRows widened(clips, true);
-  std::vector<float> rows;
-  gatherAffected(clips.front(), rows);
-  rows.back() = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_THROW(widened.make(0, rows), std::invalid_argument);
+  for (const bool widen : {true, false}) {
+    const OutputRows rows(clips, widen);
+    std::vector<float> values;
+    gatherAffected(clips.front(), values);
+    const std::size_t count = values.size();
+    for (const std::size_t at : {std::size_t{0}, std::size_t{7}, count / 2 + 3, count - 1}) {
+      for (const float bad :
+           {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity()}) {
+        gatherAffected(clips.front(), values);
+        values[at] = bad;
+        EXPECT_THROW(rows.make(0, values), std::invalid_argument) << at << " " << widen;
+      }
+    }
+    gatherAffected(clips.front(), values);
+    EXPECT_NO_THROW(rows.make(0, values));
+  }
 }
 
 }  // namespace
