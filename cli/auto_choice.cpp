@@ -16,12 +16,12 @@ std::string millisecondsText(double seconds) {
 
 // docs/performance.md, "Small jobs" (2 cores, quiet): the per-sample costs are the marginal ones
 // of facemote_bench_kernel_rate over the six Xface clips from 1,000 to 10,000 sets (cpu on one
-// thread 17.2 ns, on two 8.8 ns; vulkan 3.9 ns), Vulkan's fixed cost its intercept there (0.21 s:
+// thread 10.9 ns, on two 5.56 ns; vulkan 3.3 ns), Vulkan's fixed cost its intercept there (0.195 s:
 // the eleven pipelines such a run needs, the first buffers) plus the instance and device (23 ms).
-// Crossover: 0.23 s / 13.3 ns = 17 M samples on one thread, 0.23 s / 4.9 ns = 47 M on two.
-const RunCost kCpuRunCost{0.0, 17.2e-9};
-const RunCost kVulkanRunCost{0.23, 3.9e-9};
-const double kCpuThreadEfficiency = 0.97;  // 17.2 / (2 x 8.8)
+// Crossover: 0.22 s / 7.6 ns = 29 M samples on one thread, 0.22 s / 2.26 ns = 97 M on two.
+const RunCost kCpuRunCost{0.0, 10.9e-9};
+const RunCost kVulkanRunCost{0.22, 3.3e-9};
+const double kCpuThreadEfficiency = 0.98;  // 10.9 / (2 x 5.56)
 
 namespace {
 

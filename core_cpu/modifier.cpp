@@ -43,6 +43,27 @@ double peakMagnitude(std::span<const double> y) {
   return windowMax(y, 0, static_cast<long>(y.size()) - 1);
 }
 
+// windowMax(y, f - r, f + r) for every frame f, in three comparisons a frame whatever r (van
+// Herk / Gil-Werman): |y| padded with r zeros a side (windowMax's clipping, as its maximum starts
+// at 0), cut into blocks of 2r + 1, each window is a suffix of one block and a prefix of the next.
+// Maxima of values >= 0 are exact in any order: the same bits as windowMax. r <= frames.
+std::vector<double> windowMaxima(std::span<const double> y, long r) {
+  const long n = static_cast<long>(y.size()), width = 2 * r + 1, padded = n + 2 * r;
+  std::vector<double> a(padded, 0.0);
+  for (long f = 0; f < n; ++f) a[f + r] = std::abs(y[f]);
+  std::vector<double> prefix(padded), suffix(padded);
+  for (long block = 0; block < padded; block += width) {
+    const long end = std::min(block + width, padded);
+    prefix[block] = a[block];
+    for (long i = block + 1; i < end; ++i) prefix[i] = std::max(prefix[i - 1], a[i]);
+    suffix[end - 1] = a[end - 1];
+    for (long i = end - 2; i >= block; --i) suffix[i] = std::max(suffix[i + 1], a[i]);
+  }
+  std::vector<double> maxima(n);
+  for (long f = 0; f < n; ++f) maxima[f] = std::max(suffix[f], prefix[f + width - 1]);
+  return maxima;
+}
+
 }  // namespace
 
 double elementStrength(const Effort& effort, int element) {
@@ -84,10 +105,15 @@ Envelope analyze(std::span<const double> y, double radius, double eps) {
   const long r0 = static_cast<long>(std::floor(radius));
   const double phi = radius - static_cast<double>(r0);
   Envelope env{std::vector<double>(y.size()), std::vector<double>(y.size())};
-  for (long f = 0; f < static_cast<long>(y.size()); ++f) {
-    const double inner = windowMax(y, f - r0, f + r0);
-    const double outer = std::max(
-        {inner, windowMax(y, f - r0 - 1, f - r0 - 1), windowMax(y, f + r0 + 1, f + r0 + 1)});
+  // Past the clip's length every window is the whole clip; below 0 (not from timeRadius: tables.cpp
+  // bounds k_beta to [0, 1]) every window is empty.
+  const long frames = static_cast<long>(y.size());
+  const std::vector<double> inners =
+      r0 < 0 ? std::vector<double>(y.size(), 0.0) : windowMaxima(y, std::min(r0, frames));
+  const auto magnitudeAt = [&](long g) { return g >= 0 && g < frames ? std::abs(y[g]) : 0.0; };
+  for (long f = 0; f < frames; ++f) {
+    const double inner = inners[f];
+    const double outer = std::max({inner, magnitudeAt(f - r0 - 1), magnitudeAt(f + r0 + 1)});
     const double e = (1.0 - phi) * inner + phi * outer;
     env.peak[f] = e;
     env.gate[f] = eps > 0 ? std::clamp((e - eps) / eps, 0.0, 1.0) : 0.0;
@@ -140,14 +166,54 @@ double sustainedRepeats(const Constants& c, double strength, double fps) {
   return strength * c.sustainedK25 * scale * scale;
 }
 
-void boxPass(std::span<const double> in, std::span<double> out, int pass) {
+namespace {
+
+using Taps = std::array<long, kBoxWindow>;  // a pass's tap offsets from its frame, ascending
+
+// out[f] = (((0 + in[f + taps[0]]) + in[f + taps[1]]) + ...) / kBoxWindow for f in [begin, end),
+// every index clamped to the channel.
+void clampedMeans(std::span<const double> in, std::span<double> out, const Taps& taps, long begin,
+                  long end) {
   const long last = static_cast<long>(in.size()) - 1;
-  const long first = pass % 2 == 0 ? -kBoxWindow / 2 : -kBoxWindow / 2 + 1;
-  for (long f = 0; f <= last; ++f) {
+  for (long f = begin; f < end; ++f) {
     double sum = 0;
-    for (long t = 0; t < kBoxWindow; ++t) sum += in[std::clamp(f + first + t, 0L, last)];
+    for (long t : taps) sum += in[std::clamp(f + t, 0L, last)];
     out[f] = sum / kBoxWindow;
   }
+}
+
+// The same where no index needs clamping, frames side by side in vector lanes: each lane adds in
+// the same order, so the sums are the clamped loop's bit for bit. No FMA in the clone: adds only.
+__attribute__((target_clones("avx2", "default"))) void innerMeans(const double* in, double* out,
+                                                                  Taps taps, long begin, long end) {
+  static_assert(kBoxWindow == 4, "the four taps below");
+  const long t0 = taps[0], t1 = taps[1], t2 = taps[2], t3 = taps[3];  // clang 14: no bindings here
+#pragma omp simd
+  for (long f = begin; f < end; ++f) {
+    double sum = 0;
+    sum += in[f + t0];
+    sum += in[f + t1];
+    sum += in[f + t2];
+    sum += in[f + t3];
+    out[f] = sum / kBoxWindow;
+  }
+}
+
+// One 4-tap pass: the clip's edges clamped, the frames between them in vector lanes.
+void meansOf(std::span<const double> in, std::span<double> out, const Taps& taps) {
+  const long n = static_cast<long>(in.size());
+  const long begin = std::clamp(-taps.front(), 0L, n);     // from here f + taps[0] >= 0
+  const long end = std::clamp(n - taps.back(), begin, n);  // below here f + taps[3] <= n - 1
+  clampedMeans(in, out, taps, 0, begin);
+  innerMeans(in.data(), out.data(), taps, begin, end);
+  clampedMeans(in, out, taps, end, n);
+}
+
+}  // namespace
+
+void boxPass(std::span<const double> in, std::span<double> out, int pass) {
+  const long first = pass % 2 == 0 ? -kBoxWindow / 2 : -kBoxWindow / 2 + 1;
+  meansOf(in, out, {first, first + 1, first + 2, first + 3});
 }
 
 SustainLevels sustainLevels(double repeats) {
@@ -167,13 +233,8 @@ int sustainStride(int level) {
 }
 
 void spreadBoxPass(std::span<const double> in, std::span<double> out, int stride) {
-  const long last = static_cast<long>(in.size()) - 1;
   const long h = stride / 2;
-  for (long f = 0; f <= last; ++f) {
-    double sum = 0;
-    for (long t : {-3 * h, -h, h, 3 * h}) sum += in[std::clamp(f + t, 0L, last)];
-    out[f] = sum / kBoxWindow;
-  }
+  meansOf(in, out, {-3 * h, -h, h, 3 * h});
 }
 
 namespace {
