@@ -180,12 +180,23 @@ std::string SharedNpyFile::hashOf(std::uint64_t offset, std::uint64_t count) con
 }
 
 void SharedNpyFile::sync() const {
+  // An error startWriteback's wait saw is this file's error state, which that wait consumed: it
+  // is reported here, where fdatasync would otherwise miss it.
+  if (writebackError_ != 0) throw IoError(path_, "cannot write back", writebackError_);
   if (::fdatasync(fd_.get()) != 0) throw IoError(path_, "cannot fdatasync", errno);
 }
 
 void SharedNpyFile::startWriteback() const {
 #if defined(__linux__)
-  ::sync_file_range(fd_.get(), 0, 0, SYNC_FILE_RANGE_WRITE);  // the whole file's dirty pages
+  // The whole file: waits for the writeback the last call started, starts it for every page
+  // dirtied since, then drops the pages written back (clean; dirty ones stay), so that the next
+  // writes reuse them (docs/performance.md, "The page cache kept small").
+  if (::sync_file_range(fd_.get(), 0, 0, SYNC_FILE_RANGE_WAIT_BEFORE | SYNC_FILE_RANGE_WRITE) !=
+      0) {
+    if (writebackError_ == 0) writebackError_ = errno;
+    return;
+  }
+  ::posix_fadvise(fd_.get(), 0, 0, POSIX_FADV_DONTNEED);  // best effort: only a cache
 #endif
 }
 

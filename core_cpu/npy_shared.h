@@ -45,9 +45,10 @@ class SharedNpyFile {
   std::string hashOf(std::uint64_t offset, std::uint64_t count) const;
   // fdatasync: the slices written so far survive a crash. Throws IoError.
   void sync() const;
-  // Starts writing the slices written so far to disk without waiting for it (Linux's
-  // sync_file_range; elsewhere nothing), so that the disk writes while the run computes and
-  // sync() finds little left. Best effort: a failure shows at sync().
+  // Starts writing the slices written so far to disk (Linux's sync_file_range; elsewhere
+  // nothing), so that the disk writes while the run computes and sync() finds little left; first
+  // waits for what the last call started, and drops those pages from the page cache. A failure
+  // of that wait is thrown by the next sync(). Not concurrently with sync().
   void startWriteback() const;
 
   const std::string& path() const { return path_; }
@@ -66,6 +67,7 @@ class SharedNpyFile {
   std::vector<std::uint64_t> shape_;
   std::uint64_t elements_ = 0;
   std::uint64_t dataOffset_ = 0;
+  mutable int writebackError_ = 0;  // the errno startWriteback's wait returned, for sync()
 };
 
 }  // namespace facemote
