@@ -247,9 +247,11 @@ void printArithmeticPeaks(const vk::Context& context, bool quick) {
 std::unique_ptr<vk::VulkanBackend> makeVulkan(const vk::VulkanOptions& options) {
   try {
     auto backend = std::make_unique<vk::VulkanBackend>(options);
-    std::printf("vulkan backend: layout %s, %u chunk(s) in flight\n",
-                vk::layoutName(backend->layout()),
-                vk::chunksInFlightFor(backend->context().info(), options.chunksInFlight));
+    const std::string inFlight = options.chunksInFlight == 0
+                                     ? "auto (host/chunk_buffers.h)"
+                                     : std::to_string(options.chunksInFlight);
+    std::printf("vulkan backend: layout %s, chunks in flight %s\n",
+                vk::layoutName(backend->layout()), inFlight.c_str());
     return backend;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modifier/vulkan: not available, its arm is skipped: %s\n", e.what());

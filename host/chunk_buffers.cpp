@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "host/chunk_io.h"
+
 namespace facemote::vk {
 namespace {
 
@@ -25,13 +27,15 @@ Buffer makeStage(const Context& context, VkDeviceSize bytes, MemoryRequest memor
 
 }  // namespace
 
-std::uint32_t chunksInFlightFor(const DeviceInfo& info, std::uint32_t asked) {
-  if (asked != 0) return asked;
-  return info.type == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1 : 2;
+std::uint32_t chunksInFlightFor(const DeviceInfo& info, const VulkanOptions& options,
+                                std::uint64_t longestClipFrames) {
+  if (options.chunksInFlight != 0) return options.chunksInFlight;
+  if (info.type != VK_PHYSICAL_DEVICE_TYPE_CPU) return 2;
+  return longestClipFrames != 0 && longestClipFrames < kParallelUnpackFrames ? 2 : 1;
 }
 
 PlanLimits planLimits(const DeviceInfo& info, const VulkanOptions& options) {
-  const std::uint32_t sets = chunksInFlightFor(info, options.chunksInFlight);
+  const std::uint32_t sets = chunksInFlightFor(info, options, 0);
   std::uint64_t binding =
       std::min<std::uint64_t>(options.maxChunkBytes / sets, info.maxStorageBufferRange);
   if (info.maxMemoryAllocationSize != 0) {

@@ -17,10 +17,15 @@
 
 namespace facemote::vk {
 
-// The chunks in flight: `asked`, or for 0 one on a CPU device (lavapipe: the device's threads are
-// the host's cores, and a second set halves each chunk: W2 ran at 4.7x the CPU reference with two
-// against 7.2x with one, docs/performance.md) and two elsewhere.
-std::uint32_t chunksInFlightFor(const DeviceInfo& info, std::uint32_t asked);
+// The chunks in flight: options.chunksInFlight, or for 0 two, but one on a CPU device unless
+// every clip is shorter than kParallelUnpackFrames (0 frames: not known). On lavapipe the device's
+// threads are the host's cores: with long clips a second set halves each chunk and splits jobs
+// into narrower dispatches (W2 ran at 4.7x the CPU reference with two against 7.2x with one; at
+// 20,000 frames two were 3-5% slower). Short clips gain from two: the host formats one chunk's
+// outputs while the device runs the next (W1's FAP output -7%, docs/performance.md, "Chunks in
+// flight").
+std::uint32_t chunksInFlightFor(const DeviceInfo& info, const VulkanOptions& options,
+                                std::uint64_t longestClipFrames);
 
 // The limits of one set of chunk buffers that the options and the device allow: a binding within
 // maxChunkBytes / chunksInFlight (so every set in flight together holds what one did before),

@@ -121,11 +121,10 @@ class VulkanBackend::Engine::Run {
   void prepare(std::span<const PlanJob> todo) {
     std::vector<std::uint64_t> frames;
     for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
+    std::uint64_t longest = 0;  // frames of the longest clip a job runs on
+    for (const PlanJob& j : todo) longest = std::max(longest, frames[j.clip]);
     // The smallest binding the plan can use: one channel, padded to a quad, of its longest clip.
-    std::uint64_t smallest = 0;
-    for (const PlanJob& j : todo) {
-      smallest = std::max(smallest, paddedFrames(frames[j.clip]) * sizeof(float));
-    }
+    const std::uint64_t smallest = paddedFrames(longest) * sizeof(float);
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_);
     masks_ = channelMasks(clips_);
@@ -136,7 +135,7 @@ class VulkanBackend::Engine::Run {
           describeJob(jobs_[j.job].effort, clips_[j.clip].fps, model_.tables.constants), needs);
     }
     engine_.kernels_.prepare(needs, model_.ranges.has_value());
-    PlanLimits limits = limitsFor(smallest);
+    PlanLimits limits = limitsFor(longest, smallest);
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
       sets_ = std::min<std::size_t>(inFlight_, plan_.chunks.size());
@@ -186,11 +185,13 @@ class VulkanBackend::Engine::Run {
 
  private:
   // The per-set limits of the plan: the options' budget shared by `inFlight_` sets, unless a
-  // share cannot hold one channel of the longest clip (`smallest` bytes): then one set has it all.
-  PlanLimits limitsFor(std::uint64_t smallest) {
+  // share cannot hold one channel of the longest clip (`longest` frames, `smallest` bytes): then
+  // one set has it all.
+  PlanLimits limitsFor(std::uint64_t longest, std::uint64_t smallest) {
     const DeviceInfo& info = engine_.context_.info();
-    inFlight_ = chunksInFlightFor(info, engine_.options_.chunksInFlight);
-    const PlanLimits shared = planLimits(info, engine_.options_);
+    VulkanOptions options = engine_.options_;
+    inFlight_ = options.chunksInFlight = chunksInFlightFor(info, options, longest);
+    const PlanLimits shared = planLimits(info, options);
     if (inFlight_ == 1 || shared.bindingBytes >= smallest) return shared;
     VulkanOptions one = engine_.options_;
     one.chunksInFlight = inFlight_ = 1;

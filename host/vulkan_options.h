@@ -35,8 +35,8 @@ struct VulkanOptions {
   std::uint64_t maxChunkBytes = 32u << 20;
   std::uint32_t maxPartsPerChunk = 16384;  // job parts (x 51 invocations), over all in flight
   // Chunks submitted before the oldest is waited for, each in its own set of buffers: the host
-  // packs and unpacks one while the device runs another (1: one at a time). 0: 1 on CPU devices,
-  // else 2 (chunksInFlightFor in host/chunk_buffers.h says why).
+  // packs and unpacks one while the device runs another (1: one at a time). 0: 2, but 1 on CPU
+  // devices for long clips (chunksInFlightFor in host/chunk_buffers.h says why).
   std::uint32_t chunksInFlight = 0;
   // 0: the subgroup size on CPU devices (lavapipe runs each workgroup on one thread, so small
   // groups spread a chunk's few channels over its threads: docs/performance.md), else 64.

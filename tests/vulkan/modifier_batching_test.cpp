@@ -382,17 +382,22 @@ TEST_F(VulkanBackendErrorTest, AutoLayoutIsChannelContiguousOnCpuDevices) {
             context().info().maxStorageBufferRange);
 }
 
-TEST_F(VulkanBackendErrorTest, ChunksInFlightAreOneOnCpuDevicesAndTwoElseUnlessAsked) {
+TEST_F(VulkanBackendErrorTest, ChunksInFlightAreTwoButOneOnCpuDevicesForLongClips) {
   DeviceInfo info = context().info();
   info.type = VK_PHYSICAL_DEVICE_TYPE_CPU;
-  EXPECT_EQ(chunksInFlightFor(info, 0), 1u);
-  EXPECT_EQ(chunksInFlightFor(info, 3), 3u);
+  VulkanOptions asked;
+  EXPECT_EQ(chunksInFlightFor(info, asked, kParallelUnpackFrames - 1), 2u);
+  EXPECT_EQ(chunksInFlightFor(info, asked, kParallelUnpackFrames), 1u);
+  EXPECT_EQ(chunksInFlightFor(info, asked, 0), 1u);  // not known
+  asked.chunksInFlight = 3;
+  EXPECT_EQ(chunksInFlightFor(info, asked, kParallelUnpackFrames), 3u);
   info.type = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
-  EXPECT_EQ(chunksInFlightFor(info, 0), 2u);
-  EXPECT_EQ(chunksInFlightFor(info, 1), 1u);
-  // Two sets share the budget: each binding gets half of what one set would.
+  EXPECT_EQ(chunksInFlightFor(info, VulkanOptions{}, kParallelUnpackFrames), 2u);
+  asked.chunksInFlight = 1;
+  EXPECT_EQ(chunksInFlightFor(info, asked, 100), 1u);
   VulkanOptions two;
   two.chunksInFlight = 2;
+  // Two sets share the budget: each binding gets half of what one set would.
   VulkanOptions one;
   one.chunksInFlight = 1;
   EXPECT_LE(planLimits(info, two).bindingBytes * 2, planLimits(info, one).bindingBytes);
