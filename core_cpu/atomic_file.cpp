@@ -38,6 +38,38 @@ void startWritebackIfLarge(int fd, std::size_t bytes) {
 #endif
 }
 
+// A temporary of two slices or more is written a slice at a time: each slice's writeback starts
+// once it is written, and the slice before it is waited for and dropped from the page cache, so
+// the next slices reuse its pages rather than take memory not touched yet (W2's outputs are
+// 25 MB each; docs/performance.md, "The page cache kept small").
+constexpr std::size_t kSliceBytes = std::size_t{8} << 20;
+
+// Writes `content` at fd's offset (a new, empty temporary); returns 0 or the errno.
+int writeContent(int fd, std::string_view content) {
+#if defined(__linux__)
+  if (content.size() >= 2 * kSliceBytes) {
+    for (std::size_t at = 0; at < content.size(); at += kSliceBytes) {
+      const std::string_view slice = content.substr(at, kSliceBytes);
+      if (const int err = writeAll(fd, slice); err != 0) return err;
+      const auto offset = static_cast<off_t>(at);
+      if (::sync_file_range(fd, offset, static_cast<off_t>(slice.size()), SYNC_FILE_RANGE_WRITE) !=
+          0)
+        return errno;
+      if (at == 0) continue;
+      const off_t before = offset - static_cast<off_t>(kSliceBytes);
+      constexpr unsigned kWait =
+          SYNC_FILE_RANGE_WAIT_BEFORE | SYNC_FILE_RANGE_WRITE | SYNC_FILE_RANGE_WAIT_AFTER;
+      if (::sync_file_range(fd, before, static_cast<off_t>(kSliceBytes), kWait) != 0) return errno;
+      ::posix_fadvise(fd, before, static_cast<off_t>(kSliceBytes), POSIX_FADV_DONTNEED);
+    }
+    return 0;
+  }
+#endif
+  if (const int err = writeAll(fd, content); err != 0) return err;
+  startWritebackIfLarge(fd, content.size());
+  return 0;
+}
+
 // Writes `content` to a new temporary beside `name` in `dir` (fsynced when `sync`) and returns
 // its name; on a failure removes it and throws IoError naming the target and the step.
 std::string writeTemporary(const Directory& dir, const std::string& name, std::string_view content,
@@ -50,8 +82,7 @@ std::string writeTemporary(const Directory& dir, const std::string& name, std::s
     throw IoError(dir.pathOf(name), "cannot create temporary file " + dir.pathOf(tmp), err);
   }
   std::string step = "cannot write temporary file";
-  int err = writeAll(fd.get(), content);
-  if (err == 0 && !sync) startWritebackIfLarge(fd.get(), content.size());
+  int err = writeContent(fd.get(), content);
   if (err == 0 && sync && ::fsync(fd.get()) != 0) {
     err = errno;
     step = "cannot fsync temporary file";
@@ -146,10 +177,9 @@ AtomicBatch::Temporary AtomicBatch::write(const std::string& relative, std::stri
     std::string tmp = writeTemporary(*dir, name, content, false);  // the commit syncs the batch
     return Temporary({std::move(dir), std::move(tmp), {}, name});
   }
-  if (const int err = writeAll(unnamed.fd(), content); err != 0) {
+  if (const int err = writeContent(unnamed.fd(), content); err != 0) {
     throw IoError(dir->pathOf(name), "cannot write temporary file", err);  // closed: gone
   }
-  startWritebackIfLarge(unnamed.fd(), content.size());
   return Temporary({std::move(dir), {}, std::move(unnamed), name});
 }
 

@@ -72,22 +72,29 @@ TEST_P(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
   EXPECT_EQ(files(), (std::vector<std::string>{"a.fap", "sub/b.fap"}));  // no temporary left
 }
 
-// A temporary of 1 MiB or more starts its writeback as soon as it is written (not waiting): it
-// still lands whole, only at the commit, and one never committed still leaves nothing.
+// A temporary of 1 MiB or more starts its writeback as soon as it is written (not waiting), and
+// one of 16 MiB or more is written in slices of 8 MiB, each dropped from the page cache once
+// written back: either still lands whole, only at the commit, and one never committed still
+// leaves nothing.
 TEST_P(AtomicBatchTest, ALargeTemporaryLandsWholeAtTheCommitOnly) {
-  std::string large(3u << 20, 'x');
-  for (std::size_t i = 0; i < large.size(); i += 4096) large[i] = static_cast<char>('a' + i % 26);
-  const Directory top = root();
-  {
-    AtomicBatch dropped(top, GetParam());
-    dropped.add("dropped.fap", large);
+  for (const std::size_t bytes : {std::size_t{3} << 20, (std::size_t{16} << 20) + 4097}) {
+    SCOPED_TRACE(bytes);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::string large(bytes, 'x');
+    for (std::size_t i = 0; i < large.size(); i += 4096) large[i] = static_cast<char>('a' + i % 26);
+    const Directory top = root();
+    {
+      AtomicBatch dropped(top, GetParam());
+      dropped.add("dropped.fap", large);
+    }
+    AtomicBatch batch(top, GetParam());
+    batch.add("large.fap", large);
+    EXPECT_FALSE(fs::exists(path("large.fap")));
+    batch.commit();
+    EXPECT_EQ(contents(path("large.fap")), large);
+    EXPECT_EQ(files(), (std::vector<std::string>{"large.fap"}));
   }
-  AtomicBatch batch(top, GetParam());
-  batch.add("large.fap", large);
-  EXPECT_FALSE(fs::exists(path("large.fap")));
-  batch.commit();
-  EXPECT_EQ(contents(path("large.fap")), large);
-  EXPECT_EQ(files(), (std::vector<std::string>{"large.fap"}));
 }
 
 TEST_P(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {
