@@ -7,6 +7,7 @@
 
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/vector_clones.h"
 
 namespace facemote {
 
@@ -65,7 +66,7 @@ constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: an infinity or a 
 // writtenValue of each value, in place; false when one is not finite. `omp simd` (with
 // -fopenmp-simd, no OpenMP runtime): GCC's -O2 cost model leaves this loop scalar, at 1.4 ns a
 // value.
-__attribute__((target_clones("avx2", "default"))) bool writeValues(std::span<float> values) {
+FACEMOTE_AVX2_CLONE bool writeValues(std::span<float> values) {
   std::uint32_t special = 0;
   float* v = values.data();
 #pragma omp simd reduction(| : special)
@@ -82,10 +83,8 @@ __attribute__((target_clones("avx2", "default"))) bool writeValues(std::span<flo
 // (0 before it), which is the row before's value, already made. Value i depends on value
 // i - columns alone, so any 32 in a row are independent lanes (`safelen`), with no scalar tail
 // per row. False when a value is not finite.
-__attribute__((target_clones("avx2", "default"))) bool widenRows(std::span<float> values,
-                                                                 const float* written,
-                                                                 const std::uint8_t* masked,
-                                                                 std::size_t columns) {
+FACEMOTE_AVX2_CLONE bool widenRows(std::span<float> values, const float* written,
+                                   const std::uint8_t* masked, std::size_t columns) {
   const std::size_t n = values.size();
   float* v = values.data();
   // Where each written value differs from the input's: every entry is written before it is read.

@@ -11,6 +11,7 @@
 
 #include "core_cpu/error.h"
 #include "core_cpu/text_format.h"
+#include "core_cpu/vector_clones.h"
 
 namespace facemote {
 
@@ -184,8 +185,8 @@ void clampedMeans(std::span<const double> in, std::span<double> out, const Taps&
 
 // The same where no index needs clamping, frames side by side in vector lanes: each lane adds in
 // the same order, so the sums are the clamped loop's bit for bit. No FMA in the clone: adds only.
-__attribute__((target_clones("avx2", "default"))) void innerMeans(const double* in, double* out,
-                                                                  Taps taps, long begin, long end) {
+FACEMOTE_AVX2_CLONE void innerMeans(const double* in, double* out, Taps taps, long begin,
+                                    long end) {
   static_assert(kBoxWindow == 4, "the four taps below");
   const long t0 = taps[0], t1 = taps[1], t2 = taps[2], t3 = taps[3];  // clang 14: no bindings here
 #pragma omp simd
