@@ -11,7 +11,8 @@
 # count, also timed with this build as `fap-grid` for a like-for-like ratio), `kernel` (the jobs
 # on the backend with a discarding sink: build/bench/facemote_bench_kernel_rate) and `disk`
 # (write + fsync of one file of the format's dataset size, as samples/s at its bytes per
-# sample). It reports and never asserts a time.
+# sample). W1's and W2's kernel runs augment's own sets (--augment-seed), the demo's as many
+# seeded uniform ones as its grid has. It reports and never asserts a time.
 #
 #   bench/e2e.sh [--quick] [--base BIN] [--backend cpu|vulkan] [--w1-count N] [--w2-frames F]
 #                [--work DIR] [--only demo,W1,W2]
@@ -92,12 +93,14 @@ row() {  # workload run seconds samples [base_rate kernel_rate disk_rate bytes_p
 ceiling() { printf '%-5s %-9s %8s %10.3g\n' "$1" "$2" - "$3"; }  # workload name samples/s
 
 # One workload: $1 name, $2 the new command (augment or sweep), $3 the grid sweep both binaries
-# run, $4 the kernel's --sets, then the clips.
+# run, $4 the kernel's --sets (and its --augment-seed for augment's own sets, as "N --augment-seed
+# S"), then the clips.
 workload() {
   local name=$1 new=$2 grid=$3 sets=$4
   shift 4
   local clips=("$@") t s bytes bps base_rate="" kernel_rate disk
-  kernel_rate=$("$kernel" --backend "$backend" --sets "$sets" "${clips[@]}" |
+  # shellcheck disable=SC2086 # $sets may carry --augment-seed
+  kernel_rate=$("$kernel" --backend "$backend" --sets $sets "${clips[@]}" |
     sed -n 's/.*, \([0-9.e+]*\) samples\/s.*/\1/p')
   ceiling "$name" kernel "$kernel_rate"
   if [ -n "$base" ]; then
@@ -139,9 +142,11 @@ if [[ $only == *W1* ]]; then
     10000) grid="--space=-1:1:10 --weight=-1:1:10 --time=-1:1:10 --flow=-1:1:10" ;;
     *) echo "e2e.sh: --w1-count: 20, 100, 1000 or 10000" >&2; exit 2 ;;
   esac
-  workload W1 "augment --count $w1_count --seed 1" "$grid" "$w1_count" "$data"/xface/*.fap
+  workload W1 "augment --count $w1_count --seed 1" "$grid" "$w1_count --augment-seed 1" \
+    "$data"/xface/*.fap
 fi
 if [[ $only == *W2* ]]; then
   "$bin" synth -o w2 --count 16 --seed 100 --frames "$w2_frames" >/dev/null
-  workload W2 "augment --count 16 --seed 1" "--space=-1:1:4 --time=-1:1:4" 16 w2/*.fap
+  workload W2 "augment --count 16 --seed 1" "--space=-1:1:4 --time=-1:1:4" "16 --augment-seed 1" \
+    w2/*.fap
 fi

@@ -1,25 +1,33 @@
 // The kernel-only rate of a run's jobs, the first ceiling of bench/e2e.sh: CLIPS... read once,
-// N parameter sets (uniform in [-1, 1]^4, seeded: the kernel's cost does not depend on the
-// values), one Backend::run whose sink discards each output after touching it. No formatting, no
-// files. Prints "kernel: J jobs, S samples, T s, R samples/s, backend B" (the CLI's summary).
+// N parameter sets, one Backend::run whose sink discards each output after touching it. No
+// formatting, no files. Prints "kernel: J jobs, S samples, T s, R samples/s, backend B" (the
+// CLI's summary).
 //
-//   facemote_bench_kernel_rate [--backend cpu|vulkan] [--threads N] --sets N CLIPS...
+//   facemote_bench_kernel_rate [--backend cpu|vulkan] [--threads N] --sets N
+//                              [--augment-seed S] CLIPS...
 //
+// The sets: uniform in [-1, 1]^4 (seeded), or with --augment-seed exactly those of `facemote
+// augment --count N --seed S` (the default Sobol design), run as augment runs them under its
+// default `--masks widen` (on maskEveryAffectedFrame of each clip): the same jobs as that
+// command, since a job's cost depends on its values (which elements act, how many passes).
 // --threads: the CPU backend's threads, every core by default, as `sweep` and `augment` run it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core_cpu/augment_plan.h"
 #include "core_cpu/batch.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/mask_widening.h"
 #include "core_cpu/tables.h"
 #include "host/vulkan_backend.h"
 
@@ -31,6 +39,7 @@ struct Arguments {
   std::string backend = "cpu";
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::size_t sets = 0;
+  std::optional<std::uint64_t> augmentSeed;
   std::vector<std::string> clips;
 };
 
@@ -38,12 +47,15 @@ Arguments parse(int argc, char** argv) {
   Arguments args;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if ((arg == "--backend" || arg == "--sets" || arg == "--threads") && i + 1 < argc) {
+    if ((arg == "--backend" || arg == "--sets" || arg == "--threads" || arg == "--augment-seed") &&
+        i + 1 < argc) {
       const std::string value = argv[++i];
       if (arg == "--backend")
         args.backend = value;
       else if (arg == "--threads")
         args.threads = static_cast<unsigned>(std::clamp(std::stoul(value), 1ul, 1024ul));
+      else if (arg == "--augment-seed")
+        args.augmentSeed = parseDesignSeed(value, "--augment-seed");
       else
         args.sets = std::stoul(value);
     } else {
@@ -53,6 +65,28 @@ Arguments parse(int argc, char** argv) {
   if (args.sets == 0 || args.sets > 10'000'000 || args.clips.empty())
     throw std::invalid_argument("usage: --backend cpu|vulkan --sets N (1 to 10^7) CLIPS...");
   return args;
+}
+
+// `sets` seeded sets uniform in [-1, 1]^4, each over every clip (set-major).
+std::vector<Job> uniformSetJobs(std::size_t sets, std::size_t clips) {
+  std::mt19937_64 rng(2002);
+  std::uniform_real_distribution<float> value(-1, 1);
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < sets; ++s) {
+    const Effort effort{value(rng), value(rng), value(rng), value(rng)};
+    for (std::uint32_t c = 0; c < clips; ++c) jobs.push_back({c, effort});
+  }
+  return jobs;
+}
+
+// The jobs of `facemote augment --count sets --seed S` over `clips` clips (their names do not
+// matter for a shared design).
+std::vector<Job> augmentSetJobs(const Arguments& args, std::size_t clips) {
+  Design design;
+  design.count = args.sets;
+  design.seed = *args.augmentSeed;
+  const std::vector<std::string> names(clips);
+  return augmentJobs(design, names, false);
 }
 
 std::unique_ptr<Backend> makeBackend(const std::string& name, unsigned threads) {
@@ -67,21 +101,18 @@ int main(int argc, char** argv) {
   try {
     const Arguments args = parse(argc, argv);
     std::vector<Clip> clips;
-    for (const std::string& path : args.clips) clips.push_back(readFap(path));
-    std::mt19937_64 rng(2002);
-    std::uniform_real_distribution<float> value(-1, 1);
-    std::vector<Job> jobs;
+    for (const std::string& path : args.clips) {
+      clips.push_back(readFap(path));
+      if (args.augmentSeed) clips.back() = maskEveryAffectedFrame(clips.back());
+    }
+    const std::vector<Job> jobs = args.augmentSeed ? augmentSetJobs(args, clips.size())
+                                                   : uniformSetJobs(args.sets, clips.size());
     double samples = 0;
     const auto& table = fapTable();
     const auto affected =
         std::count_if(table.begin(), table.end(), [](const FapInfo& f) { return f.affected; });
-    for (std::size_t s = 0; s < args.sets; ++s) {
-      const Effort effort{value(rng), value(rng), value(rng), value(rng)};
-      for (std::uint32_t c = 0; c < clips.size(); ++c) {
-        jobs.push_back({c, effort});
-        samples += static_cast<double>(clips[c].frames) * static_cast<double>(affected);
-      }
-    }
+    for (const Job& job : jobs)
+      samples += static_cast<double>(clips[job.clip].frames) * static_cast<double>(affected);
     const std::unique_ptr<Backend> backend = makeBackend(args.backend, args.threads);
     const Model model{defaultTables(), std::nullopt};
     float touched = 0;
