@@ -118,9 +118,8 @@ void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
   if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
 }
 
-// A frame's row at a time (widenRow), across its 51 columns: vectorized, ~10x the column-by-
-// column loop it replaced, which carried one column's state down a block of frames
-// (docs/performance.md, "The NumPy rows made a row at a time").
+// widenRows over the job's rows: one vectorized pass (docs/performance.md, "The NumPy rows made
+// in one vector pass"; column by column, as before, it could not be vectorized).
 bool OutputRows::widen(const Input& input, std::span<float> values) const {
   const std::size_t columns = affectedFaps().size();
   if (values.size() != input.written.size())

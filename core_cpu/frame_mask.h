@@ -1,7 +1,7 @@
 #pragma once
 // One frame's mask as bits, and the --masks widen rule a frame at a time: the rule that the
 // widened clip (widenMasks, core_cpu/mask_widening.h) and the FAP text (formatOutputFap) apply to
-// written values, and the NumPy rows (OutputRows, core_cpu/dataset_layout.h) column by column.
+// written values, and the NumPy rows (OutputRows, core_cpu/dataset_layout.h) in one vector pass.
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -61,8 +61,8 @@ inline FrameMask differingValues(const float* a, const float* b) {
 // it in, where its written value differs from the input's (writtenValue, so a value that is not
 // finite differs), and on the frame after such a run (the output has returned to the input
 // there, so a holding player holds the input's value); every other FAP keeps the input's mask.
-// widenMasks and the FAP text apply it through this class; OutputRows, column by column on its
-// 51 columns (faster there: core_cpu/dataset_layout.cpp).
+// widenMasks and the FAP text apply it through this class; OutputRows over a job's rows as one
+// vectorized pass (faster there: core_cpu/dataset_layout.cpp).
 class MaskWidening {
  public:
   // Frame after frame: `input` the input's mask of the frame, `differs` the FAPs whose written
