@@ -11,16 +11,6 @@
 
 namespace facemote {
 
-const std::vector<int>& affectedFaps() {
-  static const std::vector<int> kFaps = [] {
-    std::vector<int> faps;
-    for (const FapInfo& info : fapTable())
-      if (info.affected) faps.push_back(info.number);
-    return faps;
-  }();
-  return kFaps;
-}
-
 std::vector<std::uint64_t> rowOffsets(std::span<const int> frames) {
   std::vector<std::uint64_t> offsets(frames.size() + 1, 0);
   for (std::size_t i = 0; i < frames.size(); ++i)

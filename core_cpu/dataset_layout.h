@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "core_cpu/clip.h"
+#include "core_cpu/fap_table.h"
 
 namespace facemote {
 
-// The FAPs the modifier changes (FapInfo::affected), ascending: the columns of a job's outputs.
-// modifyClip keeps every other FAP, the masks and FAP 1/2's fields as they were.
-const std::vector<int>& affectedFaps();
+// A job's output columns are affectedFaps() (core_cpu/fap_table.h): modifyClip keeps every other
+// FAP, the masks and FAP 1/2's fields as they were.
 
 // offsets[i] = frames[0] + ... + frames[i - 1], one more entry than `frames`: item i's rows are
 // [offsets[i], offsets[i + 1]).

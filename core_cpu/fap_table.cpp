@@ -86,6 +86,16 @@ const std::array<FapInfo, kFapCount>& fapTable() {
   return kTable;
 }
 
+const std::vector<int>& affectedFaps() {
+  static const std::vector<int> kFaps = [] {
+    std::vector<int> faps;
+    for (const FapInfo& info : kTable)
+      if (info.affected) faps.push_back(info.number);
+    return faps;
+  }();
+  return kFaps;
+}
+
 const FapInfo& fapInfo(int number) {
   if (number < 1 || number > kFapCount) throw std::out_of_range("FAP number out of range");
   return kTable[number - 1];

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace facemote {
 
@@ -30,6 +31,8 @@ struct FapInfo {
 const FapInfo& fapInfo(int number);
 // All rows, index = number - 1.
 const std::array<FapInfo, kFapCount>& fapTable();
+// The FAPs the modifier changes (FapInfo::affected), ascending: the columns of a job's outputs.
+const std::vector<int>& affectedFaps();
 // Number of the FAP called `name`, if there is one.
 std::optional<int> fapByName(std::string_view name);
 // FAP number of the i-th primary FAP (0..7), in the paper's order.

@@ -29,8 +29,7 @@ Clip maskEveryAffectedFrame(const Clip& input) {
 FrameMask affectedMask() {
   static const FrameMask kAffected = [] {
     FrameMask bits;
-    for (const FapInfo& info : fapTable())
-      if (info.affected) bits.set(info.number);
+    for (int fap : affectedFaps()) bits.set(fap);
     return bits;
   }();
   return kAffected;

@@ -367,18 +367,6 @@ namespace {
 constexpr std::size_t kGroup = 8;
 constexpr int kBlockFrames = 256;
 
-// The affected FAPs, in FAP-number order (the order their errors are found in).
-const std::vector<int>& affectedNumbers() {
-  static const std::vector<int> kNumbers = [] {
-    std::vector<int> numbers;
-    for (const FapInfo& info : fapTable()) {
-      if (info.affected) numbers.push_back(info.number);
-    }
-    return numbers;
-  }();
-  return kNumbers;
-}
-
 void gatherChannels(const Clip& clip, std::span<const int> faps,
                     std::span<std::vector<double>> ys) {
   for (int block = 0; block < clip.frames; block += kBlockFrames) {
@@ -419,7 +407,7 @@ void scatterChannels(const Clip& clip, std::span<const int> faps,
 void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out) {
   out = clip;                    // copy-assigned: the vectors keep their capacity
   if (effort.neutral()) return;  // every stage is the identity (docs/algorithm.md)
-  const std::span<const int> all = affectedNumbers();
+  const std::span<const int> all = affectedFaps();  // FAP order: the order errors are found in
   std::vector<std::vector<double>> ys(std::min(kGroup, all.size()),
                                       std::vector<double>(static_cast<size_t>(clip.frames)));
   for (std::size_t g = 0; g < all.size(); g += kGroup) {
