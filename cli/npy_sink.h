@@ -53,7 +53,8 @@ class NpyStaging {
   bool holds(std::size_t job, const std::string& hash) const;
   // Makes the rows written so far durable.
   void sync() const { arrays_.front().sync(); }
-  // Starts writing the rows written so far to disk, not waiting (SharedNpyFile::startWriteback).
+  // Starts writing the rows written so far to disk, after waiting for what the last call started
+  // and dropping it from the page cache (SharedNpyFile::startWriteback).
   void startWriteback() const { arrays_.front().startWriteback(); }
 
  private:
@@ -110,9 +111,9 @@ class NpyDatasetSink final : public OutputSink {
   void flush();
 
   static constexpr std::size_t kBatch = 256;
-  // Every this many bytes written the writer starts their writeback (not waiting): a batch of
-  // 256 long jobs (W2's 256 jobs of 100,000 frames, 5 GB) otherwise reaches the disk only at the
-  // final sync, after the kernel is done, instead of while it runs.
+  // Every this many bytes written the writer starts their writeback (waiting only for the last
+  // such, long done as a rule): a batch of 256 long jobs (W2's 256 jobs of 100,000 frames, 5 GB)
+  // otherwise reaches the disk only at the final sync, after the kernel is done.
   static constexpr std::size_t kWritebackBytes = 32u << 20;
   static constexpr std::size_t kMaxQueuedBytes = 32u << 20;
   // The writer sleeps until this many jobs or bytes are queued (or the sink closes): one wake-up,

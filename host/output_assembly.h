@@ -1,8 +1,8 @@
 #pragma once
 // A finished chunk's outputs as the jobs' output clips, handed to the sink in job order, one call
-// at a time. With one chunk in flight on a CPU device the device is idle while the host unpacks,
-// so whole jobs of short clips are unpacked ahead on `threads` threads, which also deliver them
-// (OrderedAhead); long clips split their frames over the threads instead (readPart).
+// at a time. Whole jobs of short clips are unpacked ahead on `threads` threads, which also
+// deliver them (OrderedAhead); long clips split their frames over the threads instead
+// (readPart), on a CPU device while it is idle (one chunk in flight for long clips).
 #include <cstdint>
 #include <exception>
 #include <optional>

@@ -45,8 +45,8 @@ struct VulkanOptions {
   // Caps each dispatch's frame window (0: only lavapipe's loop budget does; test-only: many
   // windows on short clips).
   std::uint32_t maxWindowFrames = 0;
-  // Threads that unpack outputs: whole jobs of short clips ahead, a long clip by frames (the
-  // device is idle then, docs/vulkan.md); 0: the hardware's, at most 8.
+  // Threads that unpack outputs: whole jobs of short clips ahead, a long clip by frames
+  // (docs/vulkan.md); 0: the hardware's, at most 8.
   unsigned hostThreads = 0;
   // Test-only failures of the Context the backend makes (host/vk/fault_injection.h).
   FaultInjection faults;
