@@ -192,6 +192,16 @@ nlohmann::ordered_json layoutJson(const JobPlan& plan) {
           {"arrays", arrays}};
 }
 
+std::vector<SharedNpyFile> openArrays(const Directory& staging, const JobPlan& plan,
+                                      const std::vector<std::uint64_t>& jobRows) {
+  std::vector<SharedNpyFile> arrays;
+  for (ArraySpec& spec : arraySpecs(plan, jobRows)) {
+    arrays.push_back(SharedNpyFile::openOrCreate(staging, spec.name, spec.dtype,
+                                                 std::move(spec.shape), spec.fill));
+  }
+  return arrays;
+}
+
 }  // namespace
 
 void checkNpyOutputs(const std::string& dir, std::span<const std::string> inputs) {
@@ -213,17 +223,16 @@ std::string npyDatasetJson(const JobPlan& plan, const nlohmann::ordered_json& de
 }
 
 NpyStaging::NpyStaging(const Directory& staging, const JobPlan& plan)
-    : jobRows_(jobRowOffsets(plan)) {
-  for (ArraySpec& spec : arraySpecs(plan, jobRows_)) {
-    arrays_.push_back(SharedNpyFile::openOrCreate(staging, spec.name, spec.dtype,
-                                                  std::move(spec.shape), spec.fill));
-  }
-}
+    : jobRows_(jobRowOffsets(plan)),
+      arrays_(openArrays(staging, plan, jobRows_)),
+      rows_(arrays_.front().stream()) {}
 
 void NpyStaging::writeJob(std::size_t job, std::span<const float> values) {
   if (values.size() != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
     throw std::logic_error("job " + std::to_string(job) + ": output frames differ from its clip");
-  arrays_.front().write<float>(jobRows_[job] * affectedFaps().size(), values);
+  const std::uint64_t at =
+      arrays_.front().byteOffsetOf(jobRows_[job] * affectedFaps().size(), values.size());
+  rows_.write(at, {reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float)});
 }
 
 bool NpyStaging::holds(std::size_t job, const std::string& hash) const {

@@ -47,19 +47,26 @@ class NpyStaging {
   // Throws InputError (another layout there, a link), IoError (a full disk, an I/O failure).
   NpyStaging(const Directory& staging, const JobPlan& plan);
 
-  // Writes job `job`'s affected values (`values`, its rows of outputs.npy) in place.
+  // Writes job `job`'s affected values (`values`, its rows of outputs.npy) in place, through
+  // one DirectStream: from one thread at a time, in job order where it can (a gap costs two
+  // partial blocks through the page cache); in the file by the next sync() at the latest.
   void writeJob(std::size_t job, std::span<const float> values);
-  // Whether job `job`'s rows of outputs.npy hash to `hash`.
+  // Whether job `job`'s rows of outputs.npy hash to `hash` (rows written since the last sync()
+  // may not be in the file yet).
   bool holds(std::size_t job, const std::string& hash) const;
   // Makes the rows written so far durable.
-  void sync() const { arrays_.front().sync(); }
-  // Starts writing the rows written so far to disk, after waiting for what the last call started
-  // and dropping it from the page cache (SharedNpyFile::startWriteback).
+  void sync() {
+    rows_.flush();
+    arrays_.front().sync();
+  }
+  // Starts writing to disk the rows written so far that went through the page cache, after
+  // waiting for what the last call started and dropping it (SharedNpyFile::startWriteback).
   void startWriteback() const { arrays_.front().startWriteback(); }
 
  private:
   std::vector<std::uint64_t> jobRows_;  // job j's rows in outputs.npy: [jobRows_[j], [j + 1])
   std::vector<SharedNpyFile> arrays_;   // outputs.npy first
+  DirectStream rows_;                   // outputs.npy's
 };
 
 // Writes on a thread of its own: the backend's thread only gathers each output's affected

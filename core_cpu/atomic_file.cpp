@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core_cpu/atomic_batch.h"
+#include "core_cpu/direct_stream.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/output_guard.h"
@@ -38,31 +39,48 @@ void startWritebackIfLarge(int fd, std::size_t bytes) {
 #endif
 }
 
-// A temporary of two slices or more is written a slice at a time: each slice's writeback starts
-// once it is written, and the slice before it is waited for and dropped from the page cache, so
-// the next slices reuse its pages rather than take memory not touched yet (W2's outputs are
-// 25 MB each; docs/performance.md, "The page cache kept small").
+// A temporary of two slices or more goes to the disk through O_DIRECT where the file system
+// takes it (core_cpu/direct_stream.h), leaving the page cache alone; elsewhere a slice at a time:
+// each slice's writeback starts once it is written, and the slice before it is waited for and
+// dropped from the page cache, so the next slices reuse its pages rather than take memory not
+// touched yet (W2's outputs are 25 MB each; docs/performance.md, "The page cache kept small").
 constexpr std::size_t kSliceBytes = std::size_t{8} << 20;
+
+#if defined(__linux__)
+int writeSlices(int fd, std::string_view content) {
+  for (std::size_t at = 0; at < content.size(); at += kSliceBytes) {
+    const std::string_view slice = content.substr(at, kSliceBytes);
+    if (const int err = writeAll(fd, slice); err != 0) return err;
+    const auto offset = static_cast<off_t>(at);
+    if (::sync_file_range(fd, offset, static_cast<off_t>(slice.size()), SYNC_FILE_RANGE_WRITE) != 0)
+      return errno;
+    if (at == 0) continue;
+    const off_t before = offset - static_cast<off_t>(kSliceBytes);
+    constexpr unsigned kWait =
+        SYNC_FILE_RANGE_WAIT_BEFORE | SYNC_FILE_RANGE_WRITE | SYNC_FILE_RANGE_WAIT_AFTER;
+    if (::sync_file_range(fd, before, static_cast<off_t>(kSliceBytes), kWait) != 0) return errno;
+    ::posix_fadvise(fd, before, static_cast<off_t>(kSliceBytes), POSIX_FADV_DONTNEED);
+  }
+  return 0;
+}
+
+int writeDirect(DirectStream& stream, std::string_view content) {
+  try {
+    stream.write(0, content);
+    stream.flush();
+    return 0;
+  } catch (const IoError& e) {
+    return e.err();
+  }
+}
+#endif
 
 // Writes `content` at fd's offset (a new, empty temporary); returns 0 or the errno.
 int writeContent(int fd, std::string_view content) {
 #if defined(__linux__)
   if (content.size() >= 2 * kSliceBytes) {
-    for (std::size_t at = 0; at < content.size(); at += kSliceBytes) {
-      const std::string_view slice = content.substr(at, kSliceBytes);
-      if (const int err = writeAll(fd, slice); err != 0) return err;
-      const auto offset = static_cast<off_t>(at);
-      if (::sync_file_range(fd, offset, static_cast<off_t>(slice.size()), SYNC_FILE_RANGE_WRITE) !=
-          0)
-        return errno;
-      if (at == 0) continue;
-      const off_t before = offset - static_cast<off_t>(kSliceBytes);
-      constexpr unsigned kWait =
-          SYNC_FILE_RANGE_WAIT_BEFORE | SYNC_FILE_RANGE_WRITE | SYNC_FILE_RANGE_WAIT_AFTER;
-      if (::sync_file_range(fd, before, static_cast<off_t>(kSliceBytes), kWait) != 0) return errno;
-      ::posix_fadvise(fd, before, static_cast<off_t>(kSliceBytes), POSIX_FADV_DONTNEED);
-    }
-    return 0;
+    DirectStream stream(fd, "");
+    return stream.direct() ? writeDirect(stream, content) : writeSlices(fd, content);
   }
 #endif
   if (const int err = writeAll(fd, content); err != 0) return err;

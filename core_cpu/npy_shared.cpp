@@ -133,6 +133,11 @@ void SharedNpyFile::checkRange(std::uint64_t offset, std::uint64_t count) const 
   }
 }
 
+std::uint64_t SharedNpyFile::byteOffsetOf(std::uint64_t offset, std::uint64_t count) const {
+  checkRange(offset, count);
+  return dataOffset_ + offset * npyItemSize(dtype_);
+}
+
 void SharedNpyFile::writeElements(NpyDtype type, std::uint64_t offset, const void* data,
                                   std::uint64_t count) {
   if (type != dtype_) {

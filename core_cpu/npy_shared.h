@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core_cpu/direct_stream.h"
 #include "core_cpu/directory.h"
 #include "core_cpu/npy_file.h"
 
@@ -38,6 +39,14 @@ class SharedNpyFile {
   void write(std::uint64_t offset, std::span<const T> values) {
     writeElements(npyDtypeOf<T>(), offset, values.data(), values.size());
   }
+  // A writer of this file's slices for one thread, with O_DIRECT where the file system takes it
+  // (core_cpu/direct_stream.h), at the file offsets byteOffsetOf gives; valid while this is.
+  DirectStream stream(DirectStream::Mode mode = DirectStream::defaultMode()) const {
+    return DirectStream(fd_.get(), path_, mode);
+  }
+  // The file offset of element `offset`, checking that `count` elements fit there. Throws
+  // std::logic_error past the end.
+  std::uint64_t byteOffsetOf(std::uint64_t offset, std::uint64_t count) const;
   // Reads `count` elements at `offset` into `out` (`count * itemsize` bytes). Throws
   // std::logic_error past the end, IoError for a failed read.
   void readBytes(std::uint64_t offset, std::uint64_t count, char* out) const;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -76,25 +77,30 @@ TEST_P(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
 // one of 16 MiB or more is written in slices of 8 MiB, each dropped from the page cache once
 // written back: either still lands whole, only at the commit, and one never committed still
 // leaves nothing.
+// 16 MiB and more go through O_DIRECT, or 8 MiB slices where it is refused or turned off.
 TEST_P(AtomicBatchTest, ALargeTemporaryLandsWholeAtTheCommitOnly) {
-  for (const std::size_t bytes : {std::size_t{3} << 20, (std::size_t{16} << 20) + 4097}) {
-    SCOPED_TRACE(bytes);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::string large(bytes, 'x');
-    for (std::size_t i = 0; i < large.size(); i += 4096) large[i] = static_cast<char>('a' + i % 26);
-    const Directory top = root();
-    {
-      AtomicBatch dropped(top, GetParam());
-      dropped.add("dropped.fap", large);
+  for (const char* directIo : {"1", "0"})
+    for (const std::size_t bytes : {std::size_t{3} << 20, (std::size_t{16} << 20) + 4097}) {
+      SCOPED_TRACE(std::to_string(bytes) + " bytes, FACEMOTE_DIRECT_IO=" + directIo);
+      ::setenv("FACEMOTE_DIRECT_IO", directIo, 1);
+      fs::remove_all(dir_);
+      fs::create_directories(dir_);
+      std::string large(bytes, 'x');
+      for (std::size_t i = 0; i < large.size(); i += 4096)
+        large[i] = static_cast<char>('a' + i % 26);
+      const Directory top = root();
+      {
+        AtomicBatch dropped(top, GetParam());
+        dropped.add("dropped.fap", large);
+      }
+      AtomicBatch batch(top, GetParam());
+      batch.add("large.fap", large);
+      EXPECT_FALSE(fs::exists(path("large.fap")));
+      batch.commit();
+      EXPECT_EQ(contents(path("large.fap")), large);
+      EXPECT_EQ(files(), (std::vector<std::string>{"large.fap"}));
     }
-    AtomicBatch batch(top, GetParam());
-    batch.add("large.fap", large);
-    EXPECT_FALSE(fs::exists(path("large.fap")));
-    batch.commit();
-    EXPECT_EQ(contents(path("large.fap")), large);
-    EXPECT_EQ(files(), (std::vector<std::string>{"large.fap"}));
-  }
+  ::unsetenv("FACEMOTE_DIRECT_IO");
 }
 
 TEST_P(AtomicBatchTest, AnUncommittedBatchLeavesTheOldFilesAndNoTemporaries) {

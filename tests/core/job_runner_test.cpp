@@ -230,6 +230,7 @@ TEST(NpyFinish, TrustsTheRowsOnlyOfAJournalOfExactlyTheVouchedPairs) {
   }
   // Job 0's rows, changed behind the journal's back (nothing does this in a real run).
   arrays.writeJob(0, std::vector<float>(plan.clips[0].frames * affectedFaps().size(), 0.0f));
+  arrays.sync();  // in the file now
   const JobHashTally none;
   const std::string error = test::inputErrorOf([&] { finishDataset(dir.string(), &none); });
   EXPECT_NE(error.find("job 0: its rows of"), std::string::npos) << error;
