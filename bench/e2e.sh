@@ -10,8 +10,8 @@
 # an equivalent `sweep`: 1155aaa has no `augment`, so W1 and W2 run as grids of the same job
 # count, also timed with this build as `fap-grid` for a like-for-like ratio), `kernel` (the jobs
 # on the backend with a discarding sink: build/bench/facemote_bench_kernel_rate) and `disk`
-# (write + fsync of one file of the format's dataset size, as samples/s at its bytes per
-# sample). W1's and W2's kernel runs augment's own sets (--augment-seed), the demo's as many
+# (write + fsync of one file of the format's dataset size, through the page cache and with
+# O_DIRECT, the faster, as samples/s at its bytes per sample). W1's and W2's kernel runs augment's own sets (--augment-seed), the demo's as many
 # seeded uniform ones as its grid has. It reports and never asserts a time.
 #
 #   bench/e2e.sh [--quick] [--base BIN] [--backend cpu|vulkan] [--w1-count N] [--w2-frames F]
@@ -71,14 +71,21 @@ samples_of() { sed -n 's/.*jobs*, \([0-9]*\) samples,.*/\1/p' last.err | tail -1
 bytes_of() { du -sb --apparent-size out | cut -f1; }
 
 # The durable sequential write rate of this disk for a file of $1 bytes, in bytes/s.
+# The disk's durable write rate for $1 bytes: the faster of `dd ... conv=fsync` through the page
+# cache and with O_DIRECT (as the NumPy writer and long FAP outputs write), bytes/s.
 disk_rate() {
-  local mib=$((($1 + 1048575) / 1048576)) start end
-  sync
-  start=$(date +%s.%N)
-  dd if=/dev/zero of=disk.bin bs=1M count="$mib" conv=fsync status=none
-  end=$(date +%s.%N)
-  rm -f disk.bin
-  calc "$mib * 1048576 / ($end - $start)"
+  local blocks=$((($1 + 4194303) / 4194304)) flags start end rate best=0
+  for flags in "" oflag=direct; do
+    sync
+    start=$(date +%s.%N)
+    # shellcheck disable=SC2086 # $flags is empty or one operand
+    dd if=/dev/zero of=disk.bin bs=4M count="$blocks" conv=fsync $flags status=none
+    end=$(date +%s.%N)
+    rm -f disk.bin
+    rate=$(calc "$blocks * 4194304 / ($end - $start)")
+    best=$(awk "BEGIN { print ($rate > $best) ? $rate : $best }")
+  done
+  echo "$best"
 }
 
 pct() { awk "BEGIN { printf \"%.0f%%\", 100 * $1 / $2 }"; }
