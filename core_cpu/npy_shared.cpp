@@ -106,7 +106,7 @@ SharedNpyFile SharedNpyFile::openOrCreate(const Directory& dir, const std::strin
     if (const int err = writeAll(file.fd_.get(), header, 0); err != 0) {
       throw IoError(dir.pathOf(temporary.name), "cannot write", err);
     }
-    fill(file);
+    file.fillThroughStream(fill);
     if (::fsync(file.fd_.get()) != 0) {
       throw IoError(dir.pathOf(temporary.name), "cannot fsync", errno);
     }
@@ -133,6 +133,17 @@ void SharedNpyFile::checkRange(std::uint64_t offset, std::uint64_t count) const 
   }
 }
 
+void SharedNpyFile::fillThroughStream(const Fill& fill) {
+  DirectStream stream = this->stream();
+  struct Filling {  // write() goes through `stream` until the fill returns or throws
+    SharedNpyFile& file;
+    ~Filling() { file.filling_ = nullptr; }
+  } filling{*this};
+  filling_ = &stream;
+  fill(*this);
+  stream.flush();
+}
+
 std::uint64_t SharedNpyFile::byteOffsetOf(std::uint64_t offset, std::uint64_t count) const {
   checkRange(offset, count);
   return dataOffset_ + offset * npyItemSize(dtype_);
@@ -147,6 +158,10 @@ void SharedNpyFile::writeElements(NpyDtype type, std::uint64_t offset, const voi
   checkRange(offset, count);
   const std::size_t size = npyItemSize(dtype_);
   const std::string_view bytes(static_cast<const char*>(data), count * size);
+  if (filling_ != nullptr) {
+    filling_->write(dataOffset_ + offset * size, bytes);
+    return;
+  }
   if (const int err =
           writeAll(fd_.get(), bytes, static_cast<long long>(dataOffset_ + offset * size));
       err != 0) {

@@ -23,10 +23,11 @@ class SharedNpyFile {
 
   // Opens `name` in `dir` for reading and writing, never through a link, checking that its
   // header and size are exactly those of `dtype` and `shape`. When there is none, creates it: a
-  // temporary (".NAME.tmp-PID-N") at its full size, header written, `fill` run, fsynced, then
-  // linked to `name` unless another process linked its own first (that one is opened then). So
-  // `name`, once it exists, is always whole. Throws InputError for a link, another file or
-  // another array under `name`; std::runtime_error (IoError) for an I/O failure.
+  // temporary (".NAME.tmp-PID-N") at its full size, header written, `fill` run (on this thread,
+  // its writes through a DirectStream), fsynced, then linked to `name` unless another process
+  // linked its own first (that one is opened then). So `name`, once it exists, is always whole.
+  // Throws InputError for a link, another file or another array under `name`; std::runtime_error
+  // (IoError) for an I/O failure.
   static SharedNpyFile openOrCreate(const Directory& dir, const std::string& name, NpyDtype dtype,
                                     std::vector<std::uint64_t> shape, const Fill& fill);
   // Opens `name` in `dir` read-only, never through a link, and reads its header (checking the
@@ -69,6 +70,9 @@ class SharedNpyFile {
   SharedNpyFile(UniqueFd fd, std::string path, NpyDtype dtype, std::vector<std::uint64_t> shape);
   void checkRange(std::uint64_t offset, std::uint64_t count) const;
   void writeElements(NpyDtype type, std::uint64_t offset, const void* data, std::uint64_t count);
+  // Runs a creator's `fill` with write() going through one DirectStream: an array laid out from
+  // the plan is written once, in order (W2's inputs.npy is 435 MB), then flushed.
+  void fillThroughStream(const Fill& fill);
 
   UniqueFd fd_;
   std::string path_;
@@ -76,7 +80,8 @@ class SharedNpyFile {
   std::vector<std::uint64_t> shape_;
   std::uint64_t elements_ = 0;
   std::uint64_t dataOffset_ = 0;
-  mutable int writebackError_ = 0;  // the errno startWriteback's wait returned, for sync()
+  mutable int writebackError_ = 0;   // the errno startWriteback's wait returned, for sync()
+  DirectStream* filling_ = nullptr;  // while fillThroughStream runs
 };
 
 }  // namespace facemote
