@@ -14,14 +14,6 @@
 namespace facemote {
 namespace {
 
-std::uint64_t alignDown(std::uint64_t at) {
-  return at / DirectStream::kAlign * DirectStream::kAlign;
-}
-
-std::uint64_t alignUp(std::uint64_t at) {
-  return alignDown(at + DirectStream::kAlign - 1);
-}
-
 // The file under `fd` again, with O_DIRECT, or none. Through /proc's link to the descriptor,
 // which names the very file `fd` has open (checked), not a path anyone else can redirect.
 UniqueFd openDirect(int fd) {
@@ -56,7 +48,8 @@ void DirectStream::FreeBuffer::operator()(char* p) const {
   std::free(p);
 }
 
-DirectStream::DirectStream(int fd, std::string path, Mode mode) : fd_(fd), path_(std::move(path)) {
+DirectStream::DirectStream(int fd, std::string path, Mode mode, std::uint64_t align)
+    : fd_(fd), path_(std::move(path)), align_(align) {
   if (mode != Mode::kDirect) return;
   direct_ = openDirect(fd);
   if (!direct()) return;
@@ -67,13 +60,13 @@ DirectStream::DirectStream(int fd, std::string path, Mode mode) : fd_(fd), path_
 DirectStream::~DirectStream() = default;
 
 void DirectStream::write(std::uint64_t at, std::string_view bytes) {
-  if (!direct()) {
-    writeBuffered(at, at + bytes.size(), bytes.data());
-    return;
-  }
   if (end_ != head_ && at != end_) flush();  // a gap (a shard's, a resume's): a new run
   if (end_ == head_) start_ = alignDown(at), head_ = end_ = at;
   while (!bytes.empty()) {
+    if (!direct()) {  // kBuffered, or a direct write was refused: ordinary writes from here
+      writeBuffered(end_, end_ + bytes.size(), bytes.data());
+      return;
+    }
     const std::size_t n = std::min<std::uint64_t>(kBufferBytes - (end_ - start_), bytes.size());
     std::memcpy(buffer_.get() + (end_ - start_), bytes.data(), n);
     end_ += n;
@@ -104,13 +97,14 @@ void DirectStream::writeBuffered(std::uint64_t from, std::uint64_t to, const cha
 
 void DirectStream::writeDirect(std::uint64_t from, std::uint64_t to) {
   if (from == to) return;
-  const std::string_view bytes(buffer_.get() + (from - start_), to - from);
-  const int err = writeAll(direct_.get(), bytes, static_cast<long long>(from));
-  if (err == 0) return;
-  if (err != EINVAL) throw IoError(path_, "cannot write", err);
-  // A device whose blocks kAlign does not cover: ordinary writes from now on.
-  writeBuffered(from, to, bytes.data());
-  direct_ = UniqueFd();
+  const char* data = buffer_.get() + (from - start_);
+  if (direct()) {
+    const int err = writeAll(direct_.get(), {data, to - from}, static_cast<long long>(from));
+    if (err == 0) return;
+    if (err != EINVAL) throw IoError(path_, "cannot write", err);
+    direct_ = UniqueFd();  // a device whose blocks align_ does not cover: ordinary writes now
+  }
+  writeBuffered(from, to, data);
 }
 
 }  // namespace facemote

@@ -23,8 +23,8 @@ namespace facemote {
 class DirectStream {
  public:
   enum class Mode { kDirect, kBuffered };
-  // The block size O_DIRECT offsets, sizes and memory are aligned to: every Linux block device's
-  // logical block size divides it.
+  // The block size O_DIRECT offsets, sizes and memory are aligned to by default: every Linux
+  // block device's logical block size divides it.
   static constexpr std::uint64_t kAlign = 4096;
   static constexpr std::size_t kBufferBytes = 4u << 20;
   // kBuffered when the environment sets FACEMOTE_DIRECT_IO=0 (a file system whose O_DIRECT is
@@ -32,9 +32,11 @@ class DirectStream {
   static Mode defaultMode();
 
   // `fd`: the file, open for writing (it stays the caller's); `path` names it in errors. With
-  // kDirect a second descriptor opens the same file with O_DIRECT; where that is refused (tmpfs,
-  // no /proc) or a direct write is, everything goes through `fd`, as with kBuffered.
-  DirectStream(int fd, std::string path, Mode mode = defaultMode());
+  // kDirect a second descriptor opens the same file with O_DIRECT; where that is refused (tmpfs
+  // before Linux 6.6, no /proc) or a direct write is (EINVAL: a block larger than `align`),
+  // everything goes through `fd`, as with kBuffered. `align` divides kBufferBytes; tests give 1
+  // to see a direct write refused.
+  DirectStream(int fd, std::string path, Mode mode = defaultMode(), std::uint64_t align = kAlign);
   // Writes nothing: what flush() did not write was never reported written.
   ~DirectStream();
   DirectStream(const DirectStream&) = delete;
@@ -55,10 +57,14 @@ class DirectStream {
   void writeBuffered(std::uint64_t from, std::uint64_t to, const char* data);
   void writeDirect(std::uint64_t from, std::uint64_t to);
 
+  std::uint64_t alignDown(std::uint64_t at) const { return at / align_ * align_; }
+  std::uint64_t alignUp(std::uint64_t at) const { return alignDown(at + align_ - 1); }
+
   int fd_;
   std::string path_;
+  std::uint64_t align_;
   UniqueFd direct_;
-  std::unique_ptr<char, FreeBuffer> buffer_;  // kBufferBytes, aligned to kAlign
+  std::unique_ptr<char, FreeBuffer> buffer_;  // kBufferBytes, aligned to kAlign in memory
   // The run of contiguous bytes taken, [head_, end_) in the file, at buffer_ + (offset - start_).
   std::uint64_t start_ = 0;  // aligned down from head_
   std::uint64_t head_ = 0;

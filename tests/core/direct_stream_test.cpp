@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -86,6 +87,27 @@ TEST(DirectStream, DirectWritesExactlyTheSlices) {
 
 TEST(DirectStream, BufferedWritesExactlyTheSlices) {
   writeAndCheck(DirectStream::Mode::kBuffered, "buffered.bin");
+}
+
+// Whether this file system refuses an O_DIRECT write of 1 byte at offset 1 (ext4 and xfs do).
+bool refusesUnaligned(const fs::path& path) {
+  const UniqueFd fd(::open(path.c_str(), O_WRONLY | O_DIRECT | O_CLOEXEC));
+  return fd.get() >= 0 && ::pwrite(fd.get(), "x", 1, 1) < 0 && errno == EINVAL;
+}
+
+// With no alignment at all a direct write is refused where the file system wants one: the stream
+// then writes everything through the page cache, and the file is still exactly the slices.
+TEST(DirectStream, ARefusedDirectWriteFallsBackToOrdinaryWrites) {
+  const fs::path path = fs::path(test::tempDir()) / "refused.bin";
+  const UniqueFd fd = dottedFile(path);
+  const bool refuses = refusesUnaligned(path);
+  std::string expected(kFileBytes, '.');
+  const std::vector<Slice> slices = slicesOf(expected);
+  DirectStream stream(fd.get(), path.string(), DirectStream::Mode::kDirect, 1);
+  for (const Slice& slice : slices) stream.write(slice.at, slice.bytes);
+  stream.flush();
+  EXPECT_EQ(stream.direct(), takesDirect(path) && !refuses);
+  EXPECT_TRUE(fileBytes(path) == expected) << "the file differs from the slices given";
 }
 
 TEST(DirectStream, TheEnvironmentCanTurnItOff) {
