@@ -25,13 +25,40 @@ std::vector<float> affectedValues(const Clip& out) {
   return values;
 }
 
+namespace {
+
+// A run of consecutive FAP numbers among the affected ones.
+struct FapRun {
+  int first;
+  int count;
+};
+
+// affectedFaps() as runs (the standard's three: 3-28, 31-42, 48-60), so that a frame's values
+// are copied a run at a time rather than one index at a time.
+const std::vector<FapRun>& affectedRuns() {
+  static const std::vector<FapRun> runs = [] {
+    std::vector<FapRun> found;
+    for (int fap : affectedFaps()) {
+      if (!found.empty() && found.back().first + found.back().count == fap) {
+        ++found.back().count;
+      } else {
+        found.push_back({fap, 1});
+      }
+    }
+    return found;
+  }();
+  return runs;
+}
+
+}  // namespace
+
 void gatherAffected(const Clip& out, std::vector<float>& into) {
-  const std::vector<int>& faps = affectedFaps();
-  into.resize(static_cast<std::size_t>(out.frames) * faps.size());
+  const std::vector<FapRun>& runs = affectedRuns();
+  into.resize(static_cast<std::size_t>(out.frames) * affectedFaps().size());
   float* at = into.data();
   for (int f = 0; f < out.frames; ++f) {
     const float* frame = &out.values[Clip::index(f, 1)];
-    for (int fap : faps) *at++ = frame[fap - 1];
+    for (const FapRun& run : runs) at = std::copy_n(frame + run.first - 1, run.count, at);
   }
 }
 
@@ -78,8 +105,10 @@ FACEMOTE_AVX2_CLONE bool widenRows(std::span<float> values, const float* written
   const std::size_t n = values.size();
   float* v = values.data();
   // Where each written value differs from the input's: every entry is written before it is read.
-  const auto differs = std::make_unique_for_overwrite<std::uint8_t[]>(n);
-  std::uint8_t* d = differs.get();
+  // Kept from job to job on this thread, so a job allocates nothing (W1 has 60,000).
+  thread_local std::vector<std::uint8_t> differs;
+  if (differs.size() < n) differs.resize(n);
+  std::uint8_t* d = differs.data();
   std::uint32_t special = 0;
   for (std::size_t i = 0; i < std::min(columns, n); ++i) {  // the first row: nothing before it
     special |= (std::bit_cast<std::uint32_t>(v[i]) & kExponent) == kExponent ? 1u : 0u;
