@@ -70,7 +70,6 @@ timed() {
 samples_of() { sed -n 's/.*jobs*, \([0-9]*\) samples,.*/\1/p' last.err | tail -1; }
 bytes_of() { du -sb --apparent-size out | cut -f1; }
 
-# The durable sequential write rate of this disk for a file of $1 bytes, in bytes/s.
 # The disk's durable write rate for $1 bytes: the faster of `dd ... conv=fsync` through the page
 # cache and with O_DIRECT (as the NumPy writer and long FAP outputs write), bytes/s.
 disk_rate() {
@@ -105,7 +104,7 @@ ceiling() { printf '%-5s %-9s %8s %10.3g\n' "$1" "$2" - "$3"; }  # workload name
 workload() {
   local name=$1 new=$2 grid=$3 sets=$4
   shift 4
-  local clips=("$@") t s bytes bps base_rate="" kernel_rate disk
+  local clips=("$@") t s bps base_rate="" kernel_rate disk
   # shellcheck disable=SC2086 # $sets may carry --augment-seed
   kernel_rate=$("$kernel" --backend "$backend" --sets $sets "${clips[@]}" |
     sed -n 's/.*, \([0-9.e+]*\) samples\/s.*/\1/p')
@@ -120,12 +119,19 @@ workload() {
       row "$name" fap-grid "$t" "$(samples_of)" "$base_rate" "$kernel_rate"
     fi
   fi
+  # Both formats first, then their disk ceilings: a dd of the dataset's size between them would
+  # leave the second run a page cache the first did not meet.
+  local -A secs samples size
   for format in fap npy; do
-    t=$(timed "$bin" $new "${clips[@]}" --format "$format")
-    s=$(samples_of)
-    bytes=$(bytes_of)
-    bps=$(calc "$bytes / $s")
-    disk=$(calc "$(disk_rate "$bytes") / $bps")
+    secs[$format]=$(timed "$bin" $new "${clips[@]}" --format "$format")
+    samples[$format]=$(samples_of)
+    size[$format]=$(bytes_of)
+  done
+  rm -rf out
+  for format in fap npy; do
+    t=${secs[$format]} s=${samples[$format]}
+    bps=$(calc "${size[$format]} / $s")
+    disk=$(calc "$(disk_rate "${size[$format]}") / $bps")
     [ "$format" = fap ] && row "$name" fap "$t" "$s" "$base_rate" "$kernel_rate" "$disk" \
       "$(printf '%.2f' "$bps")"
     [ "$format" = npy ] && row "$name" npy "$t" "$s" "" "$kernel_rate" "$disk" \
