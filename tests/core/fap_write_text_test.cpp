@@ -59,8 +59,9 @@ Clip craftedClip() {
   return clip;
 }
 
-// A 68-entry mask line with `in` masked in.
-std::string maskLine(const std::vector<int>& in) {
+// A 68-entry mask line with `in` masked in, and its newline. Named apart from
+// fap_bad_input_test.cpp's maskLine: a unity batch holding both resolved maskLine({}) to that one.
+std::string maskLineWithNewline(const std::vector<int>& in) {
   std::string line;
   for (int fap = 1; fap <= kFapCount; ++fap) {
     line += std::find(in.begin(), in.end(), fap) != in.end() ? '1' : '0';
@@ -89,17 +90,17 @@ const std::string kValues2 =
 
 // The text of craftedClip() as the standard writes it: what every dialect but Greta's gives.
 std::string standardText() {
-  return "2.1 pin 25 4\n" + maskLine(fapsFrom(1, 26)) +
+  return "2.1 pin 25 4\n" + maskLineWithNewline(fapsFrom(1, 26)) +
          "0 1 3 -1 63 6 0 -2 1000000 -340282346638528859811704183484516925440 0" + kValues0 + "\n" +
-         maskLine({}) + "1\n" + maskLine(fapsFrom(1, kFapCount)) + "2 0 0 0 0 0 0 0 0 0 0" +
-         kValues2 + "\n" + maskLine({kFapCount}) + "3 -8\n";
+         maskLineWithNewline({}) + "1\n" + maskLineWithNewline(fapsFrom(1, kFapCount)) +
+         "2 0 0 0 0 0 0 0 0 0 0" + kValues2 + "\n" + maskLineWithNewline({kFapCount}) + "3 -8\n";
 }
 
 // Greta's: FAP 1 and 2 masked out, so their fields are not written.
 std::string gretaText() {
-  return "2.1 pin 25 4\n" + maskLine(fapsFrom(3, 26)) + "0" + kValues0 + "\n" + maskLine({}) +
-         "1\n" + maskLine(fapsFrom(3, kFapCount)) + "2" + kValues2 + "\n" + maskLine({kFapCount}) +
-         "3 -8\n";
+  return "2.1 pin 25 4\n" + maskLineWithNewline(fapsFrom(3, 26)) + "0" + kValues0 + "\n" +
+         maskLineWithNewline({}) + "1\n" + maskLineWithNewline(fapsFrom(3, kFapCount)) + "2" +
+         kValues2 + "\n" + maskLineWithNewline({kFapCount}) + "3 -8\n";
 }
 
 TEST(FapWriteText, TheCraftedClipIsWrittenByteForByteInEveryDialect) {
