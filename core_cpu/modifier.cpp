@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <span>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "core_cpu/error.h"
+#include "core_cpu/fap_table.h"
 #include "core_cpu/text_format.h"
 #include "core_cpu/vector_clones.h"
 
@@ -322,8 +325,44 @@ double modifiedBound(const Tables& tables, double x) {
   return (1 + tables.constants.freeAmplitude) * (slope * x + offset);
 }
 
+namespace {
+
+// The largest |value| of the clip's affected FAPs, and whether one is not finite: a flat pass
+// over each frame that vectorizes (every run checks every clip, W2's 82 M values at a time).
+struct ClipExtent {
+  float largest = 0;
+  bool special = false;
+};
+
+FACEMOTE_AVX2_CLONE ClipExtent extentOf(const Clip& clip) {
+  // |x| as its bits (the sign cleared), or 0 for a FAP not affected. A non-negative float's bits
+  // order as the float does, and an infinity's or a NaN's (exponent all ones) lie above every
+  // finite one's: one integer maximum finds both, and vectorizes with no branch.
+  static const std::array<std::uint32_t, kFapCount> keep = [] {
+    std::array<std::uint32_t, kFapCount> in{};
+    for (int fap : affectedFaps()) in[fap - 1] = 0x7fffffffu;
+    return in;
+  }();
+  constexpr std::uint32_t kSpecial = 0x7f800000u;  // the smallest bits of an infinity or a NaN
+  std::uint32_t largest = 0;
+  for (int f = 0; f < clip.frames; ++f) {
+    const float* v = &clip.values[Clip::index(f, 1)];
+#pragma omp simd reduction(max : largest)
+    for (int c = 0; c < kFapCount; ++c) {
+      largest = std::max(largest, std::bit_cast<std::uint32_t>(v[c]) & keep[c]);
+    }
+  }
+  return {std::bit_cast<float>(largest), largest >= kSpecial};
+}
+
+}  // namespace
+
 void validateClip(const Clip& clip, const Model& model, const std::string& source) {
   if (!acceptedFps(clip.fps)) throw InputError(source, 0, refusedFpsText(clip.fps));
+  // The decision from the flat pass; the frame and FAP an error names from the loop below.
+  const ClipExtent extent = extentOf(clip);
+  if (!extent.special && modifiedBound(model.tables, extent.largest) <= kMaxModifiedMagnitude)
+    return;
   double largest = 0;
   int largestFrame = 0, largestFap = 0;
   for (int f = 0; f < clip.frames; ++f) {
