@@ -76,12 +76,29 @@ std::optional<int64_t> parseNonNegative(std::string_view token) {
   return value && *value >= 0 ? value : std::nullopt;
 }
 
+// An optional '-' and at most 15 digits: an integer below 2^53, which a double holds exactly, so
+// from_chars would give this very double ("-0" included: -0.0). Most FAP values are such (W2's
+// clips hold 82 M), and this reads them several times faster. nullopt for any other token.
+std::optional<double> parseSmallInteger(std::string_view token) {
+  const bool negative = !token.empty() && token.front() == '-';
+  const std::string_view digits = token.substr(negative ? 1 : 0);
+  if (digits.empty() || digits.size() > 15) return std::nullopt;
+  std::int64_t n = 0;
+  for (const char c : digits) {
+    if (c < '0' || c > '9') return std::nullopt;
+    n = n * 10 + (c - '0');
+  }
+  const auto value = static_cast<double>(n);
+  return negative ? -value : value;
+}
+
 // A value as a float: one that rounds to a finite float, else nullopt. Below FLT_MAX + half an
 // ulp (2^103) a double rounds to FLT_MAX, so "3.4028235e38", FLT_MAX printed to 8 digits as
 // float writers do, reads as FLT_MAX; from there on it rounds to infinity.
 std::optional<float> parseValue(std::string_view token) {
   constexpr double kMax = std::numeric_limits<float>::max();
-  std::optional<double> value = parseFinite(token);
+  std::optional<double> value = parseSmallInteger(withoutPlus(token));
+  if (!value) value = parseFinite(token);
   if (!value || std::fabs(*value) >= kMax + 0x1p103) return std::nullopt;
   return static_cast<float>(std::clamp(*value, -kMax, kMax));  // the rounding, done explicitly
 }
