@@ -11,8 +11,9 @@
 # count, also timed with this build as `fap-grid` for a like-for-like ratio), `kernel` (the jobs
 # on the backend with a discarding sink: build/bench/facemote_bench_kernel_rate) and `disk`
 # (write + fsync of one file of the format's dataset size, through the page cache and with
-# O_DIRECT, the faster, as samples/s at its bytes per sample). W1's and W2's kernel runs augment's own sets (--augment-seed), the demo's as many
-# seeded uniform ones as its grid has. It reports and never asserts a time.
+# O_DIRECT, the faster, as samples/s at its bytes per sample). W1's and W2's kernel runs
+# augment's own sets (--augment-seed), the demo's as many seeded uniform ones as its grid has.
+# It reports and never asserts a time.
 #
 #   bench/e2e.sh [--quick] [--base BIN] [--backend cpu|vulkan] [--w1-count N] [--w2-frames F]
 #                [--work DIR] [--only demo,W1,W2]

@@ -108,9 +108,7 @@ int main(int argc, char** argv) {
     const std::vector<Job> jobs = args.augmentSeed ? augmentSetJobs(args, clips.size())
                                                    : uniformSetJobs(args.sets, clips.size());
     double samples = 0;
-    const auto& table = fapTable();
-    const auto affected =
-        std::count_if(table.begin(), table.end(), [](const FapInfo& f) { return f.affected; });
+    const std::size_t affected = affectedFaps().size();
     for (const Job& job : jobs)
       samples += static_cast<double>(clips[job.clip].frames) * static_cast<double>(affected);
     const std::unique_ptr<Backend> backend = makeBackend(args.backend, args.threads);

@@ -60,8 +60,11 @@ class NpyStaging {
     arrays_.front().sync();
   }
   // Starts writing to disk the rows written so far that went through the page cache, after
-  // waiting for what the last call started and dropping it (SharedNpyFile::startWriteback).
-  void startWriteback() const { arrays_.front().startWriteback(); }
+  // waiting for what the last call started and dropping it (SharedNpyFile::startWriteback);
+  // nothing while the rows go through O_DIRECT (their few partial blocks wait for sync()).
+  void startWriteback() const {
+    if (!rows_.direct()) arrays_.front().startWriteback();
+  }
 
  private:
   std::vector<std::uint64_t> jobRows_;  // job j's rows in outputs.npy: [jobRows_[j], [j + 1])
@@ -118,8 +121,9 @@ class NpyDatasetSink final : public OutputSink {
   void flush();
 
   static constexpr std::size_t kBatch = 256;
-  // Every this many bytes written the writer starts their writeback (waiting only for the last
-  // such, long done as a rule): a batch of 256 long jobs (W2's 256 jobs of 100,000 frames, 5 GB)
+  // Every this many bytes written the writer starts the writeback of the rows that went through
+  // the page cache (all of them where O_DIRECT is refused; NpyStaging::startWriteback), waiting
+  // only for the last such: a batch of 256 long jobs (W2's 256 jobs of 100,000 frames, 5 GB)
   // otherwise reaches the disk only at the final sync, after the kernel is done.
   static constexpr std::size_t kWritebackBytes = 32u << 20;
   static constexpr std::size_t kMaxQueuedBytes = 32u << 20;

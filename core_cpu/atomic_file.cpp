@@ -28,9 +28,10 @@ std::string temporaryNameFor(const std::string& target) {
   return "." + target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
-// A temporary this large starts its writeback once written, not waiting for it: a batch of long
-// outputs (W2's 256 files of ~25 MB) otherwise reaches the disk only at the batch's syncfs,
-// after the run has computed them all. Small ones wait for the syncfs, one flush for many.
+// A temporary this large (and below 16 MiB, which writeContent sends to the disk itself) starts
+// its writeback once written, not waiting for it: a batch of long outputs otherwise reaches the
+// disk only at the batch's syncfs, after the run has computed them all. Small ones wait for the
+// syncfs, one flush for many.
 constexpr std::size_t kWritebackBytes = std::size_t{1} << 20;
 
 void startWritebackIfLarge(int fd, std::size_t bytes) {

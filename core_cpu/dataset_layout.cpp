@@ -81,8 +81,7 @@ namespace {
 constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: an infinity or a NaN
 
 // writtenValue of each value, in place; false when one is not finite. `omp simd` (with
-// -fopenmp-simd, no OpenMP runtime): GCC's -O2 cost model leaves this loop scalar, at 1.4 ns a
-// value.
+// -fopenmp-simd, no OpenMP runtime): GCC's -O2 cost model leaves this loop scalar.
 FACEMOTE_AVX2_CLONE bool writeValues(std::span<float> values) {
   std::uint32_t special = 0;
   float* v = values.data();

@@ -74,10 +74,9 @@ TEST_P(AtomicBatchTest, NothingIsInPlaceBeforeTheCommitAndEverythingAfter) {
 }
 
 // A temporary of 1 MiB or more starts its writeback as soon as it is written (not waiting), and
-// one of 16 MiB or more is written in slices of 8 MiB, each dropped from the page cache once
-// written back: either still lands whole, only at the commit, and one never committed still
-// leaves nothing.
-// 16 MiB and more go through O_DIRECT, or 8 MiB slices where it is refused or turned off.
+// one of 16 MiB or more goes to the disk with O_DIRECT, or in 8 MiB slices dropped from the page
+// cache where that is refused or turned off: each still lands whole, only at the commit, and one
+// never committed still leaves nothing.
 TEST_P(AtomicBatchTest, ALargeTemporaryLandsWholeAtTheCommitOnly) {
   for (const char* directIo : {"1", "0"})
     for (const std::size_t bytes : {std::size_t{3} << 20, (std::size_t{16} << 20) + 4097}) {
