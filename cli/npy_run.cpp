@@ -123,7 +123,7 @@ void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std
   auto* widened = dynamic_cast<WidenedMasksBackend*>(&backend);
   std::optional<ComputedOutputs> computed;
   if (widened != nullptr) computed.emplace(*widened);
-  const OutputRows rows(plan.clips, widened != nullptr);
+  const OutputRows rows(plan.clips, widened != nullptr, runThreads(options));
   runJobs(
       plan, computed ? *computed : backend, model,
       [&] {

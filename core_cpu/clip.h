@@ -59,6 +59,13 @@ class BitArray {
     if (shift != 0 && w + 1 < words_.size()) bits |= words_[w + 1] << (64 - shift);
     return bits;
   }
+  // Sets bit i + k for each bit k of `bits` (i < size(); bits that would land past size() must
+  // be 0): a frame's mask bits a word at a time.
+  void setBits(std::size_t i, std::uint64_t bits) {
+    const std::size_t w = i / 64, shift = i % 64;
+    words_[w] |= bits << shift;
+    if (shift != 0 && (bits >> (64 - shift)) != 0) words_[w + 1] |= bits >> (64 - shift);
+  }
   void set(std::size_t i, bool on) {
     const std::uint64_t bit = std::uint64_t{1} << (i % 64);
     words_[i / 64] = on ? words_[i / 64] | bit : words_[i / 64] & ~bit;

@@ -7,6 +7,8 @@
 
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/frame_mask.h"
+#include "core_cpu/parallel_items.h"
 #include "core_cpu/vector_clones.h"
 
 namespace facemote {
@@ -39,6 +41,8 @@ const std::vector<FapRun>& affectedRuns() {
   static const std::vector<FapRun> runs = [] {
     std::vector<FapRun> found;
     for (int fap : affectedFaps()) {
+      // OutputRows reads a frame's affected mask bits from FrameMask::low alone.
+      if (fap > 64) throw std::logic_error("an affected FAP above 64");
       if (!found.empty() && found.back().first + found.back().count == fap) {
         ++found.back().count;
       } else {
@@ -62,18 +66,26 @@ void gatherAffected(const Clip& out, std::vector<float>& into) {
   }
 }
 
-OutputRows::OutputRows(std::span<const Clip> clips, bool widened) {
+OutputRows::OutputRows(std::span<const Clip> clips, bool widened, unsigned threads) {
   if (!widened) return;
-  const std::vector<int>& faps = affectedFaps();
-  for (const Clip& clip : clips) {
-    Input input;
-    gatherAffected(clip, input.written);
-    for (float& v : input.written) v = writtenValue(v);  // inputs are finite (validateClip)
-    input.masked.reserve(input.written.size());
-    for (int f = 0; f < clip.frames; ++f)
-      for (int fap : faps) input.masked.push_back(clip.masked(f, fap) ? 1 : 0);
-    inputs_.push_back(std::move(input));
+  inputs_.resize(clips.size());
+  forEachItem(clips.size(), threads, [&](std::size_t c) { inputs_[c] = inputOf(clips[c]); });
+}
+
+OutputRows::Input OutputRows::inputOf(const Clip& clip) {
+  Input input;
+  gatherAffected(clip, input.written);
+  for (float& v : input.written) v = writtenValue(v);  // inputs are finite (validateClip)
+  input.masked.resize(input.written.size());
+  std::uint8_t* at = input.masked.data();
+  const std::vector<FapRun>& runs = affectedRuns();
+  for (int f = 0; f < clip.frames; ++f) {              // the frame's mask as a word, not bit by bit
+    const std::uint64_t low = frameMask(clip, f).low;  // the affected FAPs are 3 to 60
+    for (const FapRun& run : runs) {
+      for (int k = 0; k < run.count; ++k) *at++ = (low >> (run.first - 1 + k)) & 1u;
+    }
   }
+  return input;
 }
 
 namespace {
@@ -148,7 +160,11 @@ bool OutputRows::widen(const Input& input, std::span<float> values) const {
 std::unique_ptr<bool[]> maskValues(const Clip& clip) {
   const std::size_t count = static_cast<std::size_t>(clip.frames) * kFapCount;
   auto values = std::make_unique<bool[]>(count);
-  for (std::size_t i = 0; i < count; ++i) values[i] = clip.mask.test(i);
+  for (std::size_t i = 0; i < count; i += 64) {  // a word at a time, not bit by bit
+    const std::uint64_t bits = clip.mask.word(i);
+    const std::size_t n = std::min<std::size_t>(64, count - i);
+    for (std::size_t k = 0; k < n; ++k) values[i + k] = ((bits >> k) & 1u) != 0;
+  }
   return values;
 }
 

@@ -32,10 +32,10 @@ void gatherAffected(const Clip& out, std::vector<float>& into);
 // maskEveryAffectedFrame(input) and the rows are affectedValues(widenMasks(input, computed)),
 // made here from the computed values and the input alone, without the widened clip; otherwise
 // (--masks keep) they are affectedValues(computed). Holds, when widened, each input's written
-// affected values and masks (51 x 5 bytes a frame).
+// affected values and masks (51 x 5 bytes a frame), made on up to `threads` threads.
 class OutputRows {
  public:
-  OutputRows(std::span<const Clip> clips, bool widened);
+  OutputRows(std::span<const Clip> clips, bool widened, unsigned threads = 1);
   // Turns `values` (gathered from an output of clip `clip`) into its rows, in place. Throws
   // std::invalid_argument for a value that is not finite, as fapFileValue does.
   void make(std::uint32_t clip, std::span<float> values) const;
@@ -45,6 +45,7 @@ class OutputRows {
     std::vector<float> written;        // frames x 51: writtenValue of the input's values
     std::vector<std::uint8_t> masked;  // frames x 51: the input's mask
   };
+  static Input inputOf(const Clip& clip);
   // Makes `values` written and widened against `input`; false when one is not finite.
   bool widen(const Input& input, std::span<float> values) const;
   std::vector<Input> inputs_;  // one per clip when widened, else none

@@ -2,12 +2,14 @@
 
 #include <array>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
 #include "core_cpu/frame_mask.h"
+#include "core_cpu/parallel_items.h"
 
 namespace facemote {
 MaskPolicy parseMaskPolicy(std::string_view text, std::string_view option) {
@@ -19,9 +21,11 @@ MaskPolicy parseMaskPolicy(std::string_view text, std::string_view option) {
 
 Clip maskEveryAffectedFrame(const Clip& input) {
   Clip all = input;
-  for (const FapInfo& info : fapTable()) {
-    if (!info.affected) continue;
-    for (int f = 0; f < all.frames; ++f) all.setMasked(f, info.number, true);
+  const FrameMask affected = affectedMask();
+  for (int f = 0; f < all.frames; ++f) {  // a word at a time, not 51 bits one by one
+    const std::size_t first = Clip::index(f, 1);
+    all.mask.setBits(first, affected.low);
+    all.mask.setBits(first + 64, affected.high);
   }
   return all;
 }
@@ -71,9 +75,9 @@ void WidenedMasksBackend::run(std::span<const Clip> clips, std::span<const Job> 
 
 void WidenedMasksBackend::runComputed(std::span<const Clip> clips, std::span<const Job> jobs,
                                       const Model& model, const JobSink& sink) {
-  std::vector<Clip> everyFrame;
-  everyFrame.reserve(clips.size());
-  for (const Clip& clip : clips) everyFrame.push_back(maskEveryAffectedFrame(clip));
+  std::vector<Clip> everyFrame(clips.size());
+  forEachItem(clips.size(), std::thread::hardware_concurrency(),
+              [&](std::size_t c) { everyFrame[c] = maskEveryAffectedFrame(clips[c]); });
   inner_->run(everyFrame, jobs, model, sink);
 }
 

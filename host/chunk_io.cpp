@@ -4,11 +4,14 @@
 #include <bit>
 #include <cmath>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "core_cpu/error.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/frame_mask.h"
+#include "core_cpu/parallel_items.h"
 #include "host/modifier_model.h"
 
 namespace facemote::vk {
@@ -74,24 +77,59 @@ void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<co
   }
 }
 
-// Frame by frame, each clip row once (a clip is frame-major: a channel at a time would walk
-// the whole clip 51 times), every channel's range.
-std::vector<ClipRanges> inputRanges(std::span<const Clip> clips) {
-  std::vector<ClipRanges> ranges(clips.size());
-  for (std::size_t i = 0; i < clips.size(); ++i) {
-    ClipRanges& r = ranges[i];
-    for (std::size_t c = 0; c < gpu::kChannels; ++c) {
-      const float first = clips[i].frames > 0 ? clips[i].value(0, channelFaps()[c]) : 0.0f;
-      r[c] = {0.0f, first, first, 0.0f};
-    }
-    for (int f = 1; f < clips[i].frames; ++f) {
-      for (std::size_t c = 0; c < gpu::kChannels; ++c) {
-        const float x = clips[i].value(f, channelFaps()[c]);
-        r[c].xmin = std::min(r[c].xmin, x);
-        r[c].xmax = std::max(r[c].xmax, x);
-      }
+namespace {
+
+// Frame by frame, each clip row once (a clip is frame-major: a channel at a time would walk the
+// whole clip 51 times), the range of every column as one vector pass; the channels' are picked
+// at the end.
+ClipRanges rangesOf(const Clip& clip) {
+  std::array<float, kFapCount> lo{};
+  std::array<float, kFapCount> hi{};
+  if (clip.frames > 0) std::copy_n(&clip.values[Clip::index(0, 1)], kFapCount, lo.begin());
+  hi = lo;
+  for (int f = 1; f < clip.frames; ++f) {
+    const float* row = &clip.values[Clip::index(f, 1)];
+    for (int k = 0; k < kFapCount; ++k) {
+      lo[k] = std::min(lo[k], row[k]);
+      hi[k] = std::max(hi[k], row[k]);
     }
   }
+  ClipRanges r;
+  for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+    const int k = channelFaps()[c] - 1;
+    r[c] = {0.0f, lo[k], hi[k], 0.0f};
+  }
+  return r;
+}
+
+// Frame by frame too, the mask a word at a time: how many frames mask each of FAPs 1 to 64 in
+// (the channels' FAPs are 3 to 60), and whether any value of a FAP is not 0.
+ClipMasks masksOf(const Clip& clip) {
+  std::array<int, 64> in{};
+  std::array<std::uint8_t, kFapCount> nonzero{};
+  for (int f = 0; f < clip.frames; ++f) {
+    const std::uint64_t low = frameMask(clip, f).low;
+    const float* row = &clip.values[Clip::index(f, 1)];
+    for (int k = 0; k < 64; ++k) in[k] += static_cast<int>((low >> k) & 1u);
+    for (int k = 0; k < kFapCount; ++k) nonzero[k] |= row[k] != 0.0f ? 1 : 0;
+  }
+  ClipMasks masks;
+  for (std::size_t c = 0; c < gpu::kChannels; ++c) {
+    const int k = channelFaps()[c] - 1;
+    if (k >= 64) throw std::logic_error("a channel's FAP above 64");
+    // holdMaskedOut leaves a channel never masked in at 0
+    masks[c] = in[k] == clip.frames            ? ChannelMask::kAll
+               : in[k] == 0 && nonzero[k] == 0 ? ChannelMask::kNone
+                                               : ChannelMask::kMixed;
+  }
+  return masks;
+}
+
+}  // namespace
+
+std::vector<ClipRanges> inputRanges(std::span<const Clip> clips, unsigned threads) {
+  std::vector<ClipRanges> ranges(clips.size());
+  forEachItem(clips.size(), threads, [&](std::size_t c) { ranges[c] = rangesOf(clips[c]); });
   return ranges;
 }
 
@@ -104,25 +142,9 @@ void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const C
   }
 }
 
-std::vector<ClipMasks> channelMasks(std::span<const Clip> clips) {
+std::vector<ClipMasks> channelMasks(std::span<const Clip> clips, unsigned threads) {
   std::vector<ClipMasks> masks(clips.size());
-  for (std::size_t i = 0; i < clips.size(); ++i) {
-    std::array<int, gpu::kChannels> in{};
-    std::array<bool, gpu::kChannels> zero;  // holdMaskedOut leaves a channel never masked in at 0
-    zero.fill(true);
-    for (int f = 0; f < clips[i].frames; ++f) {  // frame by frame, as inputRanges
-      for (std::size_t c = 0; c < gpu::kChannels; ++c) {
-        const int fap = channelFaps()[c];
-        in[c] += clips[i].masked(f, fap) ? 1 : 0;
-        zero[c] = zero[c] && clips[i].value(f, fap) == 0.0f;
-      }
-    }
-    for (std::size_t c = 0; c < gpu::kChannels; ++c) {
-      masks[i][c] = in[c] == clips[i].frames ? ChannelMask::kAll
-                    : in[c] == 0 && zero[c]  ? ChannelMask::kNone
-                                             : ChannelMask::kMixed;
-    }
-  }
+  forEachItem(clips.size(), threads, [&](std::size_t c) { masks[c] = masksOf(clips[c]); });
   return masks;
 }
 

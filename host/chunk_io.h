@@ -23,9 +23,10 @@ void writeInputs(const Chunk& chunk, std::span<const Clip> clips, DataLayout lay
 void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<const Job> jobs,
                    const Model& model, DataLayout layout, std::vector<gpu::JobDesc>& descs);
 
-// Each clip's 51 affected channels' input range (ChannelStats::xmin, ::xmax; peak 0), once a run.
+// Each clip's 51 affected channels' input range (ChannelStats::xmin, ::xmax; peak 0), once a run,
+// the clips on up to `threads` threads.
 using ClipRanges = std::array<gpu::ChannelStats, gpu::kChannels>;
-std::vector<ClipRanges> inputRanges(std::span<const Clip> clips);
+std::vector<ClipRanges> inputRanges(std::span<const Clip> clips, unsigned threads = 1);
 
 // The stats of every part of `chunk` as the passes start: its channels' input ranges.
 void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const ClipRanges> ranges,
@@ -35,7 +36,7 @@ void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const C
 // too, as the input clip already has it), or otherwise.
 enum class ChannelMask : std::uint8_t { kAll, kNone, kMixed };
 using ClipMasks = std::array<ChannelMask, gpu::kChannels>;
-std::vector<ClipMasks> channelMasks(std::span<const Clip> clips);
+std::vector<ClipMasks> channelMasks(std::span<const Clip> clips, unsigned threads = 1);
 
 // Parts of at least this many frames are unpacked with their frames split over threads.
 constexpr int kParallelUnpackFrames = 16384;

@@ -126,8 +126,8 @@ class VulkanBackend::Engine::Run {
     // The smallest binding the plan can use: one channel, padded to a quad, of its longest clip.
     const std::uint64_t smallest = paddedFrames(longest) * sizeof(float);
     const gpu::ModelTables tables = packModel(model_);
-    ranges_ = inputRanges(clips_);
-    masks_ = channelMasks(clips_);
+    ranges_ = inputRanges(clips_, engine_.hostThreads_);
+    masks_ = channelMasks(clips_, engine_.hostThreads_);
     assembly_.emplace(clips_, jobs_, masks_, engine_.layout_, engine_.hostThreads_);
     PipelineNeeds needs;
     for (const PlanJob& j : todo) {

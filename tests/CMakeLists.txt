@@ -67,8 +67,8 @@ facemote_label_tests(facemote_core_tests core nodevice)
 file(GLOB host_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/host/*_test.cpp")
 add_executable(facemote_host_tests ${host_tests})
 facemote_unity_build(facemote_host_tests)
-target_link_libraries(facemote_host_tests PRIVATE facemote::vulkan GTest::gtest_main
-                                                  facemote_warnings)
+target_link_libraries(facemote_host_tests PRIVATE facemote::vulkan facemote_test_data
+                                                  GTest::gtest_main facemote_warnings)
 gtest_discover_tests(facemote_host_tests DISCOVERY_TIMEOUT 60)
 facemote_label_tests(facemote_host_tests vulkan nodevice)
 

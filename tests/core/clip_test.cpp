@@ -41,6 +41,27 @@ TEST(ClipMask, ShrinkingClearsTheDroppedBitsSoEqualityMeansEqualMasks) {
   EXPECT_FALSE(b.masked(1, 1));
 }
 
+// setBits sets exactly the bits of its word at any offset, across a word boundary or not, and
+// leaves every other bit as it was.
+TEST(ClipMask, SetBitsSetsAWordOfBitsAtAnyOffset) {
+  constexpr std::uint64_t kBits = 0x8000'0000'0000'0001ull | (0x0F0Full << 20);
+  for (std::size_t at = 0; at < 130; ++at) {
+    BitArray bits;
+    bits.resize(200);
+    for (std::size_t i = 0; i < 200; i += 3) bits.set(i, true);  // some bits already set
+    BitArray expected = bits;
+    for (std::size_t k = 0; k < 64; ++k) {
+      if ((kBits >> k) & 1u) expected.set(at + k, true);
+    }
+    bits.setBits(at, kBits);
+    ASSERT_EQ(bits, expected) << "at " << at;
+  }
+  BitArray last;
+  last.resize(70);
+  last.setBits(66, 0xFu);  // the last 4 bits: nothing lands past size()
+  for (std::size_t i = 0; i < 70; ++i) EXPECT_EQ(last.test(i), i >= 66) << i;
+}
+
 TEST(ClipFields, SetFieldsReadBackAndUnsetFramesReadZero) {
   Clip clip;
   clip.resize(10);

@@ -102,6 +102,22 @@ TEST(MaskWidening, NeutralAndUnchangedOutputsKeepTheInputExactly) {
   }
 }
 
+// Every affected FAP masked in on every frame; every other bit and every value as in the input.
+TEST(MaskWidening, MaskingEveryAffectedFrameSetsTheAffectedBitsAlone) {
+  Clip input = test::realClipData().front();
+  for (int f = 0; f < input.frames; ++f) {
+    for (int fap = 1; fap <= kFapCount; ++fap) input.setMasked(f, fap, (f + fap) % 5 == 0);
+  }
+  const Clip all = maskEveryAffectedFrame(input);
+  EXPECT_EQ(all.values, input.values);
+  for (int f = 0; f < input.frames; ++f) {
+    for (const FapInfo& info : fapTable()) {
+      ASSERT_EQ(all.masked(f, info.number), info.affected || input.masked(f, info.number))
+          << "frame " << f << ", FAP " << info.number;
+    }
+  }
+}
+
 TEST(MaskWidening, ThePolicyIsNamed) {
   EXPECT_EQ(parseMaskPolicy("widen", "--masks"), MaskPolicy::kWiden);
   EXPECT_EQ(parseMaskPolicy("keep", "--masks"), MaskPolicy::kKeep);
