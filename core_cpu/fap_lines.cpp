@@ -168,6 +168,16 @@ void LineCursor::skipByteOrderMark() {
 // Refuses control bytes and a byte-order mark past the start, so later messages only ever show
 // text. Bytes >= 0x80 pass: a name may be UTF-8 or a Windows code page.
 void LineCursor::requireText(const Line& line) const {
+  // One branch-free (vectorized) pass clears most lines; the loop that names a byte runs only on
+  // a line with a control byte, a tab among them, or a byte that may begin a byte-order mark.
+  const char* text = line.text.data();
+  unsigned suspect = 0;
+#pragma omp simd reduction(| : suspect)
+  for (std::size_t i = 0; i < line.text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    suspect |= (c < 0x20 || c == 0x7f || c == 0xEF) ? 1u : 0u;
+  }
+  if (suspect == 0) return;
   for (std::size_t i = 0; i < line.text.size(); ++i) {
     const auto c = static_cast<unsigned char>(line.text[i]);
     if ((c < 0x20 && !isSpace(line.text[i])) || c == 0x7f) {

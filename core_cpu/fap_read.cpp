@@ -1,15 +1,19 @@
 // Reading every FAP text dialect seen in the wild (docs/fap-format.md), line by line.
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_lines.h"
+#include "core_cpu/frame_mask.h"
 
 namespace facemote {
 namespace {
@@ -111,6 +115,39 @@ bool looksDecimal(std::string_view token) {
 // bytes) plus a value line of at least two bytes.
 int64_t maxFramesIn(int64_t bytes) {
   return bytes / (2 * kFapCount);
+}
+
+// The fields a value line holds after the frame number for a frame masked as `mask`.
+std::size_t valueCount(const FrameMask& mask) {
+  const int maskedIn = std::popcount(mask.low) + std::popcount(mask.high);
+  return static_cast<std::size_t>(maskedIn) + (mask.has(1) ? kVisemeFields - 1 : 0) +
+         (mask.has(2) ? kExpressionFields - 1 : 0);
+}
+
+// The most tokens a value line can hold: the frame number, FAP 1's 4 fields, FAP 2's 6, 66 values.
+constexpr std::size_t kMaxPlainTokens = 1 + kVisemeFields + kExpressionFields + kFapCount - 2;
+
+// The whitespace-separated tokens of `text` as doubles when each is an optional '-' and 1 to 15
+// digits (so exactly what parseSmallInteger gives), at most out.size() of them: how many. nullopt
+// for any other text.
+std::optional<std::size_t> scanSmallIntegers(std::string_view text,
+                                             std::array<double, kMaxPlainTokens>& out) {
+  std::size_t count = 0;
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  for (;;) {
+    while (i < n && isSpace(text[i])) ++i;
+    if (i == n) return count;
+    if (count == out.size()) return std::nullopt;
+    const bool negative = text[i] == '-';
+    if (negative) ++i;
+    const std::size_t start = i;
+    std::int64_t value = 0;
+    for (; i < n && i - start < 16 && text[i] >= '0' && text[i] <= '9'; ++i)
+      value = value * 10 + (text[i] - '0');
+    if (i == start || i - start > 15 || (i < n && !isSpace(text[i]))) return std::nullopt;
+    out[count++] = negative ? -static_cast<double>(value) : static_cast<double>(value);
+  }
 }
 
 struct Header {
@@ -231,6 +268,7 @@ class FapParser {
 
   void readMask(const Line& line, int frame) {
     noteTrailingSpace(line);
+    if (readPlainMask(line.text, frame)) return;
     splitTokens(line.text, tokens_);
     if (tokens_.size() != kFapCount && tokens_.size() != kGretaMaskWidth) {
       throw InputError(source_, line.number,
@@ -257,6 +295,31 @@ class FapParser {
     }
   }
 
+  // A mask line as writers emit it (more than half of a clip's bytes): 68 entries of one digit
+  // 0 or 1, or Greta's 69 ending in 0, one space between, trailing whitespace aside. Sets the
+  // frame's bits a word at a time and returns true; false for any other line, which readMask's
+  // general path reads the same way or refuses, naming what is wrong.
+  bool readPlainMask(std::string_view text, int frame) {
+    while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
+    constexpr std::size_t kPlain = 2 * kFapCount - 1, kGreta = 2 * kGretaMaskWidth - 1;
+    if (text.size() != kPlain && (text.size() != kGreta || text.back() != '0')) return false;
+    FrameMask bits;
+    bool plain = true;
+    for (int k = 0; k < kFapCount; ++k) {
+      const char entry = text[2 * static_cast<std::size_t>(k)];
+      const std::size_t after = 2 * static_cast<std::size_t>(k) + 1;
+      plain =
+          plain && (entry == '0' || entry == '1') && (after == text.size() || text[after] == ' ');
+      bits.set(k + 1, entry == '1');
+    }
+    if (!plain) return false;
+    if (text.size() == kGreta) clip_.dialect.maskWidth = kGretaMaskWidth;
+    const std::size_t first = Clip::index(frame, 1);  // the new frame's bits are all 0
+    clip_.mask.setBits(first, bits.low);
+    clip_.mask.setBits(first + 64, bits.high);
+    return true;
+  }
+
   void readFrameNumber(const Line& line, int frame, int64_t headerFrames) {
     std::optional<int64_t> number = parseNonNegative(tokens_.front());
     if (number == frame) return;
@@ -269,38 +332,62 @@ class FapParser {
     throw InputError(source_, line.number, message);
   }
 
+  // The values of the frame's masked-in FAPs in FAP order: FAP 1's fields, FAP 2's, then one
+  // value each, taken from the mask's bits rather than by testing all 68.
   void readValues(const Line& line, int frame, int64_t headerFrames) {
     noteTrailingSpace(line);
+    const FrameMask mask = frameMask(clip_, frame);
+    if (readPlainValues(line.text, frame, mask)) return;
     splitTokens(line.text, tokens_);
     readFrameNumber(line, frame, headerFrames);
-    requireValueCount(line, frame);
-    size_t next = 1;
-    VisemeFields viseme{};
-    ExpressionFields expression{};
-    for (int fap = 1; fap <= kFapCount; ++fap) {
-      if (!clip_.masked(frame, fap)) continue;
-      float* fields = fap == 1   ? viseme.data()
-                      : fap == 2 ? expression.data()
-                                 : &clip_.value(frame, fap);
-      for (int field = 0; field < fapFieldCount(fap); ++field) {
-        fields[field] = readNumber(line, tokens_[next++], fap, field);
-      }
-    }
-    clip_.setViseme(frame, viseme);
-    clip_.setExpression(frame, expression);
+    requireValueCount(line, mask);
+    std::size_t next = 1;
+    storeValues(frame, mask,
+                [&](int fap, int field) { return readNumber(line, tokens_[next++], fap, field); });
   }
 
-  void requireValueCount(const Line& line, int frame) {
-    int maskedIn = 0;
-    size_t expected = 0;
-    for (int fap = 1; fap <= kFapCount; ++fap) {
-      if (!clip_.masked(frame, fap)) continue;
-      ++maskedIn;
-      expected += static_cast<size_t>(fapFieldCount(fap));
+  // A value line of the frame's number and as many values as the mask asks, every token an
+  // integer of at most 15 digits (most lines): read in one pass, returning true. False, having
+  // changed nothing, for any other line, which readValues' general path reads the same way or
+  // refuses, naming what is wrong.
+  bool readPlainValues(std::string_view text, int frame, const FrameMask& mask) {
+    std::array<double, kMaxPlainTokens> values;
+    const std::optional<std::size_t> count = scanSmallIntegers(text, values);
+    if (!count || *count != 1 + valueCount(mask) || values[0] != frame) return false;
+    std::size_t next = 1;
+    storeValues(frame, mask, [&](int, int) { return static_cast<float>(values[next++]); });
+    return true;
+  }
+
+  // Stores value(fap, field) of each masked-in FAP's fields in FAP order.
+  template <typename Value>
+  void storeValues(int frame, const FrameMask& mask, Value value) {
+    if (mask.has(1)) {
+      VisemeFields viseme{};
+      for (int field = 0; field < kVisemeFields; ++field) viseme[field] = value(1, field);
+      clip_.setViseme(frame, viseme);
     }
+    if (mask.has(2)) {
+      ExpressionFields expression{};
+      for (int field = 0; field < kExpressionFields; ++field) expression[field] = value(2, field);
+      clip_.setExpression(frame, expression);
+    }
+    float* row = &clip_.values[Clip::index(frame, 1)];
+    const std::uint64_t low = mask.low & ~std::uint64_t{3};  // FAPs 3 to 64
+    for (const auto& [word, base] : {std::pair{low, 0}, std::pair{mask.high, 64}}) {
+      for (std::uint64_t bits = word; bits != 0; bits &= bits - 1) {
+        const int k = base + std::countr_zero(bits);  // FAP k + 1
+        row[k] = value(k + 1, 0);
+      }
+    }
+  }
+
+  void requireValueCount(const Line& line, const FrameMask& mask) {
+    const bool highLevel = mask.has(1) || mask.has(2);
+    const int maskedIn = std::popcount(mask.low) + std::popcount(mask.high);
+    const size_t expected = valueCount(mask);
     size_t found = tokens_.size() - 1;
     if (found == expected) return;
-    bool highLevel = clip_.masked(frame, 1) || clip_.masked(frame, 2);
     throw InputError(source_, line.number,
                      "expected " + std::to_string(expected) +
                          " values after the frame number for " + std::to_string(maskedIn) +
@@ -310,6 +397,9 @@ class FapParser {
   }
 
   float readNumber(const Line& line, std::string_view token, int fap, int field) {
+    // Most values: far inside a float's range, and not decimal.
+    if (const std::optional<double> small = parseSmallInteger(withoutPlus(token)))
+      return static_cast<float>(*small);
     std::optional<float> value = parseValue(token);
     if (!value) {
       std::string what = "FAP " + std::to_string(fap) + " (" + std::string(fapInfo(fap).name) + ")";

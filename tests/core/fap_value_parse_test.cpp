@@ -8,6 +8,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -15,6 +17,7 @@
 
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
+#include "tests/test_data.h"
 
 namespace facemote {
 namespace {
@@ -76,6 +79,51 @@ TEST(FapValueParse, IntegersReadExactlyAsFromCharsWouldGiveThem) {
     EXPECT_EQ(std::bit_cast<std::uint32_t>(got),
               std::bit_cast<std::uint32_t>(referenceValue(tokens[f])))
         << "token " << tokens[f] << " read as " << got;
+  }
+}
+
+// `text` with every mask line's entries separated by tabs and a '+' before every value line's
+// frame number: nothing the reader's plain-line paths take, so every line goes the general way.
+std::string generalPathText(const std::string& text) {
+  std::string out;
+  std::size_t content = 0;  // content lines so far: the header, then mask and value lines
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string line = text.substr(start, end - start);
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') {
+      if (content > 0 && content % 2 == 1) std::replace(line.begin(), line.end(), ' ', '\t');
+      if (content > 0 && content % 2 == 0) line.insert(first, "+");
+      ++content;
+    }
+    out += line + (end < text.size() ? "\n" : "");
+    start = end + 1;
+  }
+  return out;
+}
+
+// The plain-line paths (a mask of single digits and spaces, a value line of small integers) read
+// every shared clip exactly as the general path does.
+TEST(FapValueParse, PlainLinesReadAsTheGeneralPathReadsThem) {
+  std::vector<std::string> paths = test::realClips();
+  for (const char* name :
+       {"decimal-values-2997fps.fap", "greta-69mask.fap", "high-level-and-comments.fap"}) {
+    paths.push_back(test::sharedDataDir() + "/dialects/" + name);
+  }
+  for (const std::string& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    ASSERT_TRUE(in) << path;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Clip plain = parseFap(text, path);
+    const Clip general = parseFap(generalPathText(text), path);
+    ASSERT_GT(plain.frames, 0) << path;
+    EXPECT_EQ(plain.frames, general.frames) << path;
+    EXPECT_EQ(plain.mask, general.mask) << path;
+    EXPECT_EQ(plain.values, general.values) << path;
+    EXPECT_EQ(plain.visemes, general.visemes) << path;
+    EXPECT_EQ(plain.expressions, general.expressions) << path;
+    EXPECT_EQ(plain.dialect.maskWidth, general.dialect.maskWidth) << path;
   }
 }
 
