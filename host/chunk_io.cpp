@@ -14,6 +14,11 @@
 #include "core_cpu/parallel_items.h"
 #include "host/modifier_model.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#endif
+
 namespace facemote::vk {
 namespace {
 
@@ -171,6 +176,51 @@ void copyColumn(const float* base, std::uint64_t stride, int begin, int end, int
   }
 }
 
+#if defined(__SSE2__)
+// Whether any of the four values is an infinity or a NaN (its exponent all ones), as lanes.
+inline __m128i specialLanes(__m128 v) {
+  const __m128i exponent = _mm_set1_epi32(0x7f800000);
+  return _mm_cmpeq_epi32(_mm_and_si128(_mm_castps_si128(v), exponent), exponent);
+}
+#endif
+
+// copyColumn of four channel-contiguous channels at once whose FAPs are consecutive, `fap` the
+// first: four frames of the four at a time, transposed in registers and stored as a piece of
+// each frame's row (the column-at-a-time copy stored each value to its own row: 17% of W2's NumPy
+// run on Vulkan). A non-finite value is looked for, and named, channel by channel as copyColumn
+// does.
+void copyFourColumns(const float* base, std::uint64_t channelStride, int begin, int end, int fap,
+                     Clip& out) {
+  const float* in[4] = {base, base + channelStride, base + 2 * channelStride,
+                        base + 3 * channelStride};
+  float* row = &out.values[Clip::index(begin, fap)];
+  int f = begin;
+  bool special = false;
+#if defined(__SSE2__)
+  __m128i lanes = _mm_setzero_si128();
+  for (; f + 4 <= end; f += 4, row += 4 * kFapCount) {
+    __m128 r0 = _mm_loadu_ps(in[0] + f), r1 = _mm_loadu_ps(in[1] + f);
+    __m128 r2 = _mm_loadu_ps(in[2] + f), r3 = _mm_loadu_ps(in[3] + f);
+    lanes = _mm_or_si128(_mm_or_si128(lanes, _mm_or_si128(specialLanes(r0), specialLanes(r1))),
+                         _mm_or_si128(specialLanes(r2), specialLanes(r3)));
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    _mm_storeu_ps(row, r0);
+    _mm_storeu_ps(row + kFapCount, r1);
+    _mm_storeu_ps(row + 2 * kFapCount, r2);
+    _mm_storeu_ps(row + 3 * kFapCount, r3);
+  }
+  special = _mm_movemask_epi8(lanes) != 0;
+#endif
+  for (; f < end; ++f, row += kFapCount) {
+    for (int k = 0; k < 4; ++k) {
+      row[k] = in[k][f];
+      special = special || !std::isfinite(row[k]);
+    }
+  }
+  if (!special) return;
+  for (int k = 0; k < 4; ++k) copyColumn(in[k], 1, begin, end, fap + k, out);  // throws
+}
+
 // The same for a channel masked in on some frames: the others hold the last masked-in output.
 float holdColumn(const float* base, std::uint64_t stride, int begin, int end, int fap, float held,
                  Clip& out) {
@@ -181,6 +231,19 @@ float holdColumn(const float* base, std::uint64_t stride, int begin, int end, in
     out.value(f, fap) = held;
   }
   return held;
+}
+
+// Whether the part's channels l to l + 3 are all masked in on every frame and stand for four
+// consecutive FAPs (so a frame's four values are one piece of its row).
+bool fourCopiedTogether(const JobPart& part, const ClipMasks& masks, std::uint32_t l) {
+  if (l + 4 > part.channels) return false;
+  const std::uint32_t c = part.firstChannel + l;
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    if (masks[c + k] != ChannelMask::kAll ||
+        channelFaps()[c + k] != channelFaps()[c] + static_cast<int>(k))
+      return false;
+  }
+  return true;
 }
 
 // Frames [begin, end) of the part's channels masked in on every frame (`mixed` false) or on some
@@ -196,7 +259,10 @@ void readFrames(const JobPart& part, const Strides& s, const float* data, const 
       if (masks[c] != kind) continue;
       const int fap = channelFaps()[c];
       const float* base = data + part.offset + l * s.channel;
-      if (mixed) {
+      if (!mixed && s.frame == 1 && fourCopiedTogether(part, masks, l)) {
+        copyFourColumns(base, s.channel, block, blockEnd, fap, out);
+        l += 3;
+      } else if (mixed) {
         held[l] = holdColumn(base, s.frame, block, blockEnd, fap, held[l], out);
       } else {
         copyColumn(base, s.frame, block, blockEnd, fap, out);
