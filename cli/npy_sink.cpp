@@ -29,6 +29,7 @@ struct ArraySpec {
   NpyDtype dtype;
   std::vector<std::uint64_t> shape;
   SharedNpyFile::Fill fill;
+  bool perClip = false;  // the clips' own arrays, which nothing reads before the finish
 };
 
 nlohmann::ordered_json fapColumns(std::span<const int> faps) {
@@ -160,7 +161,9 @@ std::vector<ArraySpec> arraySpecs(const JobPlan& plan, const std::vector<std::ui
                    {jobRows.back(), affectedFaps().size()},
                    [](SharedNpyFile&) {}});
   addJobArrays(specs, plan, jobRows);
+  const std::size_t first = specs.size();
   addClipArrays(specs, plan);
+  for (std::size_t i = first; i < specs.size(); ++i) specs[i].perClip = true;
   return specs;
 }
 
@@ -192,10 +195,12 @@ nlohmann::ordered_json layoutJson(const JobPlan& plan) {
           {"arrays", arrays}};
 }
 
+// The arrays of the layout that are (`perClip`) or are not the clips' own, opened or created.
 std::vector<SharedNpyFile> openArrays(const Directory& staging, const JobPlan& plan,
-                                      const std::vector<std::uint64_t>& jobRows) {
+                                      const std::vector<std::uint64_t>& jobRows, bool perClip) {
   std::vector<SharedNpyFile> arrays;
   for (ArraySpec& spec : arraySpecs(plan, jobRows)) {
+    if (spec.perClip != perClip) continue;
     arrays.push_back(SharedNpyFile::openOrCreate(staging, spec.name, spec.dtype,
                                                  std::move(spec.shape), spec.fill));
   }
@@ -224,8 +229,20 @@ std::string npyDatasetJson(const JobPlan& plan, const nlohmann::ordered_json& de
 
 NpyStaging::NpyStaging(const Directory& staging, const JobPlan& plan)
     : jobRows_(jobRowOffsets(plan)),
-      arrays_(openArrays(staging, plan, jobRows_)),
-      rows_(arrays_.front().stream()) {}
+      arrays_(openArrays(staging, plan, jobRows_, false)),
+      rows_(arrays_.front().stream()),
+      clipLayout_([this, &staging, &plan] {
+        try {
+          clipArrays_ = openArrays(staging, plan, jobRows_, true);
+        } catch (...) {
+          clipFailure_ = std::current_exception();
+        }
+      }) {}
+
+void NpyStaging::waitForClipArrays() {
+  if (clipLayout_.joinable()) clipLayout_.join();
+  if (clipFailure_) std::rethrow_exception(clipFailure_);
+}
 
 void NpyStaging::writeJob(std::size_t job, std::span<const float> values) {
   if (values.size() != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
@@ -371,6 +388,9 @@ void NpyDatasetSink::complete() {
                            " of the " + std::to_string(expected_) +
                            " jobs it should; it is not put in place");
   }
+  // Before this shard may end or the finish begin; a failure stops the run as the rows' would,
+  // every job written kept.
+  arrays_.waitForClipArrays();
 }
 
 void NpyDatasetSink::keepFinished() {

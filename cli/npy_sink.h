@@ -41,11 +41,17 @@ void checkNpyOutputs(const std::string& dir, std::span<const std::string> inputs
 std::string npyDatasetJson(const JobPlan& plan, const nlohmann::ordered_json& description);
 
 // Every array of the dataset in the staging directory, opened, or created (and filled with what
-// the plan knows: inputs, masks, parameters, offsets) when absent.
+// the plan knows: inputs, masks, parameters, offsets) when absent. The clips' own arrays (inputs,
+// masks, FAP 1/2 fields, frames, offsets: W2's 570 MB, written at the disk's pace, 0.3 s) are
+// laid out on a thread of their own while the jobs run; nothing reads them before the finish.
 class NpyStaging {
  public:
-  // Throws InputError (another layout there, a link), IoError (a full disk, an I/O failure).
+  // Throws InputError (another layout there, a link), IoError (a full disk, an I/O failure) for
+  // the arrays of the jobs; waitForClipArrays for the clips'. `staging` and `plan` must outlive
+  // the clips' layout (the destructor waits for it).
   NpyStaging(const Directory& staging, const JobPlan& plan);
+  // Waits until the clips' arrays are in place; rethrows what stopped their layout.
+  void waitForClipArrays();
 
   // Writes job `job`'s affected values (`values`, its rows of outputs.npy) in place, through
   // one DirectStream: from one thread at a time, in job order where it can (a gap costs two
@@ -68,8 +74,11 @@ class NpyStaging {
 
  private:
   std::vector<std::uint64_t> jobRows_;  // job j's rows in outputs.npy: [jobRows_[j], [j + 1])
-  std::vector<SharedNpyFile> arrays_;   // outputs.npy first
+  std::vector<SharedNpyFile> arrays_;   // the jobs' arrays, outputs.npy first
   DirectStream rows_;                   // outputs.npy's
+  std::vector<SharedNpyFile> clipArrays_;
+  std::exception_ptr clipFailure_;
+  std::jthread clipLayout_;  // last: joined before the members it writes go
 };
 
 // Writes on a thread of its own: the backend's thread only gathers each output's affected
@@ -89,7 +98,8 @@ class NpyDatasetSink final : public OutputSink {
   // Queues the job; rethrows a failure of the writer.
   void write(std::size_t job, const Clip& out) override;
   // Waits for the writer, lists what is written; throws the writer's failure, or
-  // std::logic_error (an internal error) unless every expected job was written.
+  // std::logic_error (an internal error) unless every expected job was written. Then waits for
+  // the clips' arrays (NpyStaging::waitForClipArrays), rethrowing what stopped them.
   void complete() override;
   // Waits for the writer (the jobs queued are written), lists what is written: a later --resume
   // keeps it.

@@ -3,7 +3,8 @@
 # CPU and Vulkan backends, full in the first batch of 256 outputs, in a later batch, and where
 # the manifest needs room for a line; and the manifest's own write failing (a file size limit).
 # Each time: exit 1 (saying the disk holding DIR is full, when it is), a manifest of valid JSON
-# lines listing exactly the outputs on disk with their hashes, and no temporary file left.
+# lines listing exactly the outputs on disk with their hashes, and no temporary file left. Then a
+# NumPy dataset, full while its arrays or journal are written, finished by --resume.
 # Needs root (mount -t tmpfs): without it the test fails, it does not skip.
 # Usage: full_disk.sh FACEMOTE_BINARY SHARED_DATA_DIR
 set -euo pipefail
@@ -121,5 +122,29 @@ for backend in cpu vulkan; do
     "$tmp/err" || fail "$backend, file size limit: $(cat "$tmp/err")"
   check_stopped limited
   [ "$(wc -l <limited/manifest.jsonl)" -eq 256 ] || fail "$backend, file size limit: not 256 lines"
+done
+# A NumPy dataset into a full file system: the jobs' arrays fit, then the clips' arrays (laid out
+# beside the run) or the journal do not. Each size: exit 1 saying the disk is full, the jobs
+# written kept, no temporary left; once the file system grows, --resume finishes a dataset the
+# same as one made on a roomy disk. 8 jobs: outputs.npy takes 408 KB, inputs.npy 272 KB.
+npy=(large --space -1,1 --format npy)
+for backend in cpu vulkan; do  # (backends may differ by 1 count at a rounding tie)
+  "$bin" sweep "${npy[@]}" -o "$tmp/npy-$backend" --backend "$backend" 2>/dev/null
+  for size in 500k 600k 700k 800k; do
+    mount_tmpfs "size=$size"
+    expect_exit 1 "sweep stopped, the disk holding $mnt/out is full: [0-8] of 8 jobs finished, kept in" \
+      "$bin" sweep "${npy[@]}" -o "$mnt/out" --backend "$backend"
+    grep -q "No space left on device" "$tmp/err" || fail "npy, $size: $(cat "$tmp/err")"
+    left=$(find "$mnt" -name '*.tmp-*')
+    [ -z "$left" ] || fail "npy, $size: temporaries left: $left"
+    mount -o remount,size=4m "$mnt" || fail "cannot grow the tmpfs on $mnt"
+    "$bin" sweep "${npy[@]}" -o "$mnt/out" --backend "$backend" --resume 2>"$tmp/err" >/dev/null \
+      || fail "npy, $size, $backend: the resume failed: $(cat "$tmp/err")"
+    for array in "$tmp/npy-$backend"/*.npy; do
+      cmp -s "$array" "$mnt/out/$(basename "$array")" \
+        || fail "npy, $size, $backend: $(basename "$array") differs from a run on a roomy disk"
+    done
+    umount "$mnt"
+  done
 done
 echo "full_disk: ok"
