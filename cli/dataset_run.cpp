@@ -140,7 +140,7 @@ RunIdentity runIdentity(const JobPlan& plan, const std::string& command, const s
   std::vector<std::string> slots(2 * std::size_t{std::max(threads, 1u)});
   OrderedAhead<std::string>(
       plan.clips.size(), slots, threads,
-      [&](std::size_t c, std::string& hash) { hash = contentHash(formatFap(plan.clips[c])); },
+      [&](std::size_t c, std::string& hash) { hash = clipContentHash(plan.clips[c]); },
       [&](std::size_t, std::string& hash) { contents.push_back(std::move(hash)); })
       .wait();
   ContentHasher jobs;

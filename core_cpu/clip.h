@@ -75,6 +75,8 @@ class BitArray {
   void reserve(std::size_t n) { words_.reserve((n + 63) / 64); }
   // Bits past size() are always 0, so comparing the words compares the bits.
   bool operator==(const BitArray&) const = default;
+  // The bits as words, bit i in words()[i / 64] (for hashing them a word at a time).
+  const std::vector<std::uint64_t>& words() const { return words_; }
 
  private:
   std::vector<std::uint64_t> words_;
@@ -112,9 +114,11 @@ class SparseFields {
   int endFrame() const { return entries_.empty() ? 0 : entries_.back().first + 1; }
   // Equal when at() is equal on every frame (an all-0 set is never stored).
   bool operator==(const SparseFields&) const = default;
+  // The frames set, ascending, each with its fields (none all 0).
+  using Entries = std::vector<std::pair<int, Fields>>;
+  const Entries& entries() const { return entries_; }
 
  private:
-  using Entries = std::vector<std::pair<int, Fields>>;
   // The first entry at or after `frame`; appending in frame order skips the search.
   template <typename E>
   static auto lowerBound(E& entries, int frame) {
