@@ -19,6 +19,7 @@
 #include "core_cpu/augment_plan.h"
 #include "core_cpu/design.h"
 #include "core_cpu/fap_io.h"
+#include "core_cpu/phase_trace.h"
 #include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
@@ -93,6 +94,7 @@ nlohmann::ordered_json designJson(const Design& design, bool perClip) {
 void runAugment(const AugmentArgs& args) {
   const Model model = modelFromOptions(args.model);
   const AugmentPlan plan = makePlan(args, model);
+  tracePhase("augment: clips read, jobs planned");
   // The whole plan decides auto's choice, though a resumed or sharded run makes only part of it.
   BackendOptions backendOptions = args.backend;
   backendOptions.cpuThreads = runThreads(args.dataset);

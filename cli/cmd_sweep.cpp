@@ -19,6 +19,7 @@
 #include "cli/parameter_options.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
+#include "core_cpu/phase_trace.h"
 #include "core_cpu/sweep_plan.h"
 
 namespace facemote::cli {
@@ -79,6 +80,7 @@ nlohmann::ordered_json sweepDesign(const SweepArgs& args) {
 void runSweep(const SweepArgs& args) {
   const Model model = modelFromOptions(args.model);
   const SweepPlan plan = makePlan(args, model);
+  tracePhase("sweep: clips read, jobs planned");
   // The whole plan decides auto's choice, though a resumed or sharded run makes only part of it.
   BackendOptions backendOptions = args.backend;
   backendOptions.cpuThreads = runThreads(args.dataset);

@@ -7,6 +7,7 @@
 
 #include "core_cpu/directory.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/phase_trace.h"
 #include "core_cpu/text_format.h"
 
 namespace facemote::cli {
@@ -102,6 +103,7 @@ void runJobs(const JobPlan& plan, Backend& backend, const Model& model, const Si
     validateClip(plan.clips[c], model, plan.paths[c]);
   const Selection selection = selectJobs(plan, hooks);
   validateJobs(plan.clips, selection.jobs, model);
+  tracePhase("jobs validated");
   const std::unique_ptr<OutputSink> sink = makeSinkOrReport(makeSink, hooks);
   const auto start = std::chrono::steady_clock::now();
   std::size_t handed = 0;
@@ -113,12 +115,15 @@ void runJobs(const JobPlan& plan, Backend& backend, const Model& model, const Si
           hooks.select && index < selection.planIndex.size() ? selection.planIndex[index] : index;
       delivery.take(index, job);
       sink->write(job, out);
+      if (handed == 0) tracePhase("first output written");
       ++handed;
       handedSamples += jobSamples(plan, job);
       if (hooks.progress) hooks.progress(handed, selection.jobs.size(), handedSamples);
     });
     delivery.requireAll(selection);
+    tracePhase("last output written");
     sink->complete();
+    tracePhase("outputs complete");
   } catch (const std::exception& e) {
     // The outputs already written land (and are counted) before the failure is reported.
     std::string reason = e.what();

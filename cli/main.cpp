@@ -9,6 +9,7 @@
 #include "cli/provenance.h"
 #include "cli/suggest.h"
 #include "core_cpu/error.h"
+#include "core_cpu/phase_trace.h"
 
 namespace {
 
@@ -30,6 +31,7 @@ void addCommands(CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  facemote::tracePhase("start");  // the origin of FACEMOTE_TRACE's times
   facemote::cli::recordCommandLine(argc, argv);
   CLI::App app{"facemote: apply the FacEMOTE Effort modifiers to MPEG-4 FAP animation streams"};
   app.require_subcommand(1);

@@ -12,6 +12,7 @@
 #include "core_cpu/error.h"
 #include "core_cpu/mask_widening.h"
 #include "core_cpu/npy_staging.h"
+#include "core_cpu/phase_trace.h"
 
 namespace facemote::cli {
 namespace {
@@ -103,6 +104,7 @@ void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std
   validateJobs(plan.clips, plan.jobs, model);  // before DIR is made
   const Directory staging = prepareStaging(dir, identity, dataset);
   NpyStaging arrays(staging, plan);
+  tracePhase("npy: jobs' arrays laid out");
   JobHashTally vouched;  // what the journal may list: the jobs resume checked and those written
   const JobCatalog catalog{
       plan.jobs.size(), shardJobs(shard, plan),
@@ -124,6 +126,7 @@ void runNpy(const JobPlan& plan, Backend& backend, const Model& model, const std
   std::optional<ComputedOutputs> computed;
   if (widened != nullptr) computed.emplace(*widened);
   const OutputRows rows(plan.clips, widened != nullptr, runThreads(options));
+  tracePhase("npy: input rows made (OutputRows)");
   runJobs(
       plan, computed ? *computed : backend, model,
       [&] {

@@ -14,6 +14,7 @@
 #include "core_cpu/error.h"
 #include "core_cpu/mask_widening.h"
 #include "core_cpu/npy_staging.h"
+#include "core_cpu/phase_trace.h"
 
 namespace facemote::cli {
 
@@ -128,6 +129,7 @@ void runToFormat(const JobPlan& plan, Backend& backend, const Model& model,
                  const ModelOptions& modelOptions, OutputFormat format, const std::string& dir,
                  OutputNamer name, const std::string& command, nlohmann::ordered_json design,
                  const RunRequest& request) {
+  tracePhase("backend made");
   nlohmann::ordered_json description = provenance(backend, modelOptions);
   description["command"] = command;
   description["design"] = std::move(design);
@@ -137,6 +139,7 @@ void runToFormat(const JobPlan& plan, Backend& backend, const Model& model,
   const RunIdentity identity = runIdentity(
       plan, command, format == OutputFormat::kFap ? "fap" : "npy", description["design"],
       description["model"], backend.name(), outputOptions(request), runThreads(request.dataset));
+  tracePhase("run identity hashed");
   if (format == OutputFormat::kFap) {
     runFap(plan, backend, model, dir, name, std::move(description), std::move(hooks), request,
            identity);

@@ -10,6 +10,7 @@
 #include "core_cpu/fap_table.h"
 #include "core_cpu/frame_mask.h"
 #include "core_cpu/parallel_items.h"
+#include "core_cpu/phase_trace.h"
 
 namespace facemote {
 MaskPolicy parseMaskPolicy(std::string_view text, std::string_view option) {
@@ -78,6 +79,7 @@ void WidenedMasksBackend::runComputed(std::span<const Clip> clips, std::span<con
   std::vector<Clip> everyFrame(clips.size());
   forEachItem(clips.size(), std::thread::hardware_concurrency(),
               [&](std::size_t c) { everyFrame[c] = maskEveryAffectedFrame(clips[c]); });
+  tracePhase("widen: every affected frame masked in");
   inner_->run(everyFrame, jobs, model, sink);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core_cpu/error.h"
+#include "core_cpu/phase_trace.h"
 #include "host/batch_planner.h"
 #include "host/chunk_buffers.h"
 #include "host/chunk_io.h"
@@ -128,6 +129,7 @@ class VulkanBackend::Engine::Run {
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_, engine_.hostThreads_);
     masks_ = channelMasks(clips_, engine_.hostThreads_);
+    tracePhase("vulkan: input ranges and channel masks");
     assembly_.emplace(clips_, jobs_, masks_, engine_.layout_, engine_.hostThreads_);
     PipelineNeeds needs;
     for (const PlanJob& j : todo) {
@@ -135,6 +137,7 @@ class VulkanBackend::Engine::Run {
           describeJob(jobs_[j.job].effort, clips_[j.clip].fps, model_.tables.constants), needs);
     }
     engine_.kernels_.prepare(needs, model_.ranges.has_value());
+    tracePhase("vulkan: pipelines made");
     PlanLimits limits = limitsFor(longest, smallest);
     for (;;) {
       plan_ = planBatch(frames, todo, limits);
