@@ -98,8 +98,8 @@ TEST(ClipStats, RangesAndMasksAreThoseOfAPlainLoopOnAnyThreads) {
       EXPECT_EQ(masks[i], plainMasks(clips[i])) << "clip " << i;
     }
   }
-  const ClipMasks& crafted = channelMasks(clips)[clips.size() - 1];
-  EXPECT_EQ(crafted[0], ChannelMask::kAll);  // every kind is met
+  const ClipMasks crafted = channelMasks(clips).back();  // a copy: the vector is a temporary
+  EXPECT_EQ(crafted[0], ChannelMask::kAll);              // every kind is met
   EXPECT_EQ(crafted[1], ChannelMask::kNone);
   EXPECT_EQ(crafted[2], ChannelMask::kMixed);
   EXPECT_EQ(crafted[3], ChannelMask::kMixed);
