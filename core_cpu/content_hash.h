@@ -13,7 +13,7 @@ std::string contentHash(std::string_view bytes);
 // The same over a clip's content as read (a run's identity lists one per clip, docs/sweep.md):
 // its header (version, name, fps, frames), values, mask bits and FAP 1/2 fields in a fixed binary
 // form; not its dialect, which changes no output (the same clip with CRLF line ends or "5.0" for
-// "5" hashes alike). Hashing its formatted text took W2's 16 clips ~0.3 s on two threads.
+// "5" hashes alike). Hashing its formatted text took W2's 16 clips 0.2-0.3 s on two threads.
 std::string clipContentHash(const Clip& clip);
 
 // The same over a file read in pieces: update() with each, then hash().

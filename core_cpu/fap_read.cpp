@@ -127,9 +127,9 @@ std::size_t valueCount(const FrameMask& mask) {
 // The most tokens a value line can hold: the frame number, FAP 1's 4 fields, FAP 2's 6, 66 values.
 constexpr std::size_t kMaxPlainTokens = 1 + kVisemeFields + kExpressionFields + kFapCount - 2;
 
-// The whitespace-separated tokens of `text` as doubles when each is an optional '-' and 1 to 15
-// digits (so exactly what parseSmallInteger gives), at most out.size() of them: how many. nullopt
-// for any other text.
+// The whitespace-separated tokens of `text` read by parseSmallInteger, at most out.size() of
+// them: how many, or nullopt when one is not such an integer or there are more. Scanned in place
+// (splitTokens' vector is for the general path).
 std::optional<std::size_t> scanSmallIntegers(std::string_view text,
                                              std::array<double, kMaxPlainTokens>& out) {
   std::size_t count = 0;
@@ -138,15 +138,11 @@ std::optional<std::size_t> scanSmallIntegers(std::string_view text,
   for (;;) {
     while (i < n && isSpace(text[i])) ++i;
     if (i == n) return count;
-    if (count == out.size()) return std::nullopt;
-    const bool negative = text[i] == '-';
-    if (negative) ++i;
     const std::size_t start = i;
-    std::int64_t value = 0;
-    for (; i < n && i - start < 16 && text[i] >= '0' && text[i] <= '9'; ++i)
-      value = value * 10 + (text[i] - '0');
-    if (i == start || i - start > 15 || (i < n && !isSpace(text[i]))) return std::nullopt;
-    out[count++] = negative ? -static_cast<double>(value) : static_cast<double>(value);
+    while (i < n && !isSpace(text[i])) ++i;
+    const std::optional<double> value = parseSmallInteger(text.substr(start, i - start));
+    if (!value || count == out.size()) return std::nullopt;
+    out[count++] = *value;
   }
 }
 
@@ -397,9 +393,6 @@ class FapParser {
   }
 
   float readNumber(const Line& line, std::string_view token, int fap, int field) {
-    // Most values: far inside a float's range, and not decimal.
-    if (const std::optional<double> small = parseSmallInteger(withoutPlus(token)))
-      return static_cast<float>(*small);
     std::optional<float> value = parseValue(token);
     if (!value) {
       std::string what = "FAP " + std::to_string(fap) + " (" + std::string(fapInfo(fap).name) + ")";

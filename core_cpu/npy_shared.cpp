@@ -155,16 +155,13 @@ void SharedNpyFile::writeElements(NpyDtype type, std::uint64_t offset, const voi
     throw std::logic_error(path_ + ": writing " + std::string(npyDescr(type)) + " values to a " +
                            std::string(npyDescr(dtype_)) + " array");
   }
-  checkRange(offset, count);
-  const std::size_t size = npyItemSize(dtype_);
-  const std::string_view bytes(static_cast<const char*>(data), count * size);
+  const std::uint64_t at = byteOffsetOf(offset, count);
+  const std::string_view bytes(static_cast<const char*>(data), count * npyItemSize(dtype_));
   if (filling_ != nullptr) {
-    filling_->write(dataOffset_ + offset * size, bytes);
+    filling_->write(at, bytes);
     return;
   }
-  if (const int err =
-          writeAll(fd_.get(), bytes, static_cast<long long>(dataOffset_ + offset * size));
-      err != 0) {
+  if (const int err = writeAll(fd_.get(), bytes, static_cast<long long>(at)); err != 0) {
     throw IoError(path_, "cannot write", err);
   }
 }

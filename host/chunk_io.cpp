@@ -85,8 +85,8 @@ void describeParts(const Chunk& chunk, std::span<const Clip> clips, std::span<co
 namespace {
 
 // Frame by frame, each clip row once (a clip is frame-major: a channel at a time would walk the
-// whole clip 51 times), the range of every column as one vector pass; the channels' are picked
-// at the end.
+// whole clip 51 times), the range of every column in one pass over the rows; the channels' are
+// picked at the end.
 ClipRanges rangesOf(const Clip& clip) {
   std::array<float, kFapCount> lo{};
   std::array<float, kFapCount> hi{};
