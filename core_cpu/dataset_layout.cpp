@@ -33,6 +33,7 @@ namespace {
 struct FapRun {
   int first;
   int count;
+  int column;  // where `first` is among the affected FAPs: its column in a job's rows
 };
 
 // affectedFaps() as runs (the standard's three: 3-28, 31-42, 48-60), so that a frame's values
@@ -40,14 +41,17 @@ struct FapRun {
 const std::vector<FapRun>& affectedRuns() {
   static const std::vector<FapRun> runs = [] {
     std::vector<FapRun> found;
+    int column = 0;
     for (int fap : affectedFaps()) {
-      // OutputRows reads a frame's affected mask bits from FrameMask::low alone.
+      // OutputRows reads a frame's affected mask bits from FrameMask::low alone, and holds a
+      // row's columns in one word.
       if (fap > 64) throw std::logic_error("an affected FAP above 64");
       if (!found.empty() && found.back().first + found.back().count == fap) {
         ++found.back().count;
       } else {
-        found.push_back({fap, 1});
+        found.push_back({fap, 1, column});
       }
+      ++column;
     }
     return found;
   }();
@@ -72,22 +76,6 @@ OutputRows::OutputRows(std::span<const Clip> clips, bool widened, unsigned threa
   forEachItem(clips.size(), threads, [&](std::size_t c) { inputs_[c] = inputOf(clips[c]); });
 }
 
-OutputRows::Input OutputRows::inputOf(const Clip& clip) {
-  Input input;
-  gatherAffected(clip, input.written);
-  for (float& v : input.written) v = writtenValue(v);  // inputs are finite (validateClip)
-  input.masked.resize(input.written.size());
-  std::uint8_t* at = input.masked.data();
-  const std::vector<FapRun>& runs = affectedRuns();
-  for (int f = 0; f < clip.frames; ++f) {              // the frame's mask as a word, not bit by bit
-    const std::uint64_t low = frameMask(clip, f).low;  // the affected FAPs are 3 to 60
-    for (const FapRun& run : runs) {
-      for (int k = 0; k < run.count; ++k) *at++ = (low >> (run.first - 1 + k)) & 1u;
-    }
-  }
-  return input;
-}
-
 namespace {
 
 constexpr std::uint32_t kExponent = 0x7f800000u;  // all ones: an infinity or a NaN
@@ -105,41 +93,51 @@ FACEMOTE_AVX2_CLONE bool writeValues(std::span<float> values) {
   return special == 0;
 }
 
-// MaskWidening's rule (core_cpu/frame_mask.h) on written values, over a job's rows (`columns`
-// values each) as one flat run: a value is masked in where the input's is, where it differs from
-// the input's, and on the frame after such a run; a masked-out one holds the last masked-in one
-// (0 before it), which is the row before's value, already made. Value i depends on value
-// i - columns alone, so any 32 in a row are independent lanes (`safelen`), with no scalar tail
-// per row. False when a value is not finite.
-FACEMOTE_AVX2_CLONE bool widenRows(std::span<float> values, const float* written,
-                                   const std::uint8_t* masked, std::size_t columns) {
-  const std::size_t n = values.size();
-  float* v = values.data();
-  // Where each written value differs from the input's: every entry is written before it is read.
-  // Kept from job to job on this thread, so a job allocates nothing (W1 has 60,000).
-  thread_local std::vector<std::uint8_t> differs;
-  if (differs.size() < n) differs.resize(n);
-  std::uint8_t* d = differs.data();
-  std::uint32_t special = 0;
-  for (std::size_t i = 0; i < std::min(columns, n); ++i) {  // the first row: nothing before it
-    special |= (std::bit_cast<std::uint32_t>(v[i]) & kExponent) == kExponent ? 1u : 0u;
-    const float value = writtenValue(v[i]);
-    d[i] = value != written[i] ? 1 : 0;
-    v[i] = masked[i] != 0 || d[i] != 0 ? value : 0.0f;
-  }
-#pragma omp simd safelen(32) reduction(| : special)
-  for (std::size_t i = columns; i < n; ++i) {
-    special |= (std::bit_cast<std::uint32_t>(v[i]) & kExponent) == kExponent ? 1u : 0u;
-    const float value = writtenValue(v[i]);
-    const std::uint8_t differ = value != written[i] ? 1 : 0;
-    const float before = v[i - columns];  // loaded whatever the choice: no branch in the loop
-    d[i] = differ;
-    v[i] = (masked[i] | differ | d[i - columns]) != 0 ? value : before;
-  }
-  return special == 0;
+// Whether every one of `values` is its own written value, as a value read from a FAP file is.
+FACEMOTE_AVX2_CLONE bool allWritten(std::span<const float> values) {
+  std::uint32_t moved = 0;
+  const float* v = values.data();
+#pragma omp simd reduction(| : moved)
+  for (std::size_t i = 0; i < values.size(); ++i) moved |= writtenValue(v[i]) != v[i] ? 1u : 0u;
+  return moved == 0;
 }
 
+std::uint64_t lowBits(std::size_t count) {
+  return count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+}
+
+// The columns of a job's row whose values differ from its input's frame: `input` the frame's
+// kFapCount values, or its affected values alone (51 floats) when `gathered`.
+std::uint64_t differingColumns(const float* row, const float* input, bool gathered) {
+  if (gathered) return differingBits(row, input, static_cast<int>(affectedFaps().size()));
+  std::uint64_t bits = 0;
+  for (const FapRun& run : affectedRuns())
+    bits |= differingBits(row + run.column, input + run.first - 1, run.count) << run.column;
+  return bits;
+}
+
+// The columns that frame `f` of `clip` masks in.
+std::uint64_t maskedColumns(const Clip& clip, int f) {
+  const std::uint64_t low = frameMask(clip, f).low;  // the affected FAPs are 3 to 60
+  std::uint64_t bits = 0;
+  for (const FapRun& run : affectedRuns())
+    bits |= ((low >> (run.first - 1)) & lowBits(static_cast<std::size_t>(run.count))) << run.column;
+  return bits;
+}
+
+// Rows written, then widened, a block at a time: the block is still in cache for the second.
+constexpr int kBlockRows = 256;
+
 }  // namespace
+
+OutputRows::Input OutputRows::inputOf(const Clip& clip) {
+  Input input{&clip, {}};
+  if (!allWritten(clip.values)) {  // inputs are finite (validateClip)
+    gatherAffected(clip, input.written);
+    for (float& v : input.written) v = writtenValue(v);
+  }
+  return input;
+}
 
 void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
   // widenMasks masks in every value that is not finite (it differs from the input's), and
@@ -148,13 +146,37 @@ void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
   if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
 }
 
-// widenRows over the job's rows: one vectorized pass (docs/performance.md, "The NumPy rows made
-// in one vector pass"; column by column, as before, it could not be vectorized).
+// MaskWidening's rule (core_cpu/frame_mask.h) a row at a time, its columns as the bits of one
+// word: a value is masked in where the input's is, where it differs from the input's, and on
+// the frame after such a run; a masked-out one holds the last masked-in one (0 before it), which
+// is the row before's value, already made.
 bool OutputRows::widen(const Input& input, std::span<float> values) const {
+  const Clip& clip = *input.clip;
   const std::size_t columns = affectedFaps().size();
-  if (values.size() != input.written.size())
+  if (values.size() != static_cast<std::size_t>(clip.frames) * columns)
     throw std::logic_error("OutputRows: an output's frames differ from its clip's");
-  return widenRows(values, input.written.data(), input.masked.data(), columns);
+  const bool gathered = !input.written.empty();
+  const std::uint64_t every = lowBits(columns);
+  std::uint64_t before = 0;  // the columns that differed on the row before
+  bool finite = true;
+  for (int first = 0; first < clip.frames; first += kBlockRows) {
+    const int end = std::min(clip.frames, first + kBlockRows);
+    float* block = values.data() + static_cast<std::size_t>(first) * columns;
+    finite = writeValues({block, static_cast<std::size_t>(end - first) * columns}) && finite;
+    for (int f = first; f < end; ++f) {
+      float* row = values.data() + static_cast<std::size_t>(f) * columns;
+      const float* in = gathered ? &input.written[static_cast<std::size_t>(f) * columns]
+                                 : &clip.values[Clip::index(f, 1)];
+      const std::uint64_t differ = differingColumns(row, in, gathered);
+      std::uint64_t held = ~(maskedColumns(clip, f) | differ | before) & every;
+      for (; held != 0; held &= held - 1) {
+        const int k = std::countr_zero(held);
+        row[k] = f == 0 ? 0.0f : *(row - columns + k);
+      }
+      before = differ;
+    }
+  }
+  return finite;
 }
 
 std::unique_ptr<bool[]> maskValues(const Clip& clip) {

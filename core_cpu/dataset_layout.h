@@ -31,8 +31,9 @@ void gatherAffected(const Clip& out, std::vector<float>& into);
 // With `widened` (--masks widen, the default) the backend ran the job on
 // maskEveryAffectedFrame(input) and the rows are affectedValues(widenMasks(input, computed)),
 // made here from the computed values and the input alone, without the widened clip; otherwise
-// (--masks keep) they are affectedValues(computed). Holds, when widened, each input's written
-// affected values and masks (51 x 5 bytes a frame), made on up to `threads` threads.
+// (--masks keep) they are affectedValues(computed). Reads each input's values and masks in
+// place, so `clips` must outlive it; copies an input's written affected values (51 floats a
+// frame, on up to `threads` threads) only where one is not its own written value.
 class OutputRows {
  public:
   OutputRows(std::span<const Clip> clips, bool widened, unsigned threads = 1);
@@ -42,8 +43,10 @@ class OutputRows {
 
  private:
   struct Input {
-    std::vector<float> written;        // frames x 51: writtenValue of the input's values
-    std::vector<std::uint8_t> masked;  // frames x 51: the input's mask
+    const Clip* clip = nullptr;
+    // frames x 51: writtenValue of the input's affected values, where one of them differs from
+    // it (a clip read from a FAP file has none: its values are compared in place).
+    std::vector<float> written;
   };
   static Input inputOf(const Clip& clip);
   // Makes `values` written and widened against `input`; false when one is not finite.

@@ -134,11 +134,19 @@ Clip longWithGaps(Clip clip) {
   return clip;
 }
 
+// `clip` with each value its written value, as a clip read from a FAP file has.
+Clip withWrittenValues(Clip clip) {
+  for (float& v : clip.values) v = writtenValue(v);
+  return clip;
+}
+
 // OutputRows makes, from an output as computed, exactly the rows the clip would give: with
 // widened masks those of widenMasks' clip (the backend ran on maskEveryAffectedFrame), without
 // them the output's own; on every real clip under settings that move values and some that do not,
 // and on each real clip resampled to 1,000 fps (over 4,000 frames) with gaps in its masks, so
-// runs of held and moved frames cross the edges of OutputRows' vectors at every offset.
+// runs of held and moved frames cross the edges of OutputRows' blocks of rows. Resampled, the
+// values have fractions (OutputRows keeps their written values); rounded, they are compared in
+// place, as a clip read from a file is.
 TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
   const Model model{defaultTables(), std::nullopt};
   const std::vector<Effort> settings{
@@ -147,6 +155,9 @@ TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
   for (const std::string& path : test::realClips()) clips.push_back(readFap(path));
   for (const std::string& path : test::realClips())
     clips.push_back(longWithGaps(resampleClip(readFap(path), 1000.0, path)));
+  for (const std::string& path :
+       test::realClips())  // read as a FAP file's values: compared in place
+    clips.push_back(withWrittenValues(longWithGaps(resampleClip(readFap(path), 1000.0, path))));
   const OutputRows widened(clips, true);
   const OutputRows kept(clips, false);
   for (std::uint32_t c = 0; c < clips.size(); ++c) {
@@ -162,6 +173,32 @@ TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
       kept.make(c, rows);
       ASSERT_TRUE(sameBits(rows, affectedValues(out))) << c;
     }
+  }
+}
+
+// Runs of differing frames that end on every row, the edges of OutputRows' blocks of rows among
+// them: in each column the gaps mask out, the output moves off the input on the frames of one
+// period (2 to 8 frames); elsewhere it is the input. For values with fractions and without.
+TEST(OutputRows, HoldAfterRunsThatEndOnAnyFrame) {
+  const std::string path = test::realClips().front();
+  for (const bool fractions : {false, true}) {
+    Clip clip = withWrittenValues(longWithGaps(resampleClip(readFap(path), 1000.0, path)));
+    if (fractions) {
+      for (float& v : clip.values) v += 0.25f;
+    }
+    Clip computed = maskEveryAffectedFrame(clip);
+    int nth = 0;
+    for (int fap : affectedFaps()) {
+      const int period = 2 + nth % 7;
+      if (nth++ % 3 != 0) continue;
+      for (int f = 0; f < clip.frames; f += period) computed.value(f, fap) += 7.0f;
+    }
+    const std::vector<Clip> clips{clip};
+    const OutputRows widened(clips, true);
+    std::vector<float> rows;
+    gatherAffected(computed, rows);
+    widened.make(0, rows);
+    EXPECT_TRUE(sameBits(rows, affectedValues(widenMasks(clip, computed)))) << fractions;
   }
 }
 
