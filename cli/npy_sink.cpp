@@ -244,12 +244,23 @@ void NpyStaging::waitForClipArrays() {
   if (clipFailure_) std::rethrow_exception(clipFailure_);
 }
 
-void NpyStaging::writeJob(std::size_t job, std::span<const float> values) {
-  if (values.size() != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
+void NpyStaging::checkJobSize(std::size_t job, std::size_t values) const {
+  if (values != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
     throw std::logic_error("job " + std::to_string(job) + ": output frames differ from its clip");
+}
+
+void NpyStaging::writeJob(std::size_t job, std::span<const float> values) {
+  checkJobSize(job, values.size());
+  writeJobPiece(job, 0, values);
+}
+
+void NpyStaging::writeJobPiece(std::size_t job, std::size_t first, std::span<const float> piece) {
+  const std::uint64_t values = (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size();
+  if (first > values || piece.size() > values - first)
+    throw std::logic_error("job " + std::to_string(job) + ": a piece beyond its rows");
   const std::uint64_t at =
-      arrays_.front().byteOffsetOf(jobRows_[job] * affectedFaps().size(), values.size());
-  rows_.write(at, {reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float)});
+      arrays_.front().byteOffsetOf(jobRows_[job] * affectedFaps().size() + first, piece.size());
+  rows_.write(at, {reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(float)});
 }
 
 bool NpyStaging::holds(std::size_t job, const std::string& hash) const {
@@ -283,7 +294,7 @@ void NpyDatasetSink::write(std::size_t job, const Clip& out) {
       spareBytes_ -= values.capacity() * sizeof(float);
     }
   }
-  gatherAffected(out, values);  // the one copy on the backend's thread
+  rows_.makeFrom(plan_.jobs[job].clip, out, values);  // the one copy, on the backend's thread
   const std::size_t bytes = values.size() * sizeof(float);
   std::unique_lock lock(mutex_);
   const auto room = [&] {  // bounded: one job at least, else kMaxQueuedBytes
@@ -339,16 +350,22 @@ void NpyDatasetSink::writeLoop() {
 }
 
 void NpyDatasetSink::writeRows(Queued& queued) {
-  rows_.make(plan_.jobs[queued.job].clip, queued.values);
-  arrays_.writeJob(queued.job, queued.values);
-  unsentBytes_ += queued.values.size() * sizeof(float);
+  // Written and hashed a piece at a time: the hash reads each piece from cache, just copied.
+  const std::span<const float> values = queued.values;
+  ContentHasher hasher;
+  arrays_.checkJobSize(queued.job, values.size());
+  for (std::size_t at = 0; at < values.size(); at += kPieceValues) {
+    const std::span<const float> piece =
+        values.subspan(at, std::min(kPieceValues, values.size() - at));
+    arrays_.writeJobPiece(queued.job, at, piece);
+    hasher.update({reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(float)});
+  }
+  unsentBytes_ += values.size() * sizeof(float);
   if (unsentBytes_ >= kWritebackBytes) {
     arrays_.startWriteback();
     unsentBytes_ = 0;
   }
-  const std::string_view bytes(reinterpret_cast<const char*>(queued.values.data()),
-                               queued.values.size() * sizeof(float));
-  std::string hash = contentHash(bytes);
+  std::string hash = hasher.hash();
   std::string line = npyJournalLine(queued.job, hash);
   journal_.reserve(line.size());  // the line will fit, however full the disk gets
   waiting_.push_back({std::move(line), std::move(hash), queued.job});

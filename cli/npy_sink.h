@@ -57,6 +57,10 @@ class NpyStaging {
   // one DirectStream: from one thread at a time, in job order where it can (a gap costs two
   // partial blocks through the page cache); in the file by the next sync() at the latest.
   void writeJob(std::size_t job, std::span<const float> values);
+  // The same for `piece`, the job's values from `first` on (pieces in order make a writeJob).
+  void writeJobPiece(std::size_t job, std::size_t first, std::span<const float> piece);
+  // Throws std::logic_error unless `values` is the number of values of job `job`'s rows.
+  void checkJobSize(std::size_t job, std::size_t values) const;
   // Whether job `job`'s rows of outputs.npy hash to `hash` (rows written since the last sync()
   // may not be in the file yet).
   bool holds(std::size_t job, const std::string& hash) const;
@@ -81,10 +85,11 @@ class NpyStaging {
   std::jthread clipLayout_;  // last: joined before the members it writes go
 };
 
-// Writes on a thread of its own: the backend's thread only gathers each output's affected
-// values and queues them (at most kMaxQueuedBytes, or one job; as much again of written buffers
-// is kept for reuse), and the writer makes their rows (OutputRows), writes them in place, hashes
-// them and keeps the journal, so on the CPU backend the kernel and the writing run on two cores.
+// Writes on a thread of its own: the backend's thread makes each output's rows (OutputRows, as
+// it gathers the affected values: one pass) and queues them (at most kMaxQueuedBytes, or one
+// job; as much again of written buffers is kept for reuse), and the writer writes them in place,
+// hashes them and keeps the journal, so on the CPU backend the kernel and the writing run on two
+// cores. A value that is not finite is refused as its job is handed over.
 class NpyDatasetSink final : public OutputSink {
  public:
   // Appends to the journal `journal` in `staging` (created, or opened when it exists and
@@ -141,6 +146,8 @@ class NpyDatasetSink final : public OutputSink {
   // a futex call on each side, for several jobs.
   static constexpr std::size_t kWakeJobs = 8;
   static constexpr std::size_t kWakeBytes = 1u << 20;
+  // A job's rows are copied into the stream and hashed 64 KiB at a time (writeRows).
+  static constexpr std::size_t kPieceValues = 16384;
   NpyStaging& arrays_;
   const JobPlan& plan_;
   const OutputRows& rows_;

@@ -60,14 +60,22 @@ const std::vector<FapRun>& affectedRuns() {
 
 }  // namespace
 
-void gatherAffected(const Clip& out, std::vector<float>& into) {
-  const std::vector<FapRun>& runs = affectedRuns();
-  into.resize(static_cast<std::size_t>(out.frames) * affectedFaps().size());
-  float* at = into.data();
-  for (int f = 0; f < out.frames; ++f) {
+namespace {
+
+// Frames [first, end) of gatherAffected(out, ...), into `into`'s rows (already sized).
+void gatherRows(const Clip& out, float* into, int first, int end) {
+  float* at = into + static_cast<std::size_t>(first) * affectedFaps().size();
+  for (int f = first; f < end; ++f) {
     const float* frame = &out.values[Clip::index(f, 1)];
-    for (const FapRun& run : runs) at = std::copy_n(frame + run.first - 1, run.count, at);
+    for (const FapRun& run : affectedRuns()) at = std::copy_n(frame + run.first - 1, run.count, at);
   }
+}
+
+}  // namespace
+
+void gatherAffected(const Clip& out, std::vector<float>& into) {
+  into.resize(static_cast<std::size_t>(out.frames) * affectedFaps().size());
+  gatherRows(out, into.data(), 0, out.frames);
 }
 
 OutputRows::OutputRows(std::span<const Clip> clips, bool widened, unsigned threads) {
@@ -140,9 +148,31 @@ OutputRows::Input OutputRows::inputOf(const Clip& clip) {
 }
 
 void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
+  makeRows(clip, nullptr, values);
+}
+
+void OutputRows::makeFrom(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const {
+  rows.resize(static_cast<std::size_t>(out.frames) * affectedFaps().size());
+  makeRows(clip, &out, rows);
+}
+
+void OutputRows::makeRows(std::uint32_t clip, const Clip* out, std::span<float> values) const {
+  const std::size_t columns = affectedFaps().size();
+  const Input* input = inputs_.empty() ? nullptr : &inputs_.at(clip);
+  const auto frames = static_cast<int>(values.size() / columns);
+  if (input != nullptr && values.size() != static_cast<std::size_t>(input->clip->frames) * columns)
+    throw std::logic_error("OutputRows: an output's frames differ from its clip's");
+  std::uint64_t before = 0;  // the columns that differed on the row before
+  bool finite = true;
+  for (int first = 0; first < frames; first += kBlockRows) {
+    const int end = std::min(frames, first + kBlockRows);
+    if (out != nullptr) gatherRows(*out, values.data(), first, end);
+    float* block = values.data() + static_cast<std::size_t>(first) * columns;
+    finite = writeValues({block, static_cast<std::size_t>(end - first) * columns}) && finite;
+    if (input != nullptr) widen(*input, values.data(), first, end, before);
+  }
   // widenMasks masks in every value that is not finite (it differs from the input's), and
   // fapFileValue refuses it.
-  const bool finite = inputs_.empty() ? writeValues(values) : widen(inputs_.at(clip), values);
   if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
 }
 
@@ -150,33 +180,24 @@ void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
 // word: a value is masked in where the input's is, where it differs from the input's, and on
 // the frame after such a run; a masked-out one holds the last masked-in one (0 before it), which
 // is the row before's value, already made.
-bool OutputRows::widen(const Input& input, std::span<float> values) const {
+void OutputRows::widen(const Input& input, float* values, int first, int end,
+                       std::uint64_t& before) {
   const Clip& clip = *input.clip;
   const std::size_t columns = affectedFaps().size();
-  if (values.size() != static_cast<std::size_t>(clip.frames) * columns)
-    throw std::logic_error("OutputRows: an output's frames differ from its clip's");
   const bool gathered = !input.written.empty();
   const std::uint64_t every = lowBits(columns);
-  std::uint64_t before = 0;  // the columns that differed on the row before
-  bool finite = true;
-  for (int first = 0; first < clip.frames; first += kBlockRows) {
-    const int end = std::min(clip.frames, first + kBlockRows);
-    float* block = values.data() + static_cast<std::size_t>(first) * columns;
-    finite = writeValues({block, static_cast<std::size_t>(end - first) * columns}) && finite;
-    for (int f = first; f < end; ++f) {
-      float* row = values.data() + static_cast<std::size_t>(f) * columns;
-      const float* in = gathered ? &input.written[static_cast<std::size_t>(f) * columns]
-                                 : &clip.values[Clip::index(f, 1)];
-      const std::uint64_t differ = differingColumns(row, in, gathered);
-      std::uint64_t held = ~(maskedColumns(clip, f) | differ | before) & every;
-      for (; held != 0; held &= held - 1) {
-        const int k = std::countr_zero(held);
-        row[k] = f == 0 ? 0.0f : *(row - columns + k);
-      }
-      before = differ;
+  for (int f = first; f < end; ++f) {
+    float* row = values + static_cast<std::size_t>(f) * columns;
+    const float* in = gathered ? &input.written[static_cast<std::size_t>(f) * columns]
+                               : &clip.values[Clip::index(f, 1)];
+    const std::uint64_t differ = differingColumns(row, in, gathered);
+    std::uint64_t held = ~(maskedColumns(clip, f) | differ | before) & every;
+    for (; held != 0; held &= held - 1) {
+      const int k = std::countr_zero(held);
+      row[k] = f == 0 ? 0.0f : *(row - columns + k);
     }
+    before = differ;
   }
-  return finite;
 }
 
 std::unique_ptr<bool[]> maskValues(const Clip& clip) {

@@ -40,6 +40,9 @@ class OutputRows {
   // Turns `values` (gathered from an output of clip `clip`) into its rows, in place. Throws
   // std::invalid_argument for a value that is not finite, as fapFileValue does.
   void make(std::uint32_t clip, std::span<float> values) const;
+  // gatherAffected(out, rows) and make(clip, rows) in one pass, a block of rows at a time while
+  // it is in cache: the NumPy writer's rows straight from a backend's output.
+  void makeFrom(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const;
 
  private:
   struct Input {
@@ -49,8 +52,12 @@ class OutputRows {
     std::vector<float> written;
   };
   static Input inputOf(const Clip& clip);
-  // Makes `values` written and widened against `input`; false when one is not finite.
-  bool widen(const Input& input, std::span<float> values) const;
+  // Makes `values` rows a block of rows at a time, each gathered from `out` first unless it is
+  // null (then `values` are gathered already).
+  void makeRows(std::uint32_t clip, const Clip* out, std::span<float> values) const;
+  // Widens rows [first, end) of `values` (written values already) against `input`; `before`:
+  // the columns that differed on the row before `first`, then on row end - 1.
+  static void widen(const Input& input, float* values, int first, int end, std::uint64_t& before);
   std::vector<Input> inputs_;  // one per clip when widened, else none
 };
 

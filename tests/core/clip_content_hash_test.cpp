@@ -1,7 +1,8 @@
 // A clip's content hash, which a run's identity lists for each clip so that a resume refuses
 // changed inputs: pinned (a change of its form must be deliberate: old runs' identities would
 // stop matching), alike for the same clip in another text dialect, and different for any change
-// of what the reader keeps: a value, a mask bit, a field of FAP 1 or 2, the header.
+// of what the reader keeps: a value, a mask bit, a field of FAP 1 or 2, the header. And the hash
+// of bytes in pieces, as the NumPy writer makes a job's, which the manifests list.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +62,23 @@ TEST(ClipContentHash, DiffersForAnyChangeOfWhatTheReaderKeeps) {
     Clip changed = base;
     change(changed);
     EXPECT_NE(clipContentHash(changed), hash) << what;
+  }
+}
+
+// A job's hash, as the NumPy writer makes it a piece at a time, is the one-shot hash of its bytes
+// (and xxhsum -H2's, as the manifests say), wherever the pieces split them.
+TEST(ContentHasher, InPiecesIsTheWholeHash) {
+  EXPECT_EQ(contentHash("abc"), "xxh3-128:06b05ab6733a618578af5f94892f3950");
+  std::string bytes(300'000, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 131 % 251);
+  const std::string whole = contentHash(bytes);
+  for (const std::size_t piece :
+       {std::size_t{1}, std::size_t{63}, std::size_t{65536}, bytes.size()}) {
+    ContentHasher hasher;
+    for (std::size_t at = 0; at < bytes.size(); at += piece) {
+      hasher.update(std::string_view(bytes).substr(at, piece));
+    }
+    EXPECT_EQ(hasher.hash(), whole) << piece;
   }
 }
 

@@ -168,10 +168,15 @@ TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
       gatherAffected(computed, rows);
       widened.make(c, rows);
       ASSERT_TRUE(sameBits(rows, affectedValues(widenMasks(clips[c], computed)))) << c;
+      std::vector<float> made(3, 1.0f);  // makeFrom resizes: a different size before
+      widened.makeFrom(c, computed, made);
+      ASSERT_TRUE(sameBits(made, rows)) << c;
       const Clip out = modifyClip(clips[c], effort, model);
       gatherAffected(out, rows);
       kept.make(c, rows);
       ASSERT_TRUE(sameBits(rows, affectedValues(out))) << c;
+      kept.makeFrom(c, out, made);
+      ASSERT_TRUE(sameBits(made, rows)) << c;
     }
   }
 }
@@ -199,6 +204,9 @@ TEST(OutputRows, HoldAfterRunsThatEndOnAnyFrame) {
     gatherAffected(computed, rows);
     widened.make(0, rows);
     EXPECT_TRUE(sameBits(rows, affectedValues(widenMasks(clip, computed)))) << fractions;
+    std::vector<float> made;
+    widened.makeFrom(0, computed, made);
+    EXPECT_TRUE(sameBits(made, rows)) << fractions;
   }
 }
 
@@ -220,6 +228,13 @@ TEST(OutputRows, RefuseAValueThatIsNotFinite) {
     }
     gatherAffected(clips.front(), values);
     EXPECT_NO_THROW(rows.make(0, values));
+    const Clip& clip = clips.front();
+    for (const auto& [frame, fap] : {std::pair{0, affectedFaps().front()},
+                                     std::pair{clip.frames - 1, affectedFaps().back()}}) {
+      Clip bad = clip;
+      bad.value(frame, fap) = std::numeric_limits<float>::quiet_NaN();
+      EXPECT_THROW(rows.makeFrom(0, bad, values), std::invalid_argument) << frame << " " << widen;
+    }
   }
 }
 

@@ -178,9 +178,10 @@ TEST(NpyDatasetSink, RefusesToCompleteShortAndListsWhatWasWritten) {
   EXPECT_FALSE(arrays.holds(1, "xxh3-128:00000000000000000000000000000000"));
 }
 
-// The writer thread's failure (here a value that is not finite, which no FAP file can hold)
-// comes back to the backend's thread, and the jobs written before it are still listed.
-TEST(NpyDatasetSink, AWriterFailureComesBackAndWhatWasWrittenIsListed) {
+// A value that is not finite (which no FAP file can hold) fails the job as it is handed over,
+// and the jobs written before it are still listed. (A failure on the writer's thread, a full
+// disk, comes back the same way: tests/cli/full_disk.sh.)
+TEST(NpyDatasetSink, AValueNotFiniteFailsTheRunAndWhatWasWrittenIsListed) {
   SinkRig rig;
   auto& [plan, dir, staging, arrays, rows, listed, sink] = rig;
   const auto output = [&](std::size_t job) { return rig.output(job); };
