@@ -91,6 +91,11 @@ std::unique_ptr<Backend> makeVulkan(const BackendOptions& options) {
   v.context.deviceIndex = options.device;
   v.layout = options.layout;
   v.faults = faultsFromEnvironment();
+  if (options.heavyHostWork) {  // two sets, each holding what the default's one set holds
+    v.chunksInFlight = 2;
+    v.maxChunkBytes *= 2;
+    v.maxPartsPerChunk *= 2;
+  }
   if (options.pipelineCache) v.pipelineCacheDirectory = pipelineCacheDirectory();
   if (options.verbose) {
     v.notice = [options](const std::string& line) { say(options, "vulkan: " + line); };

@@ -40,6 +40,11 @@ struct BackendOptions {
   MaskPolicy masks = MaskPolicy::kWiden;
   // The CPU reference's threads (CpuBackend): sweep's and augment's --threads; 1 elsewhere.
   unsigned cpuThreads = 1;
+  // Whether the run's own host work (the NumPy writer's rows, hashes and writes) is large beside
+  // the device's: then Vulkan keeps two chunks in flight, each set with the budget one set has by
+  // default, so that the writer fills what lavapipe's threads leave idle (docs/performance.md,
+  // "Two chunks in flight for NumPy runs").
+  bool heavyHostWork = false;
 };
 
 // The directory the CLI keeps the pipeline cache in: $XDG_CACHE_HOME/facemote (an absolute

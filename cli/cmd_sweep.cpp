@@ -84,6 +84,7 @@ void runSweep(const SweepArgs& args) {
   // The whole plan decides auto's choice, though a resumed or sharded run makes only part of it.
   BackendOptions backendOptions = args.backend;
   backendOptions.cpuThreads = runThreads(args.dataset);
+  backendOptions.heavyHostWork = args.format == OutputFormat::kNpy;
   std::unique_ptr<Backend> backend =
       makeBackendFor(backendOptions, plan.jobs.clips, plan.jobs.jobs);
   const auto outputName = [&plan](std::size_t job) {

@@ -144,6 +144,11 @@ class VulkanBackend::Engine::Run {
       sets_ = std::min<std::size_t>(inFlight_, plan_.chunks.size());
       try {
         allocate(capacityOf(plan_), tables);
+        if (engine_.options_.notice) {
+          engine_.options_.notice(std::to_string(plan_.chunks.size()) + " chunks of up to " +
+                                  std::to_string(limits.bindingBytes) + " bytes a binding, " +
+                                  std::to_string(sets_) + " in flight");
+        }
         return;
       } catch (const VulkanError& e) {
         if (!outOfMemory(e)) throw;  // e.g. a device lost while the model was staged

@@ -4,7 +4,8 @@
 # when FACEMOTE_AUTO_MIN_SAMPLES says so); the pipeline cache file appears under
 # $XDG_CACHE_HOME/facemote after a Vulkan run and is read, not rewritten, by the next; a corrupt
 # one is ignored with the same output; --no-pipeline-cache and FACEMOTE_PIPELINE_CACHE=0 keep
-# none; a malformed FACEMOTE_PIPELINE_CACHE or FACEMOTE_AUTO_MIN_SAMPLES is a usage error.
+# none; a malformed FACEMOTE_PIPELINE_CACHE or FACEMOTE_AUTO_MIN_SAMPLES is a usage error. And
+# --verbose's plan: a NumPy run keeps two chunks in flight, a FAP run of long clips one.
 # Usage: pipeline_cache.sh FACEMOTE_BINARY SHARED_DATA_DIR
 set -euo pipefail
 bin=$1
@@ -47,6 +48,19 @@ rm -rf "$cache"
 FACEMOTE_PIPELINE_CACHE=0 "$bin" apply "$clip" -o "$tmp/vk5.fap" --preset free --backend vulkan
 [ -e "$cache" ] && fail "a cache was kept with the cache off: $(ls -A "$cache")"
 cmp -s "$tmp/vk1.fap" "$tmp/vk4.fap" || fail "the output without a cache differs"
+
+# A NumPy run keeps two chunks in flight, each with one set's default budget (32 MiB a binding),
+# since its writer has host work to fill lavapipe's idle time with; a FAP run of long clips keeps
+# one on lavapipe.
+"$bin" synth -o "$tmp/long" --count 1 --frames 40000 >/dev/null
+"$bin" augment "$tmp/long"/*.fap --count 12 -o "$tmp/npy" --format npy --backend vulkan \
+  --verbose 2>"$tmp/err" || fail "NumPy augment on vulkan"
+grep -q "vulkan: [0-9]* chunks of up to 33554432 bytes a binding, 2 in flight" "$tmp/err" ||
+  fail "NumPy run's chunks: $(grep chunks "$tmp/err")"
+"$bin" augment "$tmp/long"/*.fap --count 12 -o "$tmp/fap" --backend vulkan --verbose 2>"$tmp/err" ||
+  fail "FAP augment on vulkan"
+grep -q "vulkan: [0-9]* chunks of up to 33554432 bytes a binding, 1 in flight" "$tmp/err" ||
+  fail "FAP run's chunks: $(grep chunks "$tmp/err")"
 
 expect_exit 2 "FACEMOTE_PIPELINE_CACHE='yes'; expected 0 (off) or 1 (on)" \
   env FACEMOTE_PIPELINE_CACHE=yes "$bin" apply "$clip" -o "$tmp/x.fap" --backend vulkan
