@@ -352,7 +352,8 @@ void NpyDatasetSink::writeLoop() {
 void NpyDatasetSink::writeRows(Queued& queued) {
   // Written and hashed a piece at a time: the hash reads each piece from cache, just copied.
   const std::span<const float> values = queued.values;
-  ContentHasher hasher;
+  ContentHasher& hasher = hasher_;  // one state for every job: no allocation a job
+  hasher.reset();
   arrays_.checkJobSize(queued.job, values.size());
   for (std::size_t at = 0; at < values.size(); at += kPieceValues) {
     const std::span<const float> piece =

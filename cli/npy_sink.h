@@ -20,6 +20,7 @@
 
 #include "cli/job_runner.h"
 #include "core_cpu/append_file.h"
+#include "core_cpu/content_hash.h"
 #include "core_cpu/dataset_layout.h"
 #include "core_cpu/directory.h"
 #include "core_cpu/npy_shared.h"
@@ -151,6 +152,7 @@ class NpyDatasetSink final : public OutputSink {
   NpyStaging& arrays_;
   const JobPlan& plan_;
   const OutputRows& rows_;
+  ContentHasher hasher_;  // the writer's
   AppendFile journal_;
   std::size_t expected_;
   std::vector<Waiting> waiting_;  // written, not yet synced and listed

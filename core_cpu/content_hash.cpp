@@ -67,6 +67,10 @@ std::string clipContentHash(const Clip& clip) {
 
 ContentHasher::ContentHasher() : state_(XXH3_createState()) {
   if (state_ == nullptr) throw std::bad_alloc();
+  reset();
+}
+
+void ContentHasher::reset() {
   XXH3_128bits_reset(static_cast<XXH3_state_t*>(state_));
 }
 

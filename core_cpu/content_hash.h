@@ -16,7 +16,7 @@ std::string contentHash(std::string_view bytes);
 // "5" hashes alike). Hashing its formatted text took W2's 16 clips 0.2-0.3 s on two threads.
 std::string clipContentHash(const Clip& clip);
 
-// The same over a file read in pieces: update() with each, then hash().
+// The same over a file read in pieces: update() with each, then hash(); reset() starts again.
 class ContentHasher {
  public:
   ContentHasher();
@@ -25,6 +25,7 @@ class ContentHasher {
   ContentHasher& operator=(const ContentHasher&) = delete;
   void update(std::string_view bytes);
   std::string hash() const;
+  void reset();
 
  private:
   friend std::string clipContentHash(const Clip& clip);

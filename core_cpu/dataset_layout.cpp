@@ -65,9 +65,10 @@ namespace {
 // Frames [first, end) of gatherAffected(out, ...), into `into`'s rows (already sized).
 void gatherRows(const Clip& out, float* into, int first, int end) {
   float* at = into + static_cast<std::size_t>(first) * affectedFaps().size();
+  const std::vector<FapRun>& runs = affectedRuns();  // once: each call tests its static's guard
   for (int f = first; f < end; ++f) {
     const float* frame = &out.values[Clip::index(f, 1)];
-    for (const FapRun& run : affectedRuns()) at = std::copy_n(frame + run.first - 1, run.count, at);
+    for (const FapRun& run : runs) at = std::copy_n(frame + run.first - 1, run.count, at);
   }
 }
 
@@ -116,19 +117,20 @@ std::uint64_t lowBits(std::size_t count) {
 
 // The columns of a job's row whose values differ from its input's frame: `input` the frame's
 // kFapCount values, or its affected values alone (51 floats) when `gathered`.
-std::uint64_t differingColumns(const float* row, const float* input, bool gathered) {
+std::uint64_t differingColumns(const float* row, const float* input, bool gathered,
+                               std::span<const FapRun> runs) {
   if (gathered) return differingBits(row, input, static_cast<int>(affectedFaps().size()));
   std::uint64_t bits = 0;
-  for (const FapRun& run : affectedRuns())
+  for (const FapRun& run : runs)
     bits |= differingBits(row + run.column, input + run.first - 1, run.count) << run.column;
   return bits;
 }
 
 // The columns that frame `f` of `clip` masks in.
-std::uint64_t maskedColumns(const Clip& clip, int f) {
+std::uint64_t maskedColumns(const Clip& clip, int f, std::span<const FapRun> runs) {
   const std::uint64_t low = frameMask(clip, f).low;  // the affected FAPs are 3 to 60
   std::uint64_t bits = 0;
-  for (const FapRun& run : affectedRuns())
+  for (const FapRun& run : runs)
     bits |= ((low >> (run.first - 1)) & lowBits(static_cast<std::size_t>(run.count))) << run.column;
   return bits;
 }
@@ -186,12 +188,13 @@ void OutputRows::widen(const Input& input, float* values, int first, int end,
   const std::size_t columns = affectedFaps().size();
   const bool gathered = !input.written.empty();
   const std::uint64_t every = lowBits(columns);
+  const std::vector<FapRun>& runs = affectedRuns();
   for (int f = first; f < end; ++f) {
     float* row = values + static_cast<std::size_t>(f) * columns;
     const float* in = gathered ? &input.written[static_cast<std::size_t>(f) * columns]
                                : &clip.values[Clip::index(f, 1)];
-    const std::uint64_t differ = differingColumns(row, in, gathered);
-    std::uint64_t held = ~(maskedColumns(clip, f) | differ | before) & every;
+    const std::uint64_t differ = differingColumns(row, in, gathered, runs);
+    std::uint64_t held = ~(maskedColumns(clip, f, runs) | differ | before) & every;
     for (; held != 0; held &= held - 1) {
       const int k = std::countr_zero(held);
       row[k] = f == 0 ? 0.0f : *(row - columns + k);

@@ -79,6 +79,9 @@ TEST(ContentHasher, InPiecesIsTheWholeHash) {
       hasher.update(std::string_view(bytes).substr(at, piece));
     }
     EXPECT_EQ(hasher.hash(), whole) << piece;
+    hasher.reset();  // as new: the writer keeps one for every job
+    hasher.update("abc");
+    EXPECT_EQ(hasher.hash(), contentHash("abc")) << piece;
   }
 }
 
