@@ -58,10 +58,6 @@ const std::vector<FapRun>& affectedRuns() {
   return runs;
 }
 
-}  // namespace
-
-namespace {
-
 // Frames [first, end) of gatherAffected(out, ...), into `into`'s rows (already sized).
 void gatherRows(const Clip& out, float* into, int first, int end) {
   float* at = into + static_cast<std::size_t>(first) * affectedFaps().size();
