@@ -244,23 +244,18 @@ void NpyStaging::waitForClipArrays() {
   if (clipFailure_) std::rethrow_exception(clipFailure_);
 }
 
-void NpyStaging::checkJobSize(std::size_t job, std::size_t values) const {
-  if (values != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
+void NpyStaging::writeJob(std::size_t job, std::span<const float> values,
+                          const std::function<void(std::span<const float>)>& written) {
+  if (values.size() != (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size())
     throw std::logic_error("job " + std::to_string(job) + ": output frames differ from its clip");
-}
-
-void NpyStaging::writeJob(std::size_t job, std::span<const float> values) {
-  checkJobSize(job, values.size());
-  writeJobPiece(job, 0, values);
-}
-
-void NpyStaging::writeJobPiece(std::size_t job, std::size_t first, std::span<const float> piece) {
-  const std::uint64_t values = (jobRows_[job + 1] - jobRows_[job]) * affectedFaps().size();
-  if (first > values || piece.size() > values - first)
-    throw std::logic_error("job " + std::to_string(job) + ": a piece beyond its rows");
-  const std::uint64_t at =
-      arrays_.front().byteOffsetOf(jobRows_[job] * affectedFaps().size() + first, piece.size());
-  rows_.write(at, {reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(float)});
+  const std::uint64_t first = jobRows_[job] * affectedFaps().size();
+  for (std::size_t at = 0; at < values.size(); at += kPieceValues) {
+    const std::span<const float> piece =
+        values.subspan(at, std::min(kPieceValues, values.size() - at));
+    rows_.write(arrays_.front().byteOffsetOf(first + at, piece.size()),
+                {reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(float)});
+    if (written) written(piece);
+  }
 }
 
 bool NpyStaging::holds(std::size_t job, const std::string& hash) const {
@@ -294,7 +289,7 @@ void NpyDatasetSink::write(std::size_t job, const Clip& out) {
       spareBytes_ -= values.capacity() * sizeof(float);
     }
   }
-  rows_.makeFrom(plan_.jobs[job].clip, out, values);  // the one copy, on the backend's thread
+  rows_.make(plan_.jobs[job].clip, out, values);  // the one copy, on the backend's thread
   const std::size_t bytes = values.size() * sizeof(float);
   std::unique_lock lock(mutex_);
   const auto room = [&] {  // bounded: one job at least, else kMaxQueuedBytes
@@ -350,23 +345,17 @@ void NpyDatasetSink::writeLoop() {
 }
 
 void NpyDatasetSink::writeRows(Queued& queued) {
-  // Written and hashed a piece at a time: the hash reads each piece from cache, just copied.
-  const std::span<const float> values = queued.values;
-  ContentHasher& hasher = hasher_;  // one state for every job: no allocation a job
-  hasher.reset();
-  arrays_.checkJobSize(queued.job, values.size());
-  for (std::size_t at = 0; at < values.size(); at += kPieceValues) {
-    const std::span<const float> piece =
-        values.subspan(at, std::min(kPieceValues, values.size() - at));
-    arrays_.writeJobPiece(queued.job, at, piece);
-    hasher.update({reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(float)});
-  }
-  unsentBytes_ += values.size() * sizeof(float);
+  // Hashed a piece at a time as it is written: the hash reads each piece from cache, just copied.
+  hasher_.reset();  // one state for every job: no allocation a job
+  arrays_.writeJob(queued.job, queued.values, [this](std::span<const float> piece) {
+    hasher_.update({reinterpret_cast<const char*>(piece.data()), piece.size() * sizeof(float)});
+  });
+  unsentBytes_ += queued.values.size() * sizeof(float);
   if (unsentBytes_ >= kWritebackBytes) {
     arrays_.startWriteback();
     unsentBytes_ = 0;
   }
-  std::string hash = hasher.hash();
+  std::string hash = hasher_.hash();
   std::string line = npyJournalLine(queued.job, hash);
   journal_.reserve(line.size());  // the line will fit, however full the disk gets
   waiting_.push_back({std::move(line), std::move(hash), queued.job});

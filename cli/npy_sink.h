@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -56,12 +57,10 @@ class NpyStaging {
 
   // Writes job `job`'s affected values (`values`, its rows of outputs.npy) in place, through
   // one DirectStream: from one thread at a time, in job order where it can (a gap costs two
-  // partial blocks through the page cache); in the file by the next sync() at the latest.
-  void writeJob(std::size_t job, std::span<const float> values);
-  // The same for `piece`, the job's values from `first` on (pieces in order make a writeJob).
-  void writeJobPiece(std::size_t job, std::size_t first, std::span<const float> piece);
-  // Throws std::logic_error unless `values` is the number of values of job `job`'s rows.
-  void checkJobSize(std::size_t job, std::size_t values) const;
+  // partial blocks through the page cache); in the file by the next sync() at the latest. In
+  // pieces of kPieceValues, each handed to `written` (if any) once copied.
+  void writeJob(std::size_t job, std::span<const float> values,
+                const std::function<void(std::span<const float>)>& written = {});
   // Whether job `job`'s rows of outputs.npy hash to `hash` (rows written since the last sync()
   // may not be in the file yet).
   bool holds(std::size_t job, const std::string& hash) const;
@@ -78,6 +77,8 @@ class NpyStaging {
   }
 
  private:
+  // A job's rows go to the stream 64 KiB at a time, so that `written` reads each from cache.
+  static constexpr std::size_t kPieceValues = 16384;
   std::vector<std::uint64_t> jobRows_;  // job j's rows in outputs.npy: [jobRows_[j], [j + 1])
   std::vector<SharedNpyFile> arrays_;   // the jobs' arrays, outputs.npy first
   DirectStream rows_;                   // outputs.npy's
@@ -147,8 +148,6 @@ class NpyDatasetSink final : public OutputSink {
   // a futex call on each side, for several jobs.
   static constexpr std::size_t kWakeJobs = 8;
   static constexpr std::size_t kWakeBytes = 1u << 20;
-  // A job's rows are copied into the stream and hashed 64 KiB at a time (writeRows).
-  static constexpr std::size_t kPieceValues = 16384;
   NpyStaging& arrays_;
   const JobPlan& plan_;
   const OutputRows& rows_;

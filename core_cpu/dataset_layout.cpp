@@ -145,29 +145,20 @@ OutputRows::Input OutputRows::inputOf(const Clip& clip) {
   return input;
 }
 
-void OutputRows::make(std::uint32_t clip, std::span<float> values) const {
-  makeRows(clip, nullptr, values);
-}
-
-void OutputRows::makeFrom(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const {
-  rows.resize(static_cast<std::size_t>(out.frames) * affectedFaps().size());
-  makeRows(clip, &out, rows);
-}
-
-void OutputRows::makeRows(std::uint32_t clip, const Clip* out, std::span<float> values) const {
+void OutputRows::make(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const {
   const std::size_t columns = affectedFaps().size();
   const Input* input = inputs_.empty() ? nullptr : &inputs_.at(clip);
-  const auto frames = static_cast<int>(values.size() / columns);
-  if (input != nullptr && values.size() != static_cast<std::size_t>(input->clip->frames) * columns)
+  if (input != nullptr && out.frames != input->clip->frames)
     throw std::logic_error("OutputRows: an output's frames differ from its clip's");
+  rows.resize(static_cast<std::size_t>(out.frames) * columns);
   std::uint64_t before = 0;  // the columns that differed on the row before
   bool finite = true;
-  for (int first = 0; first < frames; first += kBlockRows) {
-    const int end = std::min(frames, first + kBlockRows);
-    if (out != nullptr) gatherRows(*out, values.data(), first, end);
-    float* block = values.data() + static_cast<std::size_t>(first) * columns;
+  for (int first = 0; first < out.frames; first += kBlockRows) {
+    const int end = std::min(out.frames, first + kBlockRows);
+    gatherRows(out, rows.data(), first, end);
+    float* block = rows.data() + static_cast<std::size_t>(first) * columns;
     finite = writeValues({block, static_cast<std::size_t>(end - first) * columns}) && finite;
-    if (input != nullptr) widen(*input, values.data(), first, end, before);
+    if (input != nullptr) widen(*input, rows.data(), first, end, before);
   }
   // widenMasks masks in every value that is not finite (it differs from the input's), and
   // fapFileValue refuses it.

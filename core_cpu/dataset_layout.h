@@ -24,7 +24,7 @@ std::vector<std::uint64_t> rowOffsets(std::span<const int> frames);
 std::vector<float> affectedValues(const Clip& out);
 
 // `out`'s affected values as computed, frame-major (frames x affectedFaps().size()), into `into`
-// (resized): what OutputRows turns into a job's rows.
+// (resized): what OutputRows gathers as it makes a job's rows.
 void gatherAffected(const Clip& out, std::vector<float>& into);
 
 // How a job's gathered values become its rows of outputs.npy, the values its FAP file holds.
@@ -37,12 +37,10 @@ void gatherAffected(const Clip& out, std::vector<float>& into);
 class OutputRows {
  public:
   OutputRows(std::span<const Clip> clips, bool widened, unsigned threads = 1);
-  // Turns `values` (gathered from an output of clip `clip`) into its rows, in place. Throws
-  // std::invalid_argument for a value that is not finite, as fapFileValue does.
-  void make(std::uint32_t clip, std::span<float> values) const;
-  // gatherAffected(out, rows) and make(clip, rows) in one pass, a block of rows at a time while
-  // it is in cache: the NumPy writer's rows straight from a backend's output.
-  void makeFrom(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const;
+  // Makes `rows` (resized) the rows of `out`, an output of clip `clip`: its affected values
+  // gathered, rounded and widened in one pass, a block of rows at a time while it is in cache.
+  // Throws std::invalid_argument for a value that is not finite, as fapFileValue does.
+  void make(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const;
 
  private:
   struct Input {
@@ -52,9 +50,6 @@ class OutputRows {
     std::vector<float> written;
   };
   static Input inputOf(const Clip& clip);
-  // Makes `values` rows a block of rows at a time, each gathered from `out` first unless it is
-  // null (then `values` are gathered already).
-  void makeRows(std::uint32_t clip, const Clip* out, std::span<float> values) const;
   // Widens rows [first, end) of `values` (written values already) against `input`; `before`:
   // the columns that differed on the row before `first`, then on row end - 1.
   static void widen(const Input& input, float* values, int first, int end, std::uint64_t& before);

@@ -164,19 +164,12 @@ TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
     const Clip everyFrame = maskEveryAffectedFrame(clips[c]);
     for (const Effort& effort : settings) {
       const Clip computed = modifyClip(everyFrame, effort, model);
-      std::vector<float> rows;
-      gatherAffected(computed, rows);
-      widened.make(c, rows);
+      std::vector<float> rows(3, 1.0f);  // make resizes: a different size before
+      widened.make(c, computed, rows);
       ASSERT_TRUE(sameBits(rows, affectedValues(widenMasks(clips[c], computed)))) << c;
-      std::vector<float> made(3, 1.0f);  // makeFrom resizes: a different size before
-      widened.makeFrom(c, computed, made);
-      ASSERT_TRUE(sameBits(made, rows)) << c;
       const Clip out = modifyClip(clips[c], effort, model);
-      gatherAffected(out, rows);
-      kept.make(c, rows);
+      kept.make(c, out, rows);
       ASSERT_TRUE(sameBits(rows, affectedValues(out))) << c;
-      kept.makeFrom(c, out, made);
-      ASSERT_TRUE(sameBits(made, rows)) << c;
     }
   }
 }
@@ -201,40 +194,32 @@ TEST(OutputRows, HoldAfterRunsThatEndOnAnyFrame) {
     const std::vector<Clip> clips{clip};
     const OutputRows widened(clips, true);
     std::vector<float> rows;
-    gatherAffected(computed, rows);
-    widened.make(0, rows);
+    widened.make(0, computed, rows);
     EXPECT_TRUE(sameBits(rows, affectedValues(widenMasks(clip, computed)))) << fractions;
-    std::vector<float> made;
-    widened.makeFrom(0, computed, made);
-    EXPECT_TRUE(sameBits(made, rows)) << fractions;
   }
 }
 
-// Widened or kept, in the first row (made on its own: no row before it) or any later one.
+// Widened or kept, in the first row (made on its own: no row before it), the last, or one between,
+// in the first, the last or a middle column.
 TEST(OutputRows, RefuseAValueThatIsNotFinite) {
   const std::vector<Clip> clips{readFap(test::realClips().front())};
+  const Clip& clip = clips.front();
+  const std::vector<int>& faps = affectedFaps();
   for (const bool widen : {true, false}) {
     const OutputRows rows(clips, widen);
     std::vector<float> values;
-    gatherAffected(clips.front(), values);
-    const std::size_t count = values.size();
-    for (const std::size_t at : {std::size_t{0}, std::size_t{7}, count / 2 + 3, count - 1}) {
+    for (const auto& [frame, fap] :
+         {std::pair{0, faps.front()}, std::pair{0, faps[7]}, std::pair{clip.frames / 2, faps[3]},
+          std::pair{clip.frames - 1, faps.back()}}) {
       for (const float bad :
            {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity()}) {
-        gatherAffected(clips.front(), values);
-        values[at] = bad;
-        EXPECT_THROW(rows.make(0, values), std::invalid_argument) << at << " " << widen;
+        Clip out = clip;
+        out.value(frame, fap) = bad;
+        EXPECT_THROW(rows.make(0, out, values), std::invalid_argument)
+            << frame << " " << fap << " " << widen;
       }
     }
-    gatherAffected(clips.front(), values);
-    EXPECT_NO_THROW(rows.make(0, values));
-    const Clip& clip = clips.front();
-    for (const auto& [frame, fap] : {std::pair{0, affectedFaps().front()},
-                                     std::pair{clip.frames - 1, affectedFaps().back()}}) {
-      Clip bad = clip;
-      bad.value(frame, fap) = std::numeric_limits<float>::quiet_NaN();
-      EXPECT_THROW(rows.makeFrom(0, bad, values), std::invalid_argument) << frame << " " << widen;
-    }
+    EXPECT_NO_THROW(rows.make(0, clip, values));
   }
 }
 
