@@ -170,12 +170,13 @@ void LineCursor::skipByteOrderMark() {
 void LineCursor::requireText(const Line& line) const {
   // One branch-free (vectorized) pass clears most lines; the loop that names a byte runs only on
   // a line with a control byte, a tab among them, or a byte that may begin a byte-order mark.
+  // The flag is a byte, as the text is: an unsigned int would widen every byte to 32-bit lanes.
   const char* text = line.text.data();
-  unsigned suspect = 0;
+  unsigned char suspect = 0;
 #pragma omp simd reduction(| : suspect)
   for (std::size_t i = 0; i < line.text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
-    suspect |= (c < 0x20 || c == 0x7f || c == 0xEF) ? 1u : 0u;
+    suspect |= static_cast<unsigned char>(c < 0x20 || c == 0x7f || c == 0xEF);
   }
   if (suspect == 0) return;
   for (std::size_t i = 0; i < line.text.size(); ++i) {

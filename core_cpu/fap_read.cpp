@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -127,23 +128,45 @@ std::size_t valueCount(const FrameMask& mask) {
 // The most tokens a value line can hold: the frame number, FAP 1's 4 fields, FAP 2's 6, 66 values.
 constexpr std::size_t kMaxPlainTokens = 1 + kVisemeFields + kExpressionFields + kFapCount - 2;
 
-// The whitespace-separated tokens of `text` read by parseSmallInteger, at most out.size() of
-// them: how many, or nullopt when one is not such an integer or there are more. Scanned in place
-// (splitTokens' vector is for the general path).
+// The whitespace-separated tokens of `text` read as parseSmallInteger reads them, at most
+// out.size() of them: how many, or nullopt when one is not such an integer or there are more.
+// One pass over the bytes, the digits summed as the token is found (the fast path of most value
+// lines; splitTokens' vector is for the general path).
 std::optional<std::size_t> scanSmallIntegers(std::string_view text,
                                              std::array<double, kMaxPlainTokens>& out) {
   std::size_t count = 0;
-  std::size_t i = 0;
-  const std::size_t n = text.size();
+  const char* p = text.data();
+  const char* const end = p + text.size();
   for (;;) {
-    while (i < n && isSpace(text[i])) ++i;
-    if (i == n) return count;
-    const std::size_t start = i;
-    while (i < n && !isSpace(text[i])) ++i;
-    const std::optional<double> value = parseSmallInteger(text.substr(start, i - start));
-    if (!value || count == out.size()) return std::nullopt;
-    out[count++] = *value;
+    while (p != end && isSpace(*p)) ++p;
+    if (p == end) return count;
+    const bool negative = *p == '-';
+    p += negative ? 1 : 0;
+    const char* const digits = p;
+    std::uint64_t n = 0;  // unsigned: a long token wraps, harmlessly, before it is refused
+    for (unsigned d; p != end && (d = static_cast<unsigned char>(*p) - unsigned{'0'}) < 10; ++p)
+      n = n * 10 + d;
+    const auto length = static_cast<std::size_t>(p - digits);
+    if (length == 0 || length > 15 || (p != end && !isSpace(*p)) || count == out.size())
+      return std::nullopt;
+    const auto value = static_cast<double>(n);
+    out[count++] = negative ? -value : value;
   }
+}
+
+// Four mask entries as their 8 bytes "d d d d " are (each d '0' or '1', a space after each),
+// as the bits of FAPs k + 1 to k + 4 in bits 0 to 3; nullopt for any other 8 bytes. Read as one
+// little-endian word: the digits in bytes 0, 2, 4, 6 and their low bits moved together by one
+// multiplication, whose four partial products of interest land on bits 48 to 51 without carries.
+std::optional<std::uint64_t> plainMaskEntries(const char* bytes) {
+  std::uint64_t word = 0;
+  std::memcpy(&word, bytes, sizeof word);
+  if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
+  constexpr std::uint64_t kDigitHigh = 0x00FE00FE00FE00FEull, kDigits = 0x0030003000300030ull;
+  constexpr std::uint64_t kSpaceBytes = 0xFF00FF00FF00FF00ull, kSpaces = 0x2000200020002000ull;
+  if ((word & kDigitHigh) != kDigits || (word & kSpaceBytes) != kSpaces) return std::nullopt;
+  constexpr std::uint64_t kGather = (1ull << 48) | (1ull << 33) | (1ull << 18) | (1ull << 3);
+  return ((word & 0x0001000100010001ull) * kGather >> 48) & 0xFu;
 }
 
 struct Header {
@@ -293,15 +316,20 @@ class FapParser {
 
   // A mask line as writers emit it (more than half of a clip's bytes): 68 entries of one digit
   // 0 or 1, or Greta's 69 ending in 0, one space between, trailing whitespace aside. Sets the
-  // frame's bits a word at a time and returns true; false for any other line, which readMask's
-  // general path reads the same way or refuses, naming what is wrong.
+  // frame's bits four entries (8 bytes) at a time and returns true; false for any other line,
+  // which readMask's general path reads the same way or refuses, naming what is wrong.
   bool readPlainMask(std::string_view text, int frame) {
     while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
     constexpr std::size_t kPlain = 2 * kFapCount - 1, kGreta = 2 * kGretaMaskWidth - 1;
     if (text.size() != kPlain && (text.size() != kGreta || text.back() != '0')) return false;
     FrameMask bits;
     bool plain = true;
-    for (int k = 0; k < kFapCount; ++k) {
+    for (int group = 0; group < 16; ++group) {  // FAPs 1 to 64, bytes 0 to 127
+      const std::optional<std::uint64_t> four = plainMaskEntries(text.data() + 8 * group);
+      plain = plain && four.has_value();
+      bits.low |= four.value_or(0) << (4 * group);
+    }
+    for (int k = 64; k < kFapCount; ++k) {  // FAPs 65 to 68: the last is followed by the end
       const char entry = text[2 * static_cast<std::size_t>(k)];
       const std::size_t after = 2 * static_cast<std::size_t>(k) + 1;
       plain =
