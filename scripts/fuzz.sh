@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the asan preset: clang, ASan + UBSan, build-asan/) and runs each for
-# SECONDS (default 30), both at once, from its seed corpus: the FAP round trip from
-# ../shared/data/fap, the JSON loaders from data/tables/ and a small ranges document
-# (docs/fuzzing.md). Seeds are read in place, never copied; what the fuzzers add goes to
+# SECONDS (default 30), all at once, from its seed corpus: the FAP round trip from
+# ../shared/data/fap, the JSON loaders from data/tables/ and a small ranges document, what a
+# dataset directory holds from tests/fuzz/seeds/dataset/ (docs/fuzzing.md). Seeds are read in place, never copied; what the fuzzers add goes to
 # build-asan/corpus/, and an input that breaks a target to build-asan/artifacts/. Exit 0 when no
 # target found anything, 1 otherwise.
 # Usage: bash scripts/fuzz.sh [SECONDS]
@@ -13,13 +13,16 @@ shared=${FACEMOTE_SHARED_DATA:-$root/../shared/data/fap}
 [ -d "$shared" ] || { echo "fuzz.sh: no shared FAP data at $shared" >&2; exit 1; }
 cd "$root"
 cmake --preset asan >/dev/null
-cmake --build --preset asan --target facemote_fuzz_fap_roundtrip facemote_fuzz_json
+cmake --build --preset asan --target facemote_fuzz_fap_roundtrip facemote_fuzz_json \
+  facemote_fuzz_dataset
 
 work=$root/build-asan
-mkdir -p "$work/corpus/fap_roundtrip" "$work/corpus/json" "$work/seeds/json" "$work/artifacts"
+mkdir -p "$work/corpus/fap_roundtrip" "$work/corpus/json" "$work/corpus/dataset" "$work/seeds/json" \
+  "$work/artifacts"
 printf '{"version": 1, "ranges": {"open_jaw": [0, 320], "raise_b_midlip": [-100, 60]}}\n' \
   >"$work/seeds/json/ranges.json"
 
+declare -A pids  # each target's process
 # run TARGET SEED_DIR...: fuzzes TARGET into build-asan/fuzz-TARGET.log; the first directory is
 # where libFuzzer writes, the seeds are only read.
 run() {
@@ -28,16 +31,17 @@ run() {
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$target-" \
     "$work/corpus/$target" "$@" >"$work/fuzz-$target.log" 2>&1
 }
-# Both targets at once (each one process, one core): the stage takes SECONDS, not twice that.
+# Every target at once (each one process): the stage takes SECONDS, not three times that.
 run fap_roundtrip "$shared" &
-roundtrip=$!
+pids[fap_roundtrip]=$!
 run json "$root/data/tables" "$work/seeds/json" &
-json=$!
+pids[json]=$!
+run dataset -dict="$root/tests/fuzz/dataset.dict" "$root/tests/fuzz/seeds/dataset" &
+pids[dataset]=$!
 failed=0
-for target in fap_roundtrip json; do
-  pid=$roundtrip; [ "$target" = json ] && pid=$json
+for target in fap_roundtrip json dataset; do
   status=0
-  wait "$pid" || status=$?
+  wait "${pids[$target]}" || status=$?
   echo "== $target, $seconds s"
   cat "$work/fuzz-$target.log"
   [ "$status" -eq 0 ] || { echo "fuzz.sh: $target found a failure" >&2; failed=1; }
