@@ -83,18 +83,29 @@ std::optional<int64_t> parseNonNegative(std::string_view token) {
 
 // An optional '-' and at most 15 digits: an integer below 2^53, which a double holds exactly, so
 // from_chars would give this very double ("-0" included: -0.0). Most FAP values are such (W2's
-// clips hold 82 M), and this reads them several times faster. nullopt for any other token.
-std::optional<double> parseSmallInteger(std::string_view token) {
-  const bool negative = !token.empty() && token.front() == '-';
-  const std::string_view digits = token.substr(negative ? 1 : 0);
-  if (digits.empty() || digits.size() > 15) return std::nullopt;
-  std::int64_t n = 0;
-  for (const char c : digits) {
-    if (c < '0' || c > '9') return std::nullopt;
-    n = n * 10 + (c - '0');
-  }
+// clips hold 82 M), and this reads them several times faster. Reads from `p` up to the first
+// byte that is no digit (or `end`) and leaves `p` there; nullopt for no digits or more than 15.
+// Inlined: out of line, its pointer goes through memory on every digit (a third slower).
+[[gnu::always_inline]] inline std::optional<double> readSmallInteger(const char*& p,
+                                                                     const char* end) {
+  const bool negative = p != end && *p == '-';
+  p += negative ? 1 : 0;
+  const char* const digits = p;
+  std::uint64_t n = 0;  // unsigned: a long token wraps, harmlessly, before it is refused
+  for (unsigned d; p != end && (d = static_cast<unsigned char>(*p) - unsigned{'0'}) < 10; ++p)
+    n = n * 10 + d;
+  const auto length = static_cast<std::size_t>(p - digits);
+  if (length == 0 || length > 15) return std::nullopt;
   const auto value = static_cast<double>(n);
   return negative ? -value : value;
+}
+
+// The whole token as readSmallInteger reads it; nullopt for any other token.
+std::optional<double> parseSmallInteger(std::string_view token) {
+  const char* p = token.data();
+  const char* const end = p + token.size();
+  const std::optional<double> value = readSmallInteger(p, end);
+  return p == end ? value : std::nullopt;
 }
 
 // A value as a float: one that rounds to a finite float, else nullopt. Below FLT_MAX + half an
@@ -130,7 +141,7 @@ constexpr std::size_t kMaxPlainTokens = 1 + kVisemeFields + kExpressionFields + 
 
 // The whitespace-separated tokens of `text` read as parseSmallInteger reads them, at most
 // out.size() of them: how many, or nullopt when one is not such an integer or there are more.
-// One pass over the bytes, the digits summed as the token is found (the fast path of most value
+// One pass over the bytes, each token read where it is found (the fast path of most value
 // lines; splitTokens' vector is for the general path).
 std::optional<std::size_t> scanSmallIntegers(std::string_view text,
                                              std::array<double, kMaxPlainTokens>& out) {
@@ -140,17 +151,9 @@ std::optional<std::size_t> scanSmallIntegers(std::string_view text,
   for (;;) {
     while (p != end && isSpace(*p)) ++p;
     if (p == end) return count;
-    const bool negative = *p == '-';
-    p += negative ? 1 : 0;
-    const char* const digits = p;
-    std::uint64_t n = 0;  // unsigned: a long token wraps, harmlessly, before it is refused
-    for (unsigned d; p != end && (d = static_cast<unsigned char>(*p) - unsigned{'0'}) < 10; ++p)
-      n = n * 10 + d;
-    const auto length = static_cast<std::size_t>(p - digits);
-    if (length == 0 || length > 15 || (p != end && !isSpace(*p)) || count == out.size())
-      return std::nullopt;
-    const auto value = static_cast<double>(n);
-    out[count++] = negative ? -value : value;
+    const std::optional<double> value = readSmallInteger(p, end);
+    if (!value || (p != end && !isSpace(*p)) || count == out.size()) return std::nullopt;
+    out[count++] = *value;
   }
 }
 
