@@ -54,7 +54,8 @@ void addFpsOption(CLI::App& cmd, std::optional<double>& fps) {
 
 Clip readClipAt(const std::string& path, const std::optional<double>& fps) {
   Clip clip = readFap(path);
-  return fps ? resampleClip(clip, *fps, path) : clip;
+  if (!fps) return clip;  // moved: `fps ? ... : clip` copied every clip's values
+  return resampleClip(clip, *fps, path);
 }
 
 }  // namespace facemote::cli
