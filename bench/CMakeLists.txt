@@ -36,6 +36,12 @@ target_link_libraries(facemote_bench_read PRIVATE facemote::core benchmark::benc
                                                   facemote_warnings)
 target_compile_definitions(facemote_bench_read PRIVATE FACEMOTE_SHARED_DATA="${FACEMOTE_SHARED_DATA}")
 
+# build/bench/facemote_bench_rows: the NumPy rows of W2-shaped jobs (OutputRows::make), beside a
+# memcpy of the same outputs.
+add_executable(facemote_bench_rows rows_bench.cpp)
+target_link_libraries(facemote_bench_rows PRIVATE facemote::core benchmark::benchmark
+                                                  facemote_warnings)
+
 # build/bench/facemote_bench_memory: bytes per frame of reading a clip and of applying to it (CPU
 # and Vulkan), as peak RSS growth over frames, each measurement in a fresh process. It reports,
 # never asserts.
@@ -78,6 +84,8 @@ if(FACEMOTE_BUILD_TESTS)
   set_tests_properties(bench.memory_smoke PROPERTIES LABELS bench)
   add_test(NAME bench.read_smoke COMMAND facemote_bench_read --benchmark_min_time=0.01)
   set_tests_properties(bench.read_smoke PROPERTIES LABELS "bench;nodevice")
+  add_test(NAME bench.rows_smoke COMMAND facemote_bench_rows --benchmark_min_time=0.01)
+  set_tests_properties(bench.rows_smoke PROPERTIES LABELS "bench;nodevice")
   # bench/e2e.sh --quick: every workload, format and ceiling once, at tiny sizes.
   add_test(NAME bench.e2e_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/bench/e2e.sh --quick
                                         --bin $<TARGET_FILE:facemote>)

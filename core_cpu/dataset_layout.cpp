@@ -8,6 +8,7 @@
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
 #include "core_cpu/frame_mask.h"
+#include "core_cpu/output_rows_avx512.h"
 #include "core_cpu/parallel_items.h"
 #include "core_cpu/vector_clones.h"
 
@@ -75,7 +76,8 @@ void gatherAffected(const Clip& out, std::vector<float>& into) {
   gatherRows(out, into.data(), 0, out.frames);
 }
 
-OutputRows::OutputRows(std::span<const Clip> clips, bool widened, unsigned threads) {
+OutputRows::OutputRows(std::span<const Clip> clips, bool widened, unsigned threads, Path path)
+    : avx512_(path == Path::kFastest && haveAvx512Rows()) {
   if (!widened) return;
   inputs_.resize(clips.size());
   forEachItem(clips.size(), threads, [&](std::size_t c) { inputs_[c] = inputOf(clips[c]); });
@@ -146,23 +148,30 @@ OutputRows::Input OutputRows::inputOf(const Clip& clip) {
 }
 
 void OutputRows::make(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const {
-  const std::size_t columns = affectedFaps().size();
   const Input* input = inputs_.empty() ? nullptr : &inputs_.at(clip);
   if (input != nullptr && out.frames != input->clip->frames)
     throw std::logic_error("OutputRows: an output's frames differ from its clip's");
-  rows.resize(static_cast<std::size_t>(out.frames) * columns);
+  rows.resize(static_cast<std::size_t>(out.frames) * affectedFaps().size());
+  const bool finite = avx512_ && (input == nullptr || input->written.empty())
+                          ? makeRowsAvx512(input ? input->clip : nullptr, out, rows.data())
+                          : portableRows(input, out, rows.data());
+  // widenMasks masks in every value that is not finite (it differs from the input's), and
+  // fapFileValue refuses it.
+  if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
+}
+
+bool OutputRows::portableRows(const Input* input, const Clip& out, float* rows) {
+  const std::size_t columns = affectedFaps().size();
   std::uint64_t before = 0;  // the columns that differed on the row before
   bool finite = true;
   for (int first = 0; first < out.frames; first += kBlockRows) {
     const int end = std::min(out.frames, first + kBlockRows);
-    gatherRows(out, rows.data(), first, end);
-    float* block = rows.data() + static_cast<std::size_t>(first) * columns;
+    gatherRows(out, rows, first, end);
+    float* block = rows + static_cast<std::size_t>(first) * columns;
     finite = writeValues({block, static_cast<std::size_t>(end - first) * columns}) && finite;
-    if (input != nullptr) widen(*input, rows.data(), first, end, before);
+    if (input != nullptr) widen(*input, rows, first, end, before);
   }
-  // widenMasks masks in every value that is not finite (it differs from the input's), and
-  // fapFileValue refuses it.
-  if (!finite) throw std::invalid_argument("fapFileValue: value is not finite");
+  return finite;
 }
 
 // MaskWidening's rule (core_cpu/frame_mask.h) a row at a time, its columns as the bits of one

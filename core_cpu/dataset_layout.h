@@ -36,7 +36,12 @@ void gatherAffected(const Clip& out, std::vector<float>& into);
 // frame, on up to `threads` threads) only where one is not its own written value.
 class OutputRows {
  public:
-  OutputRows(std::span<const Clip> clips, bool widened, unsigned threads = 1);
+  // kFastest: one AVX-512 pass where the CPU has it and the input's values are written values
+  // (core_cpu/output_rows_avx512.h), else the portable passes; kPortable: those always (tests
+  // compare the two).
+  enum class Path { kFastest, kPortable };
+  OutputRows(std::span<const Clip> clips, bool widened, unsigned threads = 1,
+             Path path = Path::kFastest);
   // Makes `rows` (resized) the rows of `out`, an output of clip `clip`: its affected values
   // gathered, rounded and widened in one pass, a block of rows at a time while it is in cache.
   // Throws std::invalid_argument for a value that is not finite, as fapFileValue does.
@@ -50,10 +55,14 @@ class OutputRows {
     std::vector<float> written;
   };
   static Input inputOf(const Clip& clip);
+  // The rows in three passes a block at a time (gather, write, widen); false if a value is not
+  // finite.
+  static bool portableRows(const Input* input, const Clip& out, float* rows);
   // Widens rows [first, end) of `values` (written values already) against `input`; `before`:
   // the columns that differed on the row before `first`, then on row end - 1.
   static void widen(const Input& input, float* values, int first, int end, std::uint64_t& before);
   std::vector<Input> inputs_;  // one per clip when widened, else none
+  bool avx512_;
 };
 
 // A clip's mask, frame-major (frames x 68 bools; a std::vector<bool> has no span): its block in

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -17,6 +18,7 @@
 #include "core_cpu/mask_widening.h"
 #include "core_cpu/modifier.h"
 #include "core_cpu/resample.h"
+#include "core_cpu/synth.h"
 #include "core_cpu/tables.h"
 #include "tests/test_data.h"
 
@@ -114,6 +116,9 @@ TEST(WrittenValue, IsTheNearestIntegerTiesAwayBitForBit) {
   EXPECT_TRUE(std::isnan(writtenValue(std::numeric_limits<float>::quiet_NaN())));
 }
 
+// Both ways OutputRows makes rows (on a CPU without AVX-512, both are the portable passes).
+constexpr OutputRows::Path kPaths[] = {OutputRows::Path::kFastest, OutputRows::Path::kPortable};
+
 bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
@@ -158,18 +163,21 @@ TEST(OutputRows, AreTheRowsOfTheWidenedOrKeptOutput) {
   for (const std::string& path :
        test::realClips())  // read as a FAP file's values: compared in place
     clips.push_back(withWrittenValues(longWithGaps(resampleClip(readFap(path), 1000.0, path))));
-  const OutputRows widened(clips, true);
-  const OutputRows kept(clips, false);
-  for (std::uint32_t c = 0; c < clips.size(); ++c) {
-    const Clip everyFrame = maskEveryAffectedFrame(clips[c]);
-    for (const Effort& effort : settings) {
-      const Clip computed = modifyClip(everyFrame, effort, model);
-      std::vector<float> rows(3, 1.0f);  // make resizes: a different size before
-      widened.make(c, computed, rows);
-      ASSERT_TRUE(sameBits(rows, affectedValues(widenMasks(clips[c], computed)))) << c;
-      const Clip out = modifyClip(clips[c], effort, model);
-      kept.make(c, out, rows);
-      ASSERT_TRUE(sameBits(rows, affectedValues(out))) << c;
+  for (const OutputRows::Path path : kPaths) {
+    const OutputRows widened(clips, true, 1, path);
+    const OutputRows kept(clips, false, 1, path);
+    for (std::uint32_t c = 0; c < clips.size(); ++c) {
+      const Clip everyFrame = maskEveryAffectedFrame(clips[c]);
+      for (const Effort& effort : settings) {
+        const Clip computed = modifyClip(everyFrame, effort, model);
+        std::vector<float> rows(3, 1.0f);  // make resizes: a different size before
+        widened.make(c, computed, rows);
+        ASSERT_TRUE(sameBits(rows, affectedValues(widenMasks(clips[c], computed))))
+            << c << " " << static_cast<int>(path);
+        const Clip out = modifyClip(clips[c], effort, model);
+        kept.make(c, out, rows);
+        ASSERT_TRUE(sameBits(rows, affectedValues(out))) << c << " " << static_cast<int>(path);
+      }
     }
   }
 }
@@ -192,10 +200,48 @@ TEST(OutputRows, HoldAfterRunsThatEndOnAnyFrame) {
       for (int f = 0; f < clip.frames; f += period) computed.value(f, fap) += 7.0f;
     }
     const std::vector<Clip> clips{clip};
-    const OutputRows widened(clips, true);
-    std::vector<float> rows;
-    widened.make(0, computed, rows);
-    EXPECT_TRUE(sameBits(rows, affectedValues(widenMasks(clip, computed)))) << fractions;
+    for (const OutputRows::Path path : kPaths) {
+      const OutputRows widened(clips, true, 1, path);
+      std::vector<float> rows;
+      widened.make(0, computed, rows);
+      EXPECT_TRUE(sameBits(rows, affectedValues(widenMasks(clip, computed))))
+          << fractions << " " << static_cast<int>(path);
+    }
+  }
+}
+
+// Each path writes every value as writtenValue does, bit for bit: every 997th float bit pattern
+// that is finite, and the ties below 2^24 with their neighbours, as the affected values of one
+// output (kept, and widened against an input of 0s masked in everywhere).
+TEST(OutputRows, WriteEveryValueAsWrittenValueDoes) {
+  std::vector<float> values;
+  for (std::uint64_t bits = 0; bits < (std::uint64_t{1} << 32); bits += 997) {
+    const float v = std::bit_cast<float>(static_cast<std::uint32_t>(bits));
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  for (float half = 0.5f; half < 16777216.0f; half += 4099.0f) {
+    for (float v : {half, std::nextafter(half, 0.0f), std::nextafter(half, 1e30f)}) {
+      values.push_back(v);
+      values.push_back(-v);
+    }
+  }
+  const std::vector<int>& faps = affectedFaps();
+  const int frames = static_cast<int>((values.size() + faps.size() - 1) / faps.size());
+  const std::vector<Clip> inputs{maskEveryAffectedFrame(synthesizeClip({.frames = frames}))};
+  Clip out = inputs.front();
+  std::vector<float> expected(static_cast<std::size_t>(frames) * faps.size(), 0.0f);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out.value(static_cast<int>(i / faps.size()), faps[i % faps.size()]) = values[i];
+    expected[i] = writtenValue(values[i]);
+  }
+  for (std::size_t i = values.size(); i < expected.size(); ++i)
+    expected[i] = writtenValue(out.value(static_cast<int>(i / faps.size()), faps[i % faps.size()]));
+  for (const OutputRows::Path path : kPaths) {
+    for (const bool widen : {false, true}) {
+      std::vector<float> rows;
+      OutputRows(inputs, widen, 1, path).make(0, out, rows);
+      EXPECT_TRUE(sameBits(rows, expected)) << static_cast<int>(path) << " " << widen;
+    }
   }
 }
 
@@ -205,8 +251,9 @@ TEST(OutputRows, RefuseAValueThatIsNotFinite) {
   const std::vector<Clip> clips{readFap(test::realClips().front())};
   const Clip& clip = clips.front();
   const std::vector<int>& faps = affectedFaps();
-  for (const bool widen : {true, false}) {
-    const OutputRows rows(clips, widen);
+  for (const auto& [widen, path] : {std::pair{true, kPaths[0]}, std::pair{true, kPaths[1]},
+                                    std::pair{false, kPaths[0]}, std::pair{false, kPaths[1]}}) {
+    const OutputRows rows(clips, widen, 1, path);
     std::vector<float> values;
     for (const auto& [frame, fap] :
          {std::pair{0, faps.front()}, std::pair{0, faps[7]}, std::pair{clip.frames / 2, faps[3]},
@@ -216,7 +263,7 @@ TEST(OutputRows, RefuseAValueThatIsNotFinite) {
         Clip out = clip;
         out.value(frame, fap) = bad;
         EXPECT_THROW(rows.make(0, out, values), std::invalid_argument)
-            << frame << " " << fap << " " << widen;
+            << frame << " " << fap << " " << widen << " " << static_cast<int>(path);
       }
     }
     EXPECT_NO_THROW(rows.make(0, clip, values));
