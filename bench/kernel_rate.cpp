@@ -1,15 +1,16 @@
 // The kernel-only rate of a run's jobs, the first ceiling of bench/e2e.sh: CLIPS... read once,
-// N parameter sets, one Backend::run whose sink discards each output after touching it. No
-// formatting, no files. Prints "kernel: J jobs, S samples, T s, R samples/s, backend B" (the
-// CLI's summary).
+// N parameter sets, one Backend::run (runUnheld with --augment-seed) whose sink discards each
+// output after touching it. No formatting, no files. Prints "kernel: J jobs, S samples, T s, R
+// samples/s, backend B" (the CLI's summary).
 //
 //   facemote_bench_kernel_rate [--backend cpu|vulkan] [--threads N] --sets N
 //                              [--augment-seed S] CLIPS...
 //
 // The sets: uniform in [-1, 1]^4 (seeded), or with --augment-seed exactly those of `facemote
 // augment --count N --seed S` (the default Sobol design), run as augment runs them under its
-// default `--masks widen` (on maskEveryAffectedFrame of each clip): the same jobs as that
-// command, since a job's cost depends on its values (which elements act, how many passes).
+// default `--masks widen` (Backend::runUnheld, as on maskEveryAffectedFrame of each clip): the
+// same jobs as that command, since a job's cost depends on its values (which elements act, how
+// many passes).
 // --threads: the CPU backend's threads, every core by default, as `sweep` and `augment` run it.
 #include <algorithm>
 #include <chrono>
@@ -27,7 +28,6 @@
 #include "core_cpu/batch.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
-#include "core_cpu/mask_widening.h"
 #include "core_cpu/tables.h"
 #include "host/vulkan_backend.h"
 
@@ -103,7 +103,6 @@ int main(int argc, char** argv) {
     std::vector<Clip> clips;
     for (const std::string& path : args.clips) {
       clips.push_back(readFap(path));
-      if (args.augmentSeed) clips.back() = maskEveryAffectedFrame(clips.back());
     }
     const std::vector<Job> jobs = args.augmentSeed ? augmentSetJobs(args, clips.size())
                                                    : uniformSetJobs(args.sets, clips.size());
@@ -115,9 +114,14 @@ int main(int argc, char** argv) {
     const Model model{defaultTables(), std::nullopt};
     float touched = 0;
     const auto start = std::chrono::steady_clock::now();
-    backend->run(clips, jobs, model, [&](std::size_t, const Clip& out) {
+    const JobSink sink = [&](std::size_t, const Clip& out) {
       touched += out.values.front() + out.values.back();
-    });
+    };
+    if (args.augmentSeed) {
+      backend->runUnheld(clips, jobs, model, sink);
+    } else {
+      backend->run(clips, jobs, model, sink);
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("kernel: %zu jobs, %.0f samples, %.3f s, %.3g samples/s, backend %s%s\n",

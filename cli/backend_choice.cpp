@@ -28,14 +28,25 @@ class ValidatedBackend final : public Backend {
   const vk::VulkanBackend& inner() const { return *inner_; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override {
-    inner_->run(clips, jobs, model, [&](std::size_t job, const Clip& out) {
+    checked(&vk::VulkanBackend::run, clips, jobs, model, sink);
+  }
+  void runUnheld(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                 const JobSink& sink) override {
+    checked(&vk::VulkanBackend::runUnheld, clips, jobs, model, sink);
+  }
+
+ private:
+  using Run = void (vk::VulkanBackend::*)(std::span<const Clip>, std::span<const Job>, const Model&,
+                                          const JobSink&);
+  // `run` of the inner backend, checking the layer's log before each output and after the last.
+  void checked(Run run, std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+               const JobSink& sink) {
+    ((*inner_).*run)(clips, jobs, model, [&](std::size_t job, const Clip& out) {
       check();
       sink(job, out);
     });
     check();
   }
-
- private:
   void check() const {
     const std::vector<std::string> messages = inner_->context().validationLog()->messages();
     if (messages.empty()) return;

@@ -31,6 +31,13 @@ class Backend {
   // backend's tolerance (docs/conformance.md). Validates all jobs before running any.
   virtual void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
                    const JobSink& sink) = 0;
+  // As run() on maskEveryAffectedFrame of each clip (core_cpu/mask_widening.h), for a sink that
+  // reads only the outputs' values (--masks widen makes the masks from them and the input): no
+  // masked-out frame holds, every affected value is the modifier's own. The outputs' masks are
+  // not part of the result (the CPU and Vulkan backends leave the input's: they do not copy the
+  // clips to change them; this default does, and runs run() on the copies).
+  virtual void runUnheld(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                         const JobSink& sink);
 };
 
 // Throws InputError naming the first bad job ("job 3: clip index 7, but the batch has 2 clips";
@@ -49,8 +56,12 @@ class CpuBackend final : public Backend {
   std::string name() const override { return "cpu"; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
+  void runUnheld(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                 const JobSink& sink) override;
 
  private:
+  void runHolding(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                  Holding holding, const JobSink& sink);
   unsigned threads_;
 };
 

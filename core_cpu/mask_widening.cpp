@@ -2,15 +2,11 @@
 
 #include <array>
 #include <cmath>
-#include <thread>
-#include <vector>
 
 #include "core_cpu/error.h"
 #include "core_cpu/fap_io.h"
 #include "core_cpu/fap_table.h"
 #include "core_cpu/frame_mask.h"
-#include "core_cpu/parallel_items.h"
-#include "core_cpu/phase_trace.h"
 
 namespace facemote {
 MaskPolicy parseMaskPolicy(std::string_view text, std::string_view option) {
@@ -76,11 +72,7 @@ void WidenedMasksBackend::run(std::span<const Clip> clips, std::span<const Job> 
 
 void WidenedMasksBackend::runComputed(std::span<const Clip> clips, std::span<const Job> jobs,
                                       const Model& model, const JobSink& sink) {
-  std::vector<Clip> everyFrame(clips.size());
-  forEachItem(clips.size(), std::thread::hardware_concurrency(),
-              [&](std::size_t c) { everyFrame[c] = maskEveryAffectedFrame(clips[c]); });
-  tracePhase("widen: every affected frame masked in");
-  inner_->run(everyFrame, jobs, model, sink);
+  inner_->runUnheld(clips, jobs, model, sink);
 }
 
 }  // namespace facemote

@@ -27,8 +27,9 @@ Clip maskEveryAffectedFrame(const Clip& input);
 // any job that changes no written value return `input`'s masks.
 Clip widenMasks(const Clip& input, const Clip& computed);
 
-// A backend whose outputs have widened masks: runs `inner` on the clips with every affected frame
-// masked in and applies widenMasks to each output, on the CPU, whatever `inner` is.
+// A backend whose outputs have widened masks: runs `inner` as on the clips with every affected
+// frame masked in (its runUnheld) and applies widenMasks to each output, on the CPU, whatever
+// `inner` is.
 class WidenedMasksBackend final : public Backend {
  public:
   explicit WidenedMasksBackend(std::unique_ptr<Backend> inner) : inner_(std::move(inner)) {}
@@ -36,9 +37,9 @@ class WidenedMasksBackend final : public Backend {
   const Backend& inner() const { return *inner_; }
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
-  // As run(), but hands each output as `inner` computed it, before widenMasks: for a sink that
-  // makes the widened values itself and needs no widened clip (OutputRows,
-  // core_cpu/dataset_layout.h).
+  // As run(), but hands each output as `inner` computed it (runUnheld: its values are the
+  // result, not its masks), before widenMasks: for a sink that makes the widened values itself
+  // and needs no widened clip (OutputRows, core_cpu/dataset_layout.h).
   void runComputed(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
                    const JobSink& sink);
 

@@ -417,10 +417,11 @@ void gatherChannels(const Clip& clip, std::span<const int> faps,
 }
 
 // Rounds each channel to float, throwing at the first value that does not fit (channel by channel,
-// frame by frame, as one channel at a time would), then writes them into `out` with masked-out
-// frames holding the last masked-in value.
+// frame by frame, as one channel at a time would), then writes them into `out`, with masked-out
+// frames holding the last masked-in value unless `holding` is kNone.
 void scatterChannels(const Clip& clip, std::span<const int> faps,
-                     std::span<const std::vector<double>> ys, const Model& model, Clip& out) {
+                     std::span<const std::vector<double>> ys, const Model& model, Holding holding,
+                     Clip& out) {
   for (std::size_t k = 0; k < faps.size(); ++k) {
     for (int f = 0; f < clip.frames; ++f) {
       if (!std::isfinite(static_cast<float>(ys[k][f]))) {
@@ -434,7 +435,8 @@ void scatterChannels(const Clip& clip, std::span<const int> faps,
     const int end = std::min(clip.frames, block + kBlockFrames);
     for (std::size_t k = 0; k < faps.size(); ++k) {
       for (int f = block; f < end; ++f) {
-        if (clip.masked(f, faps[k])) held[k] = static_cast<float>(ys[k][f]);
+        if (holding == Holding::kNone || clip.masked(f, faps[k]))
+          held[k] = static_cast<float>(ys[k][f]);
         out.value(f, faps[k]) = held[k];
       }
     }
@@ -443,7 +445,8 @@ void scatterChannels(const Clip& clip, std::span<const int> faps,
 
 }  // namespace
 
-void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out) {
+void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out,
+                         Holding holding) {
   out = clip;                    // copy-assigned: the vectors keep their capacity
   if (effort.neutral()) return;  // every stage is the identity (docs/algorithm.md)
   const std::span<const int> all = affectedFaps();  // FAP order: the order errors are found in
@@ -456,7 +459,7 @@ void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& mo
     for (std::size_t k = 0; k < faps.size(); ++k) {
       modifyChannel(group[k], faps[k], effort, model, clip.fps);
     }
-    scatterChannels(clip, faps, group, model, out);
+    scatterChannels(clip, faps, group, model, holding, out);
   }
 }
 

@@ -114,10 +114,15 @@ void validateClip(const Clip& clip, const Model& model, const std::string& sourc
 // then hold the last masked-in output (as any Clip). Throws InputError for bad parameters, a
 // caricature below 1 or a clip validateClip refuses, or when a result does not fit a float.
 Clip modifyClip(const Clip& clip, const Effort& effort, const Model& model);
+// Whether masked-out frames of an output hold the last masked-in value (kMaskedOut, as any Clip),
+// or every affected value is the modifier's own (kNone: as on maskEveryAffectedFrame(clip), for
+// Backend::runUnheld, without copying the clip to change its masks).
+enum class Holding { kMaskedOut, kNone };
 // modifyClip into `out` (its buffers reused: a backend running many jobs allocates once), for a
 // clip validateClip accepted and parameters and caricature already validated (validateJobs, once
 // a run): the same result without checking the clip again per job. Throws InputError when a
-// result does not fit a float.
-void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out);
+// result does not fit a float. `out` has the clip's masks, whatever `holding`.
+void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& model, Clip& out,
+                         Holding holding = Holding::kMaskedOut);
 
 }  // namespace facemote

@@ -147,7 +147,13 @@ void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const C
   }
 }
 
-std::vector<ClipMasks> channelMasks(std::span<const Clip> clips, unsigned threads) {
+std::vector<ClipMasks> channelMasks(std::span<const Clip> clips, unsigned threads,
+                                    Holding holding) {
+  if (holding == Holding::kNone) {
+    ClipMasks all;
+    all.fill(ChannelMask::kAll);
+    return std::vector<ClipMasks>(clips.size(), all);
+  }
   std::vector<ClipMasks> masks(clips.size());
   forEachItem(clips.size(), threads, [&](std::size_t c) { masks[c] = masksOf(clips[c]); });
   return masks;

@@ -36,7 +36,9 @@ void writeStats(const Chunk& chunk, std::span<const Job> jobs, std::span<const C
 // too, as the input clip already has it), or otherwise.
 enum class ChannelMask : std::uint8_t { kAll, kNone, kMixed };
 using ClipMasks = std::array<ChannelMask, gpu::kChannels>;
-std::vector<ClipMasks> channelMasks(std::span<const Clip> clips, unsigned threads = 1);
+// With Holding::kNone every channel is kAll, as on maskEveryAffectedFrame (Backend::runUnheld).
+std::vector<ClipMasks> channelMasks(std::span<const Clip> clips, unsigned threads = 1,
+                                    Holding holding = Holding::kMaskedOut);
 
 // Parts of at least this many frames are unpacked with their frames split over threads.
 constexpr int kParallelUnpackFrames = 16384;

@@ -76,7 +76,7 @@ class VulkanBackend::Engine {
         staged_(stagedTransfers(context.info(), options.forceStaging)) {}
 
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
-           const JobSink& sink);
+           Holding holding, const JobSink& sink);
 
   const Context& context_;
   const VulkanOptions options_;
@@ -119,7 +119,7 @@ class VulkanBackend::Engine::Run {
   // Plans the jobs that are not neutral and allocates a buffer set a chunk in flight, unless those
   // of an earlier run hold the plan's chunks; on a failed allocation plans again with chunks half
   // the size, down to the smallest chunk the longest clip allows.
-  void prepare(std::span<const PlanJob> todo) {
+  void prepare(std::span<const PlanJob> todo, Holding holding) {
     std::vector<std::uint64_t> frames;
     for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
     std::uint64_t longest = 0;  // frames of the longest clip a job runs on
@@ -128,7 +128,7 @@ class VulkanBackend::Engine::Run {
     const std::uint64_t smallest = paddedFrames(longest) * sizeof(float);
     const gpu::ModelTables tables = packModel(model_);
     ranges_ = inputRanges(clips_, engine_.hostThreads_);
-    masks_ = channelMasks(clips_, engine_.hostThreads_);
+    masks_ = channelMasks(clips_, engine_.hostThreads_, holding);
     tracePhase("vulkan: input ranges and channel masks");
     assembly_.emplace(clips_, jobs_, masks_, engine_.layout_, engine_.hostThreads_);
     PipelineNeeds needs;
@@ -303,14 +303,14 @@ class VulkanBackend::Engine::Run {
 };
 
 void VulkanBackend::Engine::run(std::span<const Clip> clips, std::span<const Job> jobs,
-                                const Model& model, const JobSink& sink) {
+                                const Model& model, Holding holding, const JobSink& sink) {
   validateJobs(clips, jobs, model);
   std::vector<PlanJob> todo;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
   Run run(*this, clips, jobs, model);
-  if (!todo.empty()) run.prepare(todo);
+  if (!todo.empty()) run.prepare(todo, holding);
   // Neutral is the identity, bit for bit (docs/algorithm.md): no device work.
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (jobs[j].effort.neutral()) sink(j, clips[jobs[j].clip]);
@@ -328,7 +328,12 @@ VulkanBackend::~VulkanBackend() = default;
 
 void VulkanBackend::run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
                         const JobSink& sink) {
-  engine_->run(clips, jobs, model, sink);
+  engine_->run(clips, jobs, model, Holding::kMaskedOut, sink);
+}
+
+void VulkanBackend::runUnheld(std::span<const Clip> clips, std::span<const Job> jobs,
+                              const Model& model, const JobSink& sink) {
+  engine_->run(clips, jobs, model, Holding::kNone, sink);
 }
 
 const Context& VulkanBackend::context() const {

@@ -29,6 +29,10 @@ class VulkanBackend final : public Backend {
   // On an error (DeviceError, InputError) no further output is delivered.
   void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
            const JobSink& sink) override;
+  // The same with every channel treated as masked in on every frame (no clip copied); the
+  // outputs keep their inputs' masks.
+  void runUnheld(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+                 const JobSink& sink) override;
 
   const Context& context() const;
   // The layout in use (never kAuto).

@@ -35,7 +35,7 @@ expect_exit 2 "--progress: expected auto, always or never, got 'yes'" $sweep -o 
 # "1" turns it on; the outputs are the same.
 FACEMOTE_TRACE=1 $sweep -o "$tmp/traced" 2>"$tmp/err" >/dev/null || fail "traced sweep: $(cat "$tmp/err")"
 phases=$(sed -n 's/^facemote: trace: [0-9.]* ms: //p' "$tmp/err" | tr '\n' '|')
-[ "$phases" = "start|sweep: clips read, jobs planned|backend made|run identity hashed|jobs validated|widen: every affected frame masked in|first output written|last output written|outputs complete|" ] \
+[ "$phases" = "start|sweep: clips read, jobs planned|backend made|run identity hashed|jobs validated|first output written|last output written|outputs complete|" ] \
   || fail "FACEMOTE_TRACE=1: phases $phases"
 sed -n 's/^facemote: trace: \([0-9.]*\) ms: .*/\1/p' "$tmp/err" | sort -c -n || fail "trace times not in order"
 FACEMOTE_TRACE=yes $sweep -o "$tmp/untraced" 2>"$tmp/err" >/dev/null || fail "sweep: $(cat "$tmp/err")"

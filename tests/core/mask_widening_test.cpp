@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "core_cpu/error.h"
@@ -115,6 +118,60 @@ TEST(MaskWidening, MaskingEveryAffectedFrameSetsTheAffectedBitsAlone) {
       ASSERT_EQ(all.masked(f, info.number), info.affected || input.masked(f, info.number))
           << "frame " << f << ", FAP " << info.number;
     }
+  }
+}
+
+// A backend with run() alone: Backend::runUnheld's default (copies masked in everywhere).
+class RunOnly final : public Backend {
+ public:
+  std::string name() const override { return "run-only"; }
+  void run(std::span<const Clip> clips, std::span<const Job> jobs, const Model& model,
+           const JobSink& sink) override {
+    CpuBackend().run(clips, jobs, model, sink);
+  }
+};
+
+// runUnheld gives the values run() gives on the clips with every affected frame masked in, bit
+// for bit: the CPU reference on one thread and on three, and the default. The synthesized clips
+// mask out the FAPs they never animate and, in some, the eyelids between blinks, so run() on them
+// holds values; the CPU reference leaves each output its input's masks.
+TEST(MaskWidening, RunUnheldIsARunOnEveryAffectedFrameMaskedIn) {
+  std::vector<Clip> clips, everyFrame;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    clips.push_back(synthesizeClip({.seed = seed, .frames = 200, .symmetric = seed % 2 == 0}));
+    everyFrame.push_back(maskEveryAffectedFrame(clips.back()));
+  }
+  std::vector<Job> jobs;
+  for (std::uint32_t c = 0; c < clips.size(); ++c) {
+    for (const Effort& effort : spreadingEfforts()) jobs.push_back({c, effort});
+    jobs.push_back({c, Effort{}});
+  }
+  const auto outputs = [&](Backend& backend, const std::vector<Clip>& on, bool unheld) {
+    std::vector<Clip> out(jobs.size());
+    const JobSink sink = [&](std::size_t j, const Clip& clip) { out[j] = clip; };
+    if (unheld) {
+      backend.runUnheld(on, jobs, test::defaultModel(), sink);
+    } else {
+      backend.run(on, jobs, test::defaultModel(), sink);
+    }
+    return out;
+  };
+  CpuBackend reference;
+  const std::vector<Clip> expected = outputs(reference, everyFrame, false);
+  const std::vector<Clip> held = outputs(reference, clips, false);
+  CpuBackend threads(3);
+  RunOnly runOnly;
+  for (Backend* backend : std::initializer_list<Backend*>{&reference, &threads, &runOnly}) {
+    const std::vector<Clip> unheld = outputs(*backend, clips, true);
+    std::size_t holding = 0;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      EXPECT_EQ(unheld[j].values, expected[j].values) << backend->name() << ", job " << j;
+      if (backend != &runOnly) {
+        EXPECT_EQ(unheld[j].mask, clips[jobs[j].clip].mask) << backend->name() << ", job " << j;
+      }
+      holding += held[j].values == expected[j].values ? 0 : 1;
+    }
+    EXPECT_GT(holding, 0u) << "run() held no value: the clips test nothing";
   }
 }
 

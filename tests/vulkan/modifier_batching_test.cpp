@@ -17,6 +17,7 @@
 #include "core_cpu/batch.h"
 #include "core_cpu/error.h"
 #include "core_cpu/fap_table.h"
+#include "core_cpu/mask_widening.h"
 #include "core_cpu/modifier.h"
 #include "core_cpu/synth.h"
 #include "host/batch_planner.h"
@@ -30,14 +31,19 @@ namespace {
 
 using Outputs = std::map<std::size_t, Clip>;
 
-Outputs runAll(VulkanBackend& backend, const std::vector<Clip>& clips,
-               const std::vector<Job>& jobs) {
+Outputs runAll(VulkanBackend& backend, const std::vector<Clip>& clips, const std::vector<Job>& jobs,
+               Holding holding = Holding::kMaskedOut) {
   Outputs out;
   const Model model{defaultTables(), std::nullopt};
-  backend.run(clips, jobs, model, [&](std::size_t j, const Clip& c) {
+  const JobSink sink = [&](std::size_t j, const Clip& c) {
     EXPECT_FALSE(out.contains(j)) << "job " << j << " delivered twice";
     out.emplace(j, c);
-  });
+  };
+  if (holding == Holding::kNone) {
+    backend.runUnheld(clips, jobs, model, sink);
+  } else {
+    backend.run(clips, jobs, model, sink);
+  }
   EXPECT_EQ(out.size(), jobs.size());
   return out;
 }
@@ -259,6 +265,30 @@ TEST_P(VulkanBatchingTest, PassThroughAndNeutralIdentity) {
       }
     }
   }
+}
+
+// runUnheld gives the values run() gives on the clips with every affected frame masked in, bit
+// for bit, and leaves each output its input's masks. The synthesized clips mask out the FAPs they
+// never animate and, in some, the eyelids between blinks, so run() on them holds values.
+TEST_P(VulkanBatchingTest, RunUnheldIsARunOnEveryAffectedFrameMaskedIn) {
+  const std::vector<Clip> clips = someClips();
+  std::vector<Clip> everyFrame;
+  for (const Clip& clip : clips) everyFrame.push_back(maskEveryAffectedFrame(clip));
+  std::vector<Job> jobs = everyEffort(clips);
+  jobs.push_back({1, Effort{}});
+  VulkanOptions options;
+  options.layout = GetParam();
+  VulkanBackend backend(context(), options);
+  const Outputs expected = runAll(backend, everyFrame, jobs);
+  const Outputs unheld = runAll(backend, clips, jobs, Holding::kNone);
+  const Outputs held = runAll(backend, clips, jobs);
+  std::size_t holding = 0;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    EXPECT_TRUE(sameBits(unheld.at(j).values, expected.at(j).values)) << "job " << j;
+    EXPECT_EQ(unheld.at(j).mask, clips[jobs[j].clip].mask) << "job " << j;
+    holding += sameBits(held.at(j).values, expected.at(j).values) ? 0 : 1;
+  }
+  EXPECT_GT(holding, 0u) << "run() held no value: the clips test nothing";
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, VulkanBatchingTest,
