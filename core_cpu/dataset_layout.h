@@ -43,7 +43,8 @@ class OutputRows {
   OutputRows(std::span<const Clip> clips, bool widened, unsigned threads = 1,
              Path path = Path::kFastest);
   // Makes `rows` (resized) the rows of `out`, an output of clip `clip`: its affected values
-  // gathered, rounded and widened in one pass, a block of rows at a time while it is in cache.
+  // gathered, rounded and widened, in one AVX-512 pass or in the portable passes over a block of
+  // rows at a time while it is in cache.
   // Throws std::invalid_argument for a value that is not finite, as fapFileValue does.
   void make(std::uint32_t clip, const Clip& out, std::vector<float>& rows) const;
 
