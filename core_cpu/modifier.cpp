@@ -35,6 +35,24 @@ double parameter(const Effort& effort, int p) {
   }
 }
 
+// Each thread's scratch for the passes, kept from channel to channel and job to job. Allocated
+// anew, a channel of a long clip took several frame-sized vectors, each above glibc's mmap
+// threshold (128 KiB: 16,384 frames) unless an earlier free had happened to raise it, and so a
+// fresh mapping and a page fault a page every time (docs/performance.md, "The reference's scratch
+// kept").
+struct PassScratch {
+  std::vector<double> magnitudes, prefix, suffix;  // windowMaxima's
+  std::vector<double> inners;                      // analyze's window maxima
+  Envelope envelope;                               // modifyChannel's
+  std::vector<double> sustained;                   // sustain's pass output
+  std::vector<std::vector<double>> channels;       // modifyValidatedClip's group of channels
+};
+
+PassScratch& passScratch() {
+  thread_local PassScratch scratch;
+  return scratch;
+}
+
 // Largest |y[g]| for g in [from, to] clipped to the channel; 0 for an empty range.
 double windowMax(std::span<const double> y, long from, long to) {
   const long last = static_cast<long>(y.size()) - 1;
@@ -51,11 +69,17 @@ double peakMagnitude(std::span<const double> y) {
 // Herk / Gil-Werman): |y| padded with r zeros a side (windowMax's clipping, as its maximum starts
 // at 0), cut into blocks of 2r + 1, each window is a suffix of one block and a prefix of the next.
 // Maxima of values >= 0 are exact in any order: the same bits as windowMax. r <= frames.
-std::vector<double> windowMaxima(std::span<const double> y, long r) {
+// Into `maxima` (resized).
+void windowMaxima(std::span<const double> y, long r, std::vector<double>& maxima) {
   const long n = static_cast<long>(y.size()), width = 2 * r + 1, padded = n + 2 * r;
-  std::vector<double> a(padded, 0.0);
+  PassScratch& scratch = passScratch();
+  std::vector<double>& a = scratch.magnitudes;
+  a.assign(static_cast<std::size_t>(padded), 0.0);
   for (long f = 0; f < n; ++f) a[f + r] = std::abs(y[f]);
-  std::vector<double> prefix(padded), suffix(padded);
+  std::vector<double>& prefix = scratch.prefix;
+  std::vector<double>& suffix = scratch.suffix;
+  prefix.resize(static_cast<std::size_t>(padded));  // every entry written below
+  suffix.resize(static_cast<std::size_t>(padded));
   for (long block = 0; block < padded; block += width) {
     const long end = std::min(block + width, padded);
     prefix[block] = a[block];
@@ -63,9 +87,33 @@ std::vector<double> windowMaxima(std::span<const double> y, long r) {
     suffix[end - 1] = a[end - 1];
     for (long i = end - 2; i >= block; --i) suffix[i] = std::max(suffix[i + 1], a[i]);
   }
-  std::vector<double> maxima(n);
+  maxima.resize(static_cast<std::size_t>(n));
   for (long f = 0; f < n; ++f) maxima[f] = std::max(suffix[f], prefix[f + width - 1]);
-  return maxima;
+}
+
+// analyze() into `env` (resized).
+void analyzeInto(std::span<const double> y, double radius, double eps, Envelope& env) {
+  const long r0 = static_cast<long>(std::floor(radius));
+  const double phi = radius - static_cast<double>(r0);
+  env.peak.resize(y.size());  // every entry written below
+  env.gate.resize(y.size());
+  // Past the clip's length every window is the whole clip; below 0 (not from timeRadius: tables.cpp
+  // bounds k_beta to [0, 1]) every window is empty.
+  const long frames = static_cast<long>(y.size());
+  std::vector<double>& inners = passScratch().inners;
+  if (r0 < 0) {
+    inners.assign(y.size(), 0.0);
+  } else {
+    windowMaxima(y, std::min(r0, frames), inners);
+  }
+  const auto magnitudeAt = [&](long g) { return g >= 0 && g < frames ? std::abs(y[g]) : 0.0; };
+  for (long f = 0; f < frames; ++f) {
+    const double inner = inners[f];
+    const double outer = std::max({inner, magnitudeAt(f - r0 - 1), magnitudeAt(f + r0 + 1)});
+    const double e = (1.0 - phi) * inner + phi * outer;
+    env.peak[f] = e;
+    env.gate[f] = eps > 0 ? std::clamp((e - eps) / eps, 0.0, 1.0) : 0.0;
+  }
 }
 
 }  // namespace
@@ -106,22 +154,8 @@ double timeRadius(const Constants& c, double fps, double time) {
 }
 
 Envelope analyze(std::span<const double> y, double radius, double eps) {
-  const long r0 = static_cast<long>(std::floor(radius));
-  const double phi = radius - static_cast<double>(r0);
-  Envelope env{std::vector<double>(y.size()), std::vector<double>(y.size())};
-  // Past the clip's length every window is the whole clip; below 0 (not from timeRadius: tables.cpp
-  // bounds k_beta to [0, 1]) every window is empty.
-  const long frames = static_cast<long>(y.size());
-  const std::vector<double> inners =
-      r0 < 0 ? std::vector<double>(y.size(), 0.0) : windowMaxima(y, std::min(r0, frames));
-  const auto magnitudeAt = [&](long g) { return g >= 0 && g < frames ? std::abs(y[g]) : 0.0; };
-  for (long f = 0; f < frames; ++f) {
-    const double inner = inners[f];
-    const double outer = std::max({inner, magnitudeAt(f - r0 - 1), magnitudeAt(f + r0 + 1)});
-    const double e = (1.0 - phi) * inner + phi * outer;
-    env.peak[f] = e;
-    env.gate[f] = eps > 0 ? std::clamp((e - eps) / eps, 0.0, 1.0) : 0.0;
-  }
+  Envelope env;
+  analyzeInto(y, radius, eps, env);
   return env;
 }
 
@@ -263,7 +297,8 @@ void repeatPasses(std::span<double> y, double repeats, std::vector<double>& scra
 
 void sustain(std::span<double> y, double repeats) {
   const SustainLevels levels = sustainLevels(repeats);
-  std::vector<double> scratch(y.size());
+  std::vector<double>& scratch = passScratch().sustained;
+  scratch.resize(y.size());  // each pass writes all of it
   repeatPasses(y, levels[0], scratch, boxPass);
   for (int level = 1; level < kSustainLevels && levels[level] > 0; ++level) {
     const int stride = sustainStride(level);
@@ -300,8 +335,9 @@ void modifyChannel(std::vector<double>& y, int fap, const Effort& effort, const 
   const FreeRegion region = freeRegion(fap);
   const bool freeHere = free > 0 && region != FreeRegion::kNone;
   if (freeHere || quick > 0) {
-    const Envelope env = analyze(y, timeRadius(c, fps, effort.time),
-                                 intensityThreshold(c, peakMagnitude(y), effort.flow));
+    Envelope& env = passScratch().envelope;
+    analyzeInto(y, timeRadius(c, fps, effort.time),
+                intensityThreshold(c, peakMagnitude(y), effort.flow), env);
     if (freeHere) addFree(y, env, free, c, freePhase(c, region), fps);
     if (quick > 0) quicken(y, env, quick, c.quickNMax);
   }
@@ -450,8 +486,9 @@ void modifyValidatedClip(const Clip& clip, const Effort& effort, const Model& mo
   out = clip;                    // copy-assigned: the vectors keep their capacity
   if (effort.neutral()) return;  // every stage is the identity (docs/algorithm.md)
   const std::span<const int> all = affectedFaps();  // FAP order: the order errors are found in
-  std::vector<std::vector<double>> ys(std::min(kGroup, all.size()),
-                                      std::vector<double>(static_cast<size_t>(clip.frames)));
+  std::vector<std::vector<double>>& ys = passScratch().channels;
+  ys.resize(std::min(kGroup, all.size()));
+  for (std::vector<double>& y : ys) y.resize(static_cast<size_t>(clip.frames));  // gathered below
   for (std::size_t g = 0; g < all.size(); g += kGroup) {
     const std::span<const int> faps = all.subspan(g, std::min(kGroup, all.size() - g));
     const std::span<std::vector<double>> group(ys.data(), faps.size());
