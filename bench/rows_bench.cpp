@@ -2,12 +2,11 @@
 // does, widen the masks against the input) over W2-shaped jobs, beside a copy of the same output
 // values in the same run.
 //
-//   rows/make/widen            --masks widen (the default): every job's rows compared with its
-//   input rows/make/keep             --masks keep: gathered and rounded only rows/portable/widen,
-//   keep  the same through the portable passes (OutputRows::Path::kPortable),
-//                              where make takes the AVX-512 pass (on a CPU without it, the same)
-//   rows/copy                  the floor: each output's values copied whole (memcpy), nothing
-//   gathered
+//   rows/copy             the floor: each output's values copied whole (memcpy)
+//   rows/make/widen       --masks widen (the default): the rows widened against the input
+//   rows/make/keep        --masks keep: gathered and rounded only
+//   rows/portable/widen   the same two through the portable passes (OutputRows::Path::
+//   rows/portable/keep    kPortable); make takes the AVX-512 pass where the CPU has it
 //
 // Jobs: 4 clips of 100,000 frames read back from formatFap(synthesizeClip) (seeds 100..103, as W2
 // reads them), 4 parameter sets each, the outputs computed once by the CPU reference before

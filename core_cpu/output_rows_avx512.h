@@ -3,8 +3,8 @@
 // (core_cpu/dataset_layout.h): each frame's first 64 FAPs in four registers of 16, written
 // (writtenValue), compared with the input's frame, held and packed into the row's 51 columns,
 // with no pass over the row block between. The same bits as the portable passes
-// (tests/core/dataset_layout_test.cpp); 1.4x faster on W2's jobs (docs/performance.md, "The
-// NumPy rows in one AVX-512 pass").
+// (tests/core/dataset_layout_test.cpp); on W2-shaped jobs 1.73x as fast under --masks widen,
+// 1.27x under keep (docs/performance.md, "The NumPy rows").
 #include "core_cpu/clip.h"
 
 namespace facemote {

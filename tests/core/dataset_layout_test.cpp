@@ -212,7 +212,7 @@ TEST(OutputRows, HoldAfterRunsThatEndOnAnyFrame) {
 
 // Each path writes every value as writtenValue does, bit for bit: every 997th float bit pattern
 // that is finite, and the ties below 2^24 with their neighbours, as the affected values of one
-// output (kept, and widened against an input of 0s masked in everywhere).
+// output (kept, and widened against a synthesized input masked in everywhere: nothing held).
 TEST(OutputRows, WriteEveryValueAsWrittenValueDoes) {
   std::vector<float> values;
   for (std::uint64_t bits = 0; bits < (std::uint64_t{1} << 32); bits += 997) {
