@@ -14,29 +14,39 @@ namespace {
 
 constexpr std::uint64_t kFloatBytes = 4;
 
-// Fills chunks part by part, closing one when the next part would break a limit.
+// Fills a chunk part by part while the parts fit its limits.
 class ChunkBuilder {
  public:
   explicit ChunkBuilder(const PlanLimits& limits) : limits_(limits) {}
 
-  void add(std::size_t job, std::uint32_t clip, std::uint32_t first, std::uint32_t channels,
-           std::uint64_t frames, bool last) {
+  // Adds the part, unless the chunk holds a part already and this one would break a limit: then
+  // returns false and adds nothing.
+  bool add(const PlanJob& job, std::uint32_t first, std::uint32_t channels, std::uint64_t frames) {
+    const std::uint32_t clip = job.clip;
     const std::uint64_t floats = std::uint64_t{channels} * paddedFrames(frames);
     const std::pair key{clip, first};
-    const bool haveInput = inputIndex_.contains(key);
-    if (!fits(floats, haveInput ? 0 : floats)) close();
-    if (!inputIndex_.contains(key)) {
-      inputIndex_[key] = static_cast<std::uint32_t>(chunk_.inputs.size());
+    const auto input = inputIndex_.find(key);
+    const bool haveInput = input != inputIndex_.end();
+    if (!chunk_.parts.empty() && !fits(floats, haveInput ? 0 : floats)) return false;
+    std::uint32_t index = haveInput ? input->second : 0;
+    if (!haveInput) {
+      index = static_cast<std::uint32_t>(chunk_.inputs.size());
+      inputIndex_.emplace(key, index);
       chunk_.inputs.push_back({clip, first, channels, chunk_.inputFloats});
       chunk_.inputFloats += floats;
     }
-    chunk_.parts.push_back({job, inputIndex_[key], first, channels, chunk_.outputFloats, last});
+    const bool last = first + channels == gpu::kChannels;
+    chunk_.parts.push_back({job.job, index, first, channels, chunk_.outputFloats, last});
     chunk_.outputFloats += floats;
+    return true;
   }
 
-  BatchPlan finish() {
-    close();
-    return std::move(plan_);
+  bool empty() const { return chunk_.parts.empty(); }
+
+  // The chunk so far; the builder starts an empty one.
+  Chunk take() {
+    inputIndex_.clear();
+    return std::exchange(chunk_, {});
   }
 
  private:
@@ -46,18 +56,7 @@ class ChunkBuilder {
            chunk_.inputFloats + inFloats <= maxFloats;
   }
 
-  void close() {
-    if (chunk_.parts.empty()) return;
-    plan_.maxInputFloats = std::max(plan_.maxInputFloats, chunk_.inputFloats);
-    plan_.maxOutputFloats = std::max(plan_.maxOutputFloats, chunk_.outputFloats);
-    plan_.maxParts = std::max(plan_.maxParts, static_cast<std::uint32_t>(chunk_.parts.size()));
-    plan_.chunks.push_back(std::move(chunk_));
-    chunk_ = {};
-    inputIndex_.clear();
-  }
-
   PlanLimits limits_;
-  BatchPlan plan_;
   Chunk chunk_;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> inputIndex_;
 };
@@ -83,25 +82,62 @@ std::uint32_t channelsPerPart(std::uint64_t frames, const PlanLimits& limits) {
   return static_cast<std::uint32_t>((gpu::kChannels + parts - 1) / parts);
 }
 
-BatchPlan planBatch(std::span<const std::uint64_t> clipFrames, std::span<const PlanJob> jobs,
-                    const PlanLimits& limits) {
-  if (limits.maxParts == 0 || limits.bindingBytes < kFloatBytes) {
-    throw std::invalid_argument("planBatch: limits allow no job part");
-  }
-  std::vector<PlanJob> order(jobs.begin(), jobs.end());
-  std::stable_sort(order.begin(), order.end(),
-                   [](const PlanJob& a, const PlanJob& b) { return a.clip < b.clip; });
-  ChunkBuilder builder(limits);
-  for (const PlanJob& j : order) {
-    if (j.clip >= clipFrames.size()) throw std::invalid_argument("planBatch: bad clip index");
-    const std::uint64_t frames = clipFrames[j.clip];
-    const std::uint32_t per = channelsPerPart(frames, limits);
-    for (std::uint32_t first = 0; first < gpu::kChannels; first += per) {
-      const std::uint32_t channels = std::min(per, gpu::kChannels - first);
-      builder.add(j.job, j.clip, first, channels, frames, first + channels == gpu::kChannels);
+template <typename Add>
+void BatchPlan::forEachPart(ChunkStart from, Add add) const {
+  for (std::size_t i = from.job; i < order_.size(); ++i) {
+    const PlanJob& j = order_[i];
+    const std::uint32_t per = clipChannels_[j.clip];
+    for (std::uint32_t first = i == from.job ? from.firstChannel : 0; first < gpu::kChannels;
+         first += per) {
+      if (!add(ChunkStart{i, first}, j, first, std::min(per, gpu::kChannels - first))) return;
     }
   }
-  return builder.finish();
+}
+
+BatchPlan::BatchPlan(std::span<const std::uint64_t> clipFrames, std::vector<PlanJob> jobs,
+                     const PlanLimits& limits)
+    : limits_(limits),
+      clipFrames_(clipFrames.begin(), clipFrames.end()),
+      clipChannels_(clipFrames.size(), 0),
+      order_(std::move(jobs)) {
+  if (limits.maxParts == 0 || limits.bindingBytes < kFloatBytes) {
+    throw std::invalid_argument("BatchPlan: limits allow no job part");
+  }
+  std::stable_sort(order_.begin(), order_.end(),
+                   [](const PlanJob& a, const PlanJob& b) { return a.clip < b.clip; });
+  for (const PlanJob& j : order_) {
+    if (j.clip >= clipFrames_.size()) throw std::invalid_argument("BatchPlan: bad clip index");
+    if (clipChannels_[j.clip] == 0) {
+      clipChannels_[j.clip] = channelsPerPart(clipFrames_[j.clip], limits_);
+    }
+  }
+  // Each chunk is made once here, for its start and its needs, then dropped.
+  ChunkBuilder builder(limits_);
+  const auto close = [&] {
+    const Chunk chunk = builder.take();
+    maxInputFloats_ = std::max(maxInputFloats_, chunk.inputFloats);
+    maxOutputFloats_ = std::max(maxOutputFloats_, chunk.outputFloats);
+    maxParts_ = std::max(maxParts_, static_cast<std::uint32_t>(chunk.parts.size()));
+  };
+  if (!order_.empty()) starts_.push_back({});
+  forEachPart({}, [&](ChunkStart at, const PlanJob& j, std::uint32_t first, std::uint32_t n) {
+    if (!builder.add(j, first, n, clipFrames_[j.clip])) {
+      close();
+      starts_.push_back(at);
+      builder.add(j, first, n, clipFrames_[j.clip]);  // an empty chunk holds any one part
+    }
+    return true;
+  });
+  if (!builder.empty()) close();
+}
+
+Chunk BatchPlan::chunk(std::size_t c) const {
+  ChunkBuilder builder(limits_);
+  forEachPart(starts_.at(c),
+              [&](ChunkStart, const PlanJob& j, std::uint32_t first, std::uint32_t n) {
+                return builder.add(j, first, n, clipFrames_[j.clip]);
+              });
+  return builder.take();
 }
 
 }  // namespace facemote::vk

@@ -42,6 +42,7 @@ struct JobPart {
   std::uint32_t channels = 0;
   std::uint64_t offset = 0;
   bool lastOfJob = true;  // the job's output is complete once this part is
+  bool operator==(const JobPart&) const = default;
 };
 
 struct Chunk {
@@ -49,14 +50,7 @@ struct Chunk {
   std::vector<JobPart> parts;
   std::uint64_t inputFloats = 0;
   std::uint64_t outputFloats = 0;  // also the envelope's size
-};
-
-struct BatchPlan {
-  std::vector<Chunk> chunks;
-  // The largest chunk's needs: buffers allocated once at these sizes serve every chunk.
-  std::uint64_t maxInputFloats = 0;
-  std::uint64_t maxOutputFloats = 0;
-  std::uint32_t maxParts = 0;
+  bool operator==(const Chunk&) const = default;
 };
 
 // The frames a part's rows hold: `frames` padded to a whole quad (gpu::kQuad), so that the
@@ -67,10 +61,50 @@ std::uint64_t paddedFrames(std::uint64_t frames);
 // as few equal parts as fit. Throws InputError when one channel alone exceeds the binding.
 std::uint32_t channelsPerPart(std::uint64_t frames, const PlanLimits& limits);
 
-// Chunks running every job in `jobs` (grouped by clip so each clip is uploaded once per chunk;
-// a job's parts are consecutive). `clipFrames[i]` is clip i's frame count. Throws InputError
-// when a clip cannot fit (channelsPerPart) and std::invalid_argument for bad limits.
-BatchPlan planBatch(std::span<const std::uint64_t> clipFrames, std::span<const PlanJob> jobs,
-                    const PlanLimits& limits);
+// Where a chunk starts: the part of channels from `firstChannel` of the `job`-th job in plan
+// order.
+struct ChunkStart {
+  std::size_t job = 0;
+  std::uint32_t firstChannel = 0;
+};
+
+// The chunks running every job in `jobs` (grouped by clip so each clip is uploaded once per chunk;
+// a job's parts are consecutive). The plan keeps where each chunk starts and makes its parts when
+// it is asked for (chunk()): a part a job kept for the whole run was 40 bytes a job, 240 MB of a
+// 6,000,000-job augment (docs/performance.md, "Peak memory of `augment --format npy`").
+class BatchPlan {
+ public:
+  BatchPlan() = default;
+  // `clipFrames[i]` is clip i's frame count. Throws InputError when a clip cannot fit
+  // (channelsPerPart) and std::invalid_argument for bad limits or a bad clip index.
+  BatchPlan(std::span<const std::uint64_t> clipFrames, std::vector<PlanJob> jobs,
+            const PlanLimits& limits);
+
+  // The jobs in plan order (stably sorted by clip): what a plan with other limits starts from.
+  std::span<const PlanJob> jobs() const { return order_; }
+  std::size_t chunkCount() const { return starts_.size(); }
+  // Chunk `c` (< chunkCount()), the same each time it is made.
+  Chunk chunk(std::size_t c) const;
+
+  // The largest chunk's needs: buffers allocated once at these sizes serve every chunk.
+  std::uint64_t maxInputFloats() const { return maxInputFloats_; }
+  std::uint64_t maxOutputFloats() const { return maxOutputFloats_; }
+  std::uint32_t maxParts() const { return maxParts_; }
+
+ private:
+  // Calls add(at, job, channels [first, first + channels)) for each part from `from` on, in plan
+  // order, until add returns false.
+  template <typename Add>
+  void forEachPart(ChunkStart from, Add add) const;
+
+  PlanLimits limits_;
+  std::vector<std::uint64_t> clipFrames_;
+  std::vector<std::uint32_t> clipChannels_;  // channelsPerPart of each clip a job runs on
+  std::vector<PlanJob> order_;               // the jobs, stably sorted by clip
+  std::vector<ChunkStart> starts_;
+  std::uint64_t maxInputFloats_ = 0;
+  std::uint64_t maxOutputFloats_ = 0;
+  std::uint32_t maxParts_ = 0;
+};
 
 }  // namespace facemote::vk

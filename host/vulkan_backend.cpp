@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core_cpu/error.h"
@@ -45,8 +46,8 @@ bool outOfMemory(const VulkanError& e) {
 }
 
 ChunkCapacity capacityOf(const BatchPlan& plan) {
-  return {std::max<std::uint64_t>(plan.maxInputFloats, 1),
-          std::max<std::uint64_t>(plan.maxOutputFloats, 1), std::max(plan.maxParts, 1u)};
+  return {std::max<std::uint64_t>(plan.maxInputFloats(), 1),
+          std::max<std::uint64_t>(plan.maxOutputFloats(), 1), std::max(plan.maxParts(), 1u)};
 }
 
 // The backend's own Context. A `--device N` naming no device is the user's input, so it is
@@ -102,7 +103,7 @@ struct ChunkSlot {
   DescriptorSet set;
   CommandBuffer commands;
   std::vector<InputSlice> written;  // the input slices its input buffer holds
-  const Chunk* chunk = nullptr;     // the chunk in flight; null when the slot is free
+  std::optional<Chunk> chunk;       // the chunk in flight; empty when the slot is free
 };
 
 // One run(): the plan, the buffer sets it runs in and the outputs of jobs split across chunks.
@@ -119,7 +120,8 @@ class VulkanBackend::Engine::Run {
   // Plans the jobs that are not neutral and allocates a buffer set a chunk in flight, unless those
   // of an earlier run hold the plan's chunks; on a failed allocation plans again with chunks half
   // the size, down to the smallest chunk the longest clip allows.
-  void prepare(std::span<const PlanJob> todo, Holding holding) {
+  // `todo` moves into the plan.
+  void prepare(std::vector<PlanJob> todo, Holding holding) {
     std::vector<std::uint64_t> frames;
     for (const Clip& c : clips_) frames.push_back(static_cast<std::uint64_t>(c.frames));
     std::uint64_t longest = 0;  // frames of the longest clip a job runs on
@@ -139,13 +141,13 @@ class VulkanBackend::Engine::Run {
     engine_.kernels_.prepare(needs, model_.ranges.has_value());
     tracePhase("vulkan: pipelines made");
     PlanLimits limits = limitsFor(longest, smallest);
+    plan_ = BatchPlan(frames, std::move(todo), limits);
     for (;;) {
-      plan_ = planBatch(frames, todo, limits);
-      sets_ = std::min<std::size_t>(inFlight_, plan_.chunks.size());
+      sets_ = std::min<std::size_t>(inFlight_, plan_.chunkCount());
       try {
         allocate(capacityOf(plan_), tables);
         if (engine_.options_.notice) {
-          engine_.options_.notice(std::to_string(plan_.chunks.size()) + " chunks of up to " +
+          engine_.options_.notice(std::to_string(plan_.chunkCount()) + " chunks of up to " +
                                   std::to_string(limits.bindingBytes) + " bytes a binding, " +
                                   std::to_string(sets_) + " in flight");
         }
@@ -161,6 +163,8 @@ class VulkanBackend::Engine::Run {
         }
         limits.bindingBytes /= 2;
         limits.maxParts = std::max(1u, limits.maxParts / 2);
+        const std::span<const PlanJob> planned = plan_.jobs();
+        plan_ = BatchPlan(frames, {planned.begin(), planned.end()}, limits);
       }
     }
   }
@@ -169,7 +173,7 @@ class VulkanBackend::Engine::Run {
   // for the oldest, hands its complete jobs to `sink` (in chunk order, on this thread) and packs
   // and submits the next into the freed set.
   void execute(const JobSink& sink) {
-    const std::size_t chunks = plan_.chunks.size();
+    const std::size_t chunks = plan_.chunkCount();
     // Every chunk's pass marks, read once the last chunk is done: lavapipe's
     // vkGetQueryPoolResults waits for the device to go idle, which would end the overlap.
     std::optional<TimestampPool> marks;
@@ -228,7 +232,7 @@ class VulkanBackend::Engine::Run {
   // Packs chunk `c` into the slot's buffers, records its passes (and its marks, from
   // c * kPassMarks) and submits it without waiting.
   void submit(ChunkSlot& slot, std::size_t c, const TimestampPool* marks) {
-    const Chunk& chunk = plan_.chunks[c];
+    const Chunk& chunk = slot.chunk.emplace(plan_.chunk(c));
     const DataLayout layout = engine_.layout_;
     ChunkBuffers& buffers = *slot.buffers;
     auto start = std::chrono::steady_clock::now();
@@ -256,7 +260,6 @@ class VulkanBackend::Engine::Run {
     start = std::chrono::steady_clock::now();
     commands.submit();
     if (profile_) profile_->submitNs += nsSince(start);
-    slot.chunk = &chunk;
   }
 
   // Waits for the slot's chunk, then unpacks it and delivers the jobs it completes.
@@ -264,8 +267,7 @@ class VulkanBackend::Engine::Run {
     const auto start = std::chrono::steady_clock::now();
     slot.commands.wait();
     if (profile_) profile_->waitNs += nsSince(start);
-    const Chunk& chunk = *slot.chunk;
-    slot.chunk = nullptr;
+    const Chunk chunk = *std::exchange(slot.chunk, std::nullopt);
     slot.buffers->invalidateOutputs(chunk.outputFloats);
     deliver(chunk, *slot.buffers, sink);
   }
@@ -310,12 +312,13 @@ void VulkanBackend::Engine::run(std::span<const Clip> clips, std::span<const Job
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
   Run run(*this, clips, jobs, model);
-  if (!todo.empty()) run.prepare(todo, holding);
+  const bool work = !todo.empty();
+  if (work) run.prepare(std::move(todo), holding);
   // Neutral is the identity, bit for bit (docs/algorithm.md): no device work.
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (jobs[j].effort.neutral()) sink(j, clips[jobs[j].clip]);
   }
-  if (!todo.empty()) run.execute(sink);
+  if (work) run.execute(sink);
 }
 
 VulkanBackend::VulkanBackend(const VulkanOptions& options)

@@ -1,7 +1,9 @@
 // The batch planner alone (no device): chunks respect every limit, each clip is uploaded once per
-// chunk, every job's channels are covered exactly once, long clips split by channel.
+// chunk, every job's channels are covered exactly once, long clips split by channel, and a chunk
+// made again (the plan keeps only where each starts) is the same chunk.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <vector>
@@ -18,12 +20,18 @@ std::map<std::size_t, std::uint32_t> checkPlan(const BatchPlan& plan,
                                                const std::vector<std::uint64_t>& frames,
                                                const PlanLimits& limits) {
   std::map<std::size_t, std::uint32_t> covered;
-  for (const Chunk& chunk : plan.chunks) {
+  std::uint64_t largestInput = 0;
+  std::uint64_t largestOutput = 0;
+  for (std::size_t c = 0; c < plan.chunkCount(); ++c) {
+    const Chunk chunk = plan.chunk(c);
+    EXPECT_EQ(plan.chunk(c), chunk) << "chunk " << c << " differs when made again";
+    EXPECT_FALSE(chunk.parts.empty());
+    largestInput = std::max(largestInput, chunk.inputFloats);
+    largestOutput = std::max(largestOutput, chunk.outputFloats);
     EXPECT_LE(chunk.inputFloats * 4, limits.bindingBytes);
     EXPECT_LE(chunk.outputFloats * 4, limits.bindingBytes);
     EXPECT_LE(chunk.parts.size(), limits.maxParts);
-    EXPECT_LE(chunk.inputFloats, plan.maxInputFloats);
-    EXPECT_LE(chunk.outputFloats, plan.maxOutputFloats);
+    EXPECT_LE(chunk.parts.size(), plan.maxParts());
     std::set<std::pair<std::uint32_t, std::uint32_t>> slices;
     std::uint64_t in = 0;
     for (const InputSlice& s : chunk.inputs) {
@@ -44,6 +52,8 @@ std::map<std::size_t, std::uint32_t> checkPlan(const BatchPlan& plan,
     }
     EXPECT_EQ(out, chunk.outputFloats);
   }
+  EXPECT_EQ(largestInput, plan.maxInputFloats());
+  EXPECT_EQ(largestOutput, plan.maxOutputFloats());
   return covered;
 }
 
@@ -52,11 +62,11 @@ TEST(BatchPlannerTest, ManyJobsShareEachClipsUploadAndRespectTheLimits) {
   std::vector<PlanJob> jobs;
   for (std::size_t j = 0; j < 400; ++j) jobs.push_back({j, static_cast<std::uint32_t>(j % 4)});
   const PlanLimits limits{1u << 20, 64};
-  const BatchPlan plan = planBatch(frames, jobs, limits);
+  const BatchPlan plan(frames, jobs, limits);
   const auto covered = checkPlan(plan, frames, limits);
   EXPECT_EQ(covered.size(), jobs.size());
   for (const auto& [job, channels] : covered) EXPECT_EQ(channels, gpu::kChannels) << job;
-  EXPECT_GE(plan.chunks.size(), 400u / 64);
+  EXPECT_GE(plan.chunkCount(), 400u / 64);
 }
 
 TEST(BatchPlannerTest, LongClipsSplitByChannel) {
@@ -67,11 +77,11 @@ TEST(BatchPlannerTest, LongClipsSplitByChannel) {
   EXPECT_THROW(channelsPerPart(40000000, lavapipe), InputError);  // 160 MB a channel
   const std::vector<std::uint64_t> frames{1000000};
   const std::vector<PlanJob> jobs{{0, 0}, {1, 0}};
-  const BatchPlan plan = planBatch(frames, jobs, lavapipe);
+  const BatchPlan plan(frames, jobs, lavapipe);
   const auto covered = checkPlan(plan, frames, lavapipe);
   EXPECT_EQ(covered.at(0), gpu::kChannels);
   EXPECT_EQ(covered.at(1), gpu::kChannels);
-  EXPECT_LE(plan.maxOutputFloats * 4, lavapipe.bindingBytes);
+  EXPECT_LE(plan.maxOutputFloats() * 4, lavapipe.bindingBytes);
 }
 
 TEST(BatchPlannerTest, RowsArePaddedToWholeQuads) {
@@ -89,10 +99,12 @@ TEST(BatchPlannerTest, TinyChunksStillCoverEveryChannel) {
   const std::vector<std::uint64_t> frames{300, 7};
   const std::vector<PlanJob> jobs{{0, 0}, {1, 1}, {2, 0}};
   const PlanLimits tiny{2048, 3};
-  const BatchPlan plan = planBatch(frames, jobs, tiny);
+  const BatchPlan plan(frames, jobs, tiny);
   const auto covered = checkPlan(plan, frames, tiny);
   for (const auto& [job, channels] : covered) EXPECT_EQ(channels, gpu::kChannels) << job;
-  EXPECT_THROW(planBatch(frames, jobs, PlanLimits{2048, 0}), std::invalid_argument);
+  EXPECT_THROW(BatchPlan(frames, jobs, PlanLimits{2048, 0}), std::invalid_argument);
+  EXPECT_THROW(BatchPlan(frames, std::vector<PlanJob>{{0, 2}}, tiny), std::invalid_argument);
+  EXPECT_EQ(BatchPlan(frames, {}, tiny).chunkCount(), 0u);
 }
 
 }  // namespace

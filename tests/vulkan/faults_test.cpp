@@ -174,7 +174,7 @@ std::set<std::size_t> completeAfter(const BatchPlan& plan, std::size_t done,
     if (jobs[j].effort.neutral()) complete.insert(j);
   }
   for (std::size_t c = 0; c < done; ++c) {
-    for (const JobPart& part : plan.chunks[c].parts) {
+    for (const JobPart& part : plan.chunk(c).parts) {
       if (part.lastOfJob) complete.insert(part.job);
     }
   }
@@ -208,15 +208,15 @@ TEST_P(VulkanFaultInFlightTest, ADeviceLostAtAnyChunkDeliversOnlyTheJobsComplete
     if (!jobs[j].effort.neutral()) todo.push_back({j, jobs[j].clip});
   }
   const std::vector<std::uint64_t> frames{300, 97};
-  const BatchPlan plan = planBatch(frames, todo, planLimits(context().info(), options));
-  ASSERT_EQ(plan.chunks.size(), 6u) << "the plan this test is about changed";
-  ASSERT_FALSE(plan.chunks[0].parts.back().lastOfJob) << "no job is split across chunks";
+  const BatchPlan plan(frames, todo, planLimits(context().info(), options));
+  ASSERT_EQ(plan.chunkCount(), 6u) << "the plan this test is about changed";
+  ASSERT_FALSE(plan.chunk(0).parts.back().lastOfJob) << "no job is split across chunks";
   // Submissions a run makes besides its chunks' (a staged model upload a set, on discrete GPUs).
   const std::uint32_t before = context().faults().submissions();
   const Outputs expected = runEveryJob(reference, clips, jobs);
   const auto setup =
-      static_cast<std::uint32_t>(context().faults().submissions() - before - plan.chunks.size());
-  for (std::uint32_t lost = 1; lost <= plan.chunks.size(); ++lost) {
+      static_cast<std::uint32_t>(context().faults().submissions() - before - plan.chunkCount());
+  for (std::uint32_t lost = 1; lost <= plan.chunkCount(); ++lost) {
     SCOPED_TRACE("device lost at chunk " + std::to_string(lost));
     const FaultyDevice device(FaultInjection{.loseDeviceAtSubmission = setup + lost});
     ASSERT_TRUE(device.made());
