@@ -84,10 +84,10 @@ std::uint32_t channelsPerPart(std::uint64_t frames, const PlanLimits& limits) {
 
 template <typename Add>
 void BatchPlan::forEachPart(ChunkStart from, Add add) const {
-  for (std::size_t i = from.job; i < order_.size(); ++i) {
+  for (std::size_t i = from.index; i < order_.size(); ++i) {
     const PlanJob& j = order_[i];
     const std::uint32_t per = clipChannels_[j.clip];
-    for (std::uint32_t first = i == from.job ? from.firstChannel : 0; first < gpu::kChannels;
+    for (std::uint32_t first = i == from.index ? from.firstChannel : 0; first < gpu::kChannels;
          first += per) {
       if (!add(ChunkStart{i, first}, j, first, std::min(per, gpu::kChannels - first))) return;
     }

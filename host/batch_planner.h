@@ -61,10 +61,9 @@ std::uint64_t paddedFrames(std::uint64_t frames);
 // as few equal parts as fit. Throws InputError when one channel alone exceeds the binding.
 std::uint32_t channelsPerPart(std::uint64_t frames, const PlanLimits& limits);
 
-// Where a chunk starts: the part of channels from `firstChannel` of the `job`-th job in plan
-// order.
+// Where a chunk starts: the part from channel `firstChannel` of jobs()[index].
 struct ChunkStart {
-  std::size_t job = 0;
+  std::size_t index = 0;
   std::uint32_t firstChannel = 0;
 };
 
